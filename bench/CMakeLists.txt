@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+file(GLOB LEEWAY_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src ${LEEWAY_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE leeway_lib benchmark::benchmark_main)
+endforeach()

@@ -1,0 +1,13 @@
+#include "leeway/boat/observation.hpp"
+
+#include "leeway/core/angles.hpp"
+
+namespace leeway::boat {
+
+double drift_angle(const Observation& obs) { return core::wrap_pi(obs.course_rad - obs.heading_rad); }
+
+double windward_side(const Observation& obs) {
+  return obs.apparent_wind_angle_rad < 0.0 ? -1.0 : 1.0;
+}
+
+}  // namespace leeway::boat

@@ -1,0 +1,32 @@
+#pragma once
+// A description of each numeric parameter of a struct: its key in files, unit, allowed range and
+// meaning. One list per Params struct serves loading, validation, overrides and documentation.
+
+#include <limits>
+#include <span>
+#include <string>
+
+namespace leeway::boat {
+
+template <class P>
+struct ParamSpec {
+  const char* key;       // key in TOML files, e.g. "m" or "sigma_sat_deg"
+  double P::*member;     // where it is stored (always SI, radians)
+  double min;            // allowed range, in the file's unit
+  double max;
+  const char* unit;      // the file's unit
+  bool degrees;          // the file gives degrees, stored as radians
+  const char* meaning;
+};
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The spec whose key is `key`, or nullptr.
+template <class P>
+const ParamSpec<P>* find_spec(std::span<const ParamSpec<P>> specs, const std::string& key) {
+  for (const auto& s : specs)
+    if (key == s.key) return &s;
+  return nullptr;
+}
+
+}  // namespace leeway::boat

@@ -1,0 +1,296 @@
+#include "leeway/boat/wille4dof.hpp"
+
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "leeway/actuator/first_order_lag.hpp"
+#include "leeway/core/angles.hpp"
+#include "leeway/core/csv_table.hpp"
+#include "leeway/core/embedded_files.hpp"
+#include "leeway/core/error.hpp"
+#include "leeway/core/frames.hpp"
+#include "leeway/core/interp.hpp"
+#include "leeway/foil/friction.hpp"
+
+namespace leeway::boat::wille4dof {
+
+using core::Vec2;
+using core::Vec4;
+
+namespace {
+
+using S = ParamSpec<Params>;
+const std::array kSpecs = {
+    S{"rho_w", &Params::rho_w, 900, 1100, "kg/m^3", false, "sea water density"},
+    S{"rho_a", &Params::rho_a, 0.5, 2, "kg/m^3", false, "air density"},
+    S{"g", &Params::g, 9, 10.5, "m/s^2", false, "gravity"},
+    S{"nu_w", &Params::nu_w, 1e-7, 1e-5, "m^2/s", false, "kinematic viscosity of water"},
+    S{"nu_a", &Params::nu_a, 1e-6, 1e-4, "m^2/s", false, "kinematic viscosity of air"},
+    S{"h1", &Params::h1, 0.1, 100, "m", false, "sail centre of effort above CO"},
+    S{"h2", &Params::h2, 0.0, 20, "m", false, "keel centre of effort below CO"},
+    S{"h3", &Params::h3, 0.0, 20, "m", false, "rudder centre of effort below CO"},
+    S{"l1", &Params::l1, -50, 50, "m", false, "-x' of the mast"},
+    S{"l2", &Params::l2, 0.0, 50, "m", false, "mast to sail centre of effort along the boom"},
+    S{"l3", &Params::l3, -50, 50, "m", false, "-x' of the keel centre of effort"},
+    S{"l4", &Params::l4, -50, 50, "m", false, "-x' of the rudder centre of effort"},
+    S{"A_s", &Params::A_s, 0.0, 5000, "m^2", false, "sail area"},
+    S{"A_k", &Params::A_k, 1e-3, 500, "m^2", false, "keel area"},
+    S{"A_r", &Params::A_r, 1e-3, 100, "m^2", false, "rudder area"},
+    S{"Asp_k", &Params::Asp_k, 0.1, 50, "-", false, "keel aspect ratio"},
+    S{"Asp_r", &Params::Asp_r, 0.1, 50, "-", false, "rudder aspect ratio"},
+    S{"tc_k", &Params::tc_k, 0.0, 0.5, "-", false, "keel thickness ratio"},
+    S{"tc_r", &Params::tc_r, 0.0, 0.5, "-", false, "rudder thickness ratio"},
+    S{"S_H", &Params::S_H, 0.0, 5000, "m^2", false, "hull wetted surface"},
+    S{"L_WL", &Params::L_WL, 0.5, 200, "m", false, "waterline length"},
+    S{"k", &Params::k, 0.0, 2, "-", false, "hull form factor"},
+    S{"T_hull", &Params::T_hull, 0.0, 10, "m", false, "canoe-body draft amidships"},
+    S{"B_hull", &Params::B_hull, 0.01, 50, "m", false, "waterline beam amidships"},
+    S{"d_l11", &Params::d_l11, 0.0, 1e7, "kg/s", false, "linear surge damping"},
+    S{"d_l22", &Params::d_l22, 0.0, 1e7, "kg/s", false, "linear sway damping"},
+    S{"d_l66", &Params::d_l66, 0.0, 1e9, "kg m^2/s", false, "linear yaw damping"},
+    S{"B_F0", &Params::B_F0, 0.0, 1e9, "kg m^2/s", false, "roll friction damping at rest"},
+    S{"B_L", &Params::B_L, 0.0, 1e9, "kg m", false, "roll lift damping"},
+    S{"omega_roll_n", &Params::omega_roll_n, 0.01, 100, "rad/s", false, "natural roll frequency"},
+    S{"GM_t", &Params::GM_t, 0.01, 100, "m", false, "transverse metacentric height"},
+    S{"m", &Params::m, 1.0, 1e8, "kg", false, "mass"},
+    S{"I_xx", &Params::I_xx, 1e-3, 1e12, "kg m^2", false, "roll inertia"},
+    S{"I_zz", &Params::I_zz, 1e-3, 1e12, "kg m^2", false, "yaw inertia"},
+    S{"I_xz", &Params::I_xz, -1e12, 1e12, "kg m^2", false, "product of inertia"},
+    S{"X_udot", &Params::X_udot, -1e8, 0, "kg", false, "surge added mass derivative"},
+    S{"Y_vdot", &Params::Y_vdot, -1e8, 0, "kg", false, "sway added mass derivative"},
+    S{"Y_pdot", &Params::Y_pdot, -1e9, 1e9, "kg m", false, "sway-roll added mass"},
+    S{"Y_rdot", &Params::Y_rdot, -1e9, 1e9, "kg m", false, "sway-yaw added mass"},
+    S{"K_pdot", &Params::K_pdot, -1e12, 0, "kg m^2", false, "roll added inertia derivative"},
+    S{"K_rdot", &Params::K_rdot, -1e12, 1e12, "kg m^2", false, "roll-yaw added inertia"},
+    S{"N_rdot", &Params::N_rdot, -1e12, 0, "kg m^2", false, "yaw added inertia derivative"},
+    S{"sigma_sat_deg", &Params::sigma_sat, 0.0, 90, "deg", true, "rudder limit"},
+    S{"lambda_sat_deg", &Params::lambda_sat, 0.0, 180, "deg", true, "boom limit"},
+    S{"T_sigma", &Params::T_sigma, 1e-3, 100, "s", false, "rudder time constant"},
+    S{"T_lambda", &Params::T_lambda, 1e-3, 100, "s", false, "sail time constant"},
+    S{"capsize_roll_deg", &Params::capsize_roll, 1.0, 90, "deg", true,
+      "roll at which a run stops as capsized"},
+};
+
+foil::Foil make_foil(const std::string& table, double area, double aspect, double tc, bool viscous) {
+  foil::FoilGeometry g;
+  g.area = area;
+  g.aspect_ratio = aspect;
+  g.thickness_ratio = tc;
+  g.viscous_drag = viscous;
+  return {foil::FoilTable::from_embedded(table), g};
+}
+
+// The force [X, Y, K, N] of a foil at body position (x', y', z') from its lift and drag, given
+// the unit vectors of drag (along the inflow) and lift in the body plane.
+Vec4 foil_wrench(double Fx, double Fy, double x, double y, double z) {
+  // r x F with F = (Fx, Fy, 0): roll moment y*0 - z*Fy, yaw moment x*Fy - y*Fx.
+  return {Fx, Fy, -z * Fy, x * Fy - y * Fx};
+}
+
+}  // namespace
+
+std::span<const ParamSpec<Params>> param_specs() { return kSpecs; }
+
+Vec4 Forces::total() const {
+  return sail.F + keel.F + rudder.F - C_RB_nu - C_A_nu_r - D - g;  // eq 3
+}
+
+Model::Model(Params params) : p_(std::move(params)) {
+  for (const auto& s : kSpecs) {
+    const double v = p_.*(s.member);
+    const double shown = s.degrees ? core::rad2deg(v) : v;
+    if (!(shown >= s.min && shown <= s.max))
+      throw core::InputError(fmt::format("boat parameter {} = {} {} is outside [{}, {}] ({})", s.key,
+                                         shown, s.unit, s.min, s.max, s.meaning));
+  }
+  sail_ = make_foil(p_.sail_table, p_.A_s, foil::FoilGeometry{}.aspect_ratio, 0.0, false);
+  keel_ = make_foil(p_.keel_table, p_.A_k, p_.Asp_k, p_.tc_k, true);
+  rudder_ = make_foil(p_.rudder_table, p_.A_r, p_.Asp_r, p_.tc_r, true);
+
+  const auto hoerner = core::parse_csv(core::embedded_file(p_.hoerner_table), p_.hoerner_table);
+  const core::Table1D cd(hoerner.column("B_over_2T"), hoerner.column("CD_2D"), "Hoerner table");
+  hull_ = {p_.L_WL, p_.T_hull, p_.T_hull > 0 ? cd(p_.B_hull / (2.0 * p_.T_hull)) : 0.0};
+
+  const core::Mat4 M_RB{{p_.m, 0, 0, 0},  // eq 7
+                        {0, p_.m, 0, 0},
+                        {0, 0, p_.I_xx, -p_.I_xz},
+                        {0, 0, -p_.I_xz, p_.I_zz}};
+  const core::Mat4 M_A = -core::Mat4{{p_.X_udot, 0, 0, 0},  // eq 8
+                                     {0, p_.Y_vdot, p_.Y_pdot, p_.Y_rdot},
+                                     {0, p_.Y_pdot, p_.K_pdot, p_.K_rdot},
+                                     {0, p_.Y_rdot, p_.K_rdot, p_.N_rdot}};
+  M_ = M_RB + M_A;
+  Eigen::LLT<core::Mat4> llt(M_);
+  if (llt.info() != Eigen::Success)
+    throw core::InputError("boat parameters: M_RB + M_A is not positive definite");
+  M_inv_ = llt.solve(core::Mat4::Identity());
+}
+
+Vec2 relative_velocity(const State& s, const env::EnvSample& e) {
+  return Vec2{s.u, s.v} - core::earth_to_body(s.psi, s.phi, e.current_n);  // eq 5
+}
+
+FoilLoad sail_load(const Model& m, const State& s, double lambda_dot, const env::EnvSample& e) {
+  const Params& P = m.params();
+  const double sl = std::sin(s.lambda), cl = std::cos(s.lambda);
+  const Vec2 V_ws = core::earth_to_body(s.psi, s.phi, e.wind_n) - Vec2{s.u, s.v} -
+                    Vec2{s.r * P.l2 * sl, -s.r * (P.l1 + P.l2 * cl) + s.p * P.h1} -
+                    Vec2{lambda_dot * P.l2 * sl, -lambda_dot * P.l2 * cl};  // eq 26
+  FoilLoad L;
+  L.V = V_ws.norm();
+  L.beta = std::atan2(V_ws.y(), V_ws.x());               // eq 27
+  L.alpha = core::wrap_pi(L.beta - s.lambda + core::kPi);  // eq 28
+  const auto c = m.sail().coefficients(L.alpha, L.V, P.nu_a);
+  const auto ld = foil::lift_drag(c, P.rho_a, P.A_s, L.V);  // eqs 21-22
+  L.lift = ld.lift;
+  L.drag = ld.drag;
+  const double sb = std::sin(L.beta), cb = std::cos(L.beta);
+  const double Sx = -L.lift * sb + L.drag * cb;  // eq 29
+  const double Sy = L.lift * cb + L.drag * sb;
+  // Centre of effort at x' = -(l1 + l2 cos lambda), y' = -l2 sin lambda, z' = -h1: r x F gives
+  // eq 29's roll h1 S_y' and yaw S_x' l2 sin(lambda) - S_y' (l1 + l2 cos lambda).
+  L.F = foil_wrench(Sx, Sy, -(P.l1 + P.l2 * cl), -P.l2 * sl, -P.h1);
+  return L;
+}
+
+namespace {
+
+// The keel and the rudder: eqs 30-33 and 34-36 have the same form, with the foil at x' = -l,
+// z' = h and the angle of attack offset by the foil's own deflection (0 for the keel).
+FoilLoad underwater_load(const Model& m, const foil::Foil& foil, double area, const State& s,
+                         const Vec2& nu_r, double l, double h, double deflection) {
+  const Params& P = m.params();
+  const Vec2 V = -nu_r - Vec2{0.0, -s.r * l - s.p * h};  // eqs 30, 34
+  FoilLoad L;
+  L.V = V.norm();
+  L.beta = std::atan2(V.y(), V.x());                                 // eq 31
+  L.alpha = core::wrap_pi(-L.beta + deflection + core::kPi);         // eqs 32, 35
+  const auto c = foil.coefficients(L.alpha, L.V, P.nu_w);
+  const auto ld = foil::lift_drag(c, P.rho_w, area, L.V);
+  L.lift = ld.lift;
+  L.drag = ld.drag;
+  const double sb = std::sin(L.beta), cb = std::cos(L.beta);
+  const double Fx = L.lift * sb + L.drag * cb;  // eqs 33, 36
+  const double Fy = -L.lift * cb + L.drag * sb;
+  L.F = foil_wrench(Fx, Fy, -l, 0.0, h);  // roll h (L cos - D sin), yaw l (L cos - D sin)
+  return L;
+}
+
+}  // namespace
+
+FoilLoad keel_load(const Model& m, const State& s, const Vec2& nu_r) {
+  const Params& P = m.params();
+  return underwater_load(m, m.keel(), P.A_k, s, nu_r, P.l3, P.h2, 0.0);
+}
+
+FoilLoad rudder_load(const Model& m, const State& s, const Vec2& nu_r) {
+  const Params& P = m.params();
+  return underwater_load(m, m.rudder(), P.A_r, s, nu_r, P.l4, P.h3, s.sigma);
+}
+
+Vec4 added_mass_coriolis(const Params& P, const Vec2& nu_r, double p, double r) {
+  const double u_r = nu_r.x(), v_r = nu_r.y();
+  const double a = P.Y_vdot * v_r + P.Y_pdot * p + P.Y_rdot * r;
+  // eq 10 times nu_r = (u_r, v_r, p, r)
+  return {a * r, -P.X_udot * u_r * r, 0.0, -a * u_r + P.X_udot * u_r * v_r};
+}
+
+Vec4 hull_damping(const Model& m, const Vec2& nu_r, double p, double r) {
+  const Params& P = m.params();
+  const double u_r = nu_r.x(), v_r = nu_r.y();
+  const double Rn = std::abs(u_r) * P.L_WL / P.nu_w;
+  const double D_qX = 0.5 * P.rho_w * P.S_H * (1.0 + P.k) * foil::ittc_friction(Rn) *
+                      std::abs(u_r) * u_r;  // eqs 15-16
+  const CrossFlowForces cf = cross_flow(m.hull(), P.rho_w, v_r, r);  // eqs 17-18
+  // Eq 19, read with 1 + 4.1 u_r / (omega L_WL) (the paper prints L_WL + ...).
+  const double D_qK = P.B_F0 * (1.0 + 4.1 * u_r / (P.omega_roll_n * P.L_WL)) * p + P.B_L * p * u_r;
+  const Vec4 D_l_nu{P.d_l11 * u_r, P.d_l22 * v_r, 0.0, P.d_l66 * r};  // eq 13
+  return D_l_nu + Vec4{D_qX, cf.Y, D_qK, cf.N};                       // eq 12
+}
+
+Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
+  const Params& P = m.params();
+  Forces f;
+  f.nu_r = relative_velocity(s, e);
+  f.lambda_dot = actuator::FirstOrderLag{P.T_lambda, P.lambda_sat}.rate(s.lambda, c.sail_rad);
+  f.sail = sail_load(m, s, f.lambda_dot, e);
+  f.keel = keel_load(m, s, f.nu_r);
+  f.rudder = rudder_load(m, s, f.nu_r);
+  f.C_RB_nu = {-P.m * s.v * s.r, P.m * s.u * s.r, 0.0, 0.0};  // eq 9 (see model-notes)
+  f.C_A_nu_r = added_mass_coriolis(P, f.nu_r, s.p, s.r);
+  f.D = hull_damping(m, f.nu_r, s.p, s.r);
+  const double nabla = m.displacement();
+  f.g = {0.0, 0.0, P.rho_w * P.g * nabla * P.GM_t * std::sin(s.phi) * std::cos(s.phi), 0.0};  // eq 20
+  return f;
+}
+
+StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
+  const Params& P = m.params();
+  const Forces f = forces(m, s, c, e);
+  // Eq 3 with nu_r_dot = nu_dot (constant current): (M_RB + M_A) nu_dot = total.
+  const Vec4 nu_dot = m.mass_inverse() * f.total();
+  const double cpsi = std::cos(s.psi), spsi = std::sin(s.psi), cphi = std::cos(s.phi);
+  StateDot d;
+  d.x = cpsi * s.u - spsi * cphi * s.v;  // eq 4
+  d.y = spsi * s.u + cpsi * cphi * s.v;
+  d.phi = s.p;
+  d.psi = cphi * s.r;
+  d.u = nu_dot[0];
+  d.v = nu_dot[1];
+  d.p = nu_dot[2];
+  d.r = nu_dot[3];
+  d.sigma = actuator::FirstOrderLag{P.T_sigma, P.sigma_sat}.rate(s.sigma, c.rudder_rad);
+  d.lambda = f.lambda_dot;
+  return d;
+}
+
+double wind_height(const Model& m, const State& s) { return m.params().h1 * std::cos(s.phi); }
+
+std::vector<double> wind_heights(const Model& m) {
+  const Params& P = m.params();
+  const double lo = P.h1 * std::cos(P.capsize_roll), hi = P.h1;
+  constexpr int kNodes = 5;
+  std::vector<double> h;
+  for (int i = 0; i < kNodes; ++i) h.push_back(lo + (hi - lo) * i / (kNodes - 1));
+  return h;
+}
+
+Observation observe(const Model& m, double t, const State& s, const env::EnvSample& e) {
+  Observation o;
+  o.t_s = t;
+  o.north_m = s.x;
+  o.east_m = s.y;
+  o.heading_rad = core::wrap_2pi(s.psi);
+  const Vec2 ground = core::J_2D(s.psi, s.phi) * Vec2{s.u, s.v};
+  o.speed_over_ground_mps = ground.norm();
+  // eqs 44-45: chi = psi + atan2(v cos phi, u), the direction of the ground velocity
+  o.course_rad = core::wrap_2pi(std::atan2(ground.y(), ground.x()));
+  o.surge_mps = s.u;
+  o.sway_mps = s.v;
+  const Vec2 nu_r = relative_velocity(s, e);
+  o.surge_water_mps = nu_r.x();
+  o.sway_water_mps = nu_r.y();
+  o.roll_rad = s.phi;
+  o.roll_rate_rps = s.p;
+  o.yaw_rate_rps = s.r;
+  const Vec2 app = core::earth_to_body(s.psi, s.phi, e.wind_n) - Vec2{s.u, s.v};
+  o.apparent_wind_speed_mps = app.norm();
+  o.apparent_wind_angle_rad = std::atan2(-app.y(), -app.x());
+  o.true_wind_speed_mps = e.wind_n.norm();
+  o.true_wind_from_rad = core::wrap_2pi(std::atan2(-e.wind_n.y(), -e.wind_n.x()));
+  o.rudder_rad = s.sigma;
+  o.sail_rad = s.lambda;
+  (void)m;
+  return o;
+}
+
+std::string check(const Model& m, const State& s) {
+  if (std::abs(s.phi) > m.params().capsize_roll)
+    return fmt::format("capsized: roll {:.1f} deg exceeds the limit of {:.1f} deg",
+                       core::rad2deg(s.phi), core::rad2deg(m.params().capsize_roll));
+  return {};
+}
+
+}  // namespace leeway::boat::wille4dof

@@ -1,0 +1,28 @@
+#pragma once
+// A PD heading autopilot with the sail held at a fixed angle on the leeward side: the simplest
+// closed loop that sails the boat, model-free, for either boat.
+
+#include "leeway/boat/command.hpp"
+#include "leeway/boat/observation.hpp"
+
+namespace leeway::control {
+
+struct PdHeadingParams {
+  double heading_rad = 0.0;  // desired heading (rad)
+  double kp = 1.0;           // rudder per heading error (rad/rad)
+  double kd_s = 1.0;         // rudder per yaw rate (rad per rad/s)
+  double sail_rad = 0.5;     // boom angle off the centreline, always set to leeward (rad)
+};
+
+class PdHeading {
+ public:
+  explicit PdHeading(const PdHeadingParams& p) : p_(p) {}
+  // Rudder kp e + kd r with e = wrap(psi - psi_d): positive rudder turns to port, so a boat
+  // heading (or turning) to starboard of the setpoint gets positive rudder.
+  boat::Command update(const boat::Observation& obs, double dt_s) const;
+
+ private:
+  PdHeadingParams p_;
+};
+
+}  // namespace leeway::control

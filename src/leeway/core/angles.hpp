@@ -1,0 +1,34 @@
+#pragma once
+// Angle helpers. Radians everywhere inside Leeway; degrees only at the edges (files, CLI, CSV).
+
+#include <cmath>
+#include <numbers>
+
+namespace leeway::core {
+
+inline constexpr double kPi = std::numbers::pi;
+
+// Degrees to radians.
+constexpr double deg2rad(double deg) { return deg * (kPi / 180.0); }
+// Radians to degrees.
+constexpr double rad2deg(double rad) { return rad * (180.0 / kPi); }
+
+// Wraps an angle to [-pi, pi). Every angle difference in Leeway goes through this one function.
+inline double wrap_pi(double a) {
+  if (a >= -kPi && a < kPi) return a;
+  double w = std::fmod(a + kPi, 2.0 * kPi);
+  if (w < 0.0) w += 2.0 * kPi;
+  return w - kPi;
+}
+
+// Wraps an angle to [0, 2 pi): compass bearings for output.
+inline double wrap_2pi(double a) {
+  double w = std::fmod(a, 2.0 * kPi);
+  if (w < 0.0) w += 2.0 * kPi;
+  return w;
+}
+
+// Sign with sign(0) = 0, as used by the papers' control laws.
+constexpr double sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+
+}  // namespace leeway::core

@@ -1,0 +1,33 @@
+#pragma once
+// Piecewise-linear interpolation on a sorted grid: contiguous storage, no allocation per call.
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace leeway::core {
+
+// Where x falls on a strictly increasing grid: the left node and the weight of the right one,
+// clamped to the ends (weight 0 at the first node, 1 at the last).
+struct GridPosition {
+  std::size_t index;  // left node, in [0, n - 2]
+  double weight;      // in [0, 1]
+};
+GridPosition locate(std::span<const double> grid, double x);
+
+// y(x) on a strictly increasing grid, held constant beyond the ends.
+class Table1D {
+ public:
+  Table1D() = default;
+  // Throws InputError (naming `what`) unless x is strictly increasing and sizes match (>= 2).
+  Table1D(std::vector<double> x, std::vector<double> y, const char* what = "table");
+  double operator()(double x) const;
+  std::span<const double> x() const { return x_; }
+  std::span<const double> y() const { return y_; }
+
+ private:
+  std::vector<double> x_;
+  std::vector<double> y_;
+};
+
+}  // namespace leeway::core

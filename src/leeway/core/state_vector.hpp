@@ -1,0 +1,44 @@
+#pragma once
+// Arithmetic on state structs made only of doubles, so that boats keep named fields (u, v, p, r)
+// while the integrator treats their state as a vector.
+
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
+
+namespace leeway::core {
+
+// A struct whose every member is a double: trivially copyable and a whole number of doubles.
+template <class S>
+concept DoubleStruct = std::is_trivially_copyable_v<S> && std::is_standard_layout_v<S> &&
+                       sizeof(S) % sizeof(double) == 0 && alignof(S) == alignof(double);
+
+template <DoubleStruct S>
+using AsArray = std::array<double, sizeof(S) / sizeof(double)>;
+
+template <DoubleStruct S>
+AsArray<S> to_array(const S& s) { return std::bit_cast<AsArray<S>>(s); }
+
+template <DoubleStruct S>
+S from_array(const AsArray<S>& a) { return std::bit_cast<S>(a); }
+
+// y + a * x, element by element.
+template <DoubleStruct S>
+S axpy(double a, const S& x, const S& y) {
+  auto xa = to_array(x);
+  auto ya = to_array(y);
+  for (std::size_t i = 0; i < xa.size(); ++i) ya[i] += a * xa[i];
+  return from_array<S>(ya);
+}
+
+// True when every element is finite.
+template <DoubleStruct S>
+bool all_finite(const S& s) {
+  for (double x : to_array(s))
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+}  // namespace leeway::core

@@ -1,0 +1,48 @@
+#pragma once
+// Wind gusts from the NORSOK N-003 spectrum (paper 1, eqs 37-39), synthesised once per run on a
+// time grid at a few heights and then looked up, so integration stages cost two interpolations
+// instead of a sum over hundreds of cosines.
+
+#include <cstdint>
+#include <vector>
+
+#include "leeway/core/rng.hpp"
+
+namespace leeway::env {
+
+// NORSOK spectral density S(f, z) of the gust speed (m^2/s^2/Hz) at height h above the sea for
+// a mean speed U_m10 at 10 m (paper 1, eqs 37-38, with -z = h).
+double norsok_spectrum(double f_hz, double height_m, double U_m10);
+
+struct GustSynthesis {
+  double U_m10 = 5.0;               // mean wind speed at 10 m (m/s)
+  double f_max_hz = 0.4;            // highest gust frequency; the band is (0, f_max] (Hz)
+  int n_frequencies = 1000;         // frequency lines, at the midpoints of equal bins (-)
+  double grid_dt_s = 0.05;          // time step of the synthesised series (s)
+  double duration_s = 200.0;        // the series covers [0, duration] (s)
+  std::vector<double> heights_m{};  // heights at which the series is synthesised (m), increasing
+};
+
+// U_g(t, h) = sum_i sqrt(2 S(f_i, h) df) cos(2 pi f_i t + phase_i) (paper 1, eq 39), one uniform
+// phase per frequency drawn from the run's seed and shared by all heights.
+class GustField {
+ public:
+  GustField() = default;
+  GustField(const GustSynthesis& synthesis, core::Rng& rng);
+
+  // Gust speed (m/s) at time t (s) and height h (m); linear in both, held beyond the grid's ends.
+  double operator()(double t_s, double height_m) const;
+
+  // The variance the synthesis carries at height h: sum of S(f_i, h) df (m^2/s^2).
+  double line_variance(double height_m) const;
+
+  const GustSynthesis& synthesis() const { return synthesis_; }
+  bool empty() const { return values_.empty(); }
+
+ private:
+  GustSynthesis synthesis_;
+  std::size_t n_times_ = 0;
+  std::vector<double> values_;  // values_[k * n_heights + j]: time k, height j
+};
+
+}  // namespace leeway::env

@@ -1,0 +1,58 @@
+#include "leeway/env/wind.hpp"
+
+#include <cmath>
+
+#include "leeway/core/angles.hpp"
+#include "leeway/core/frames.hpp"
+#include "leeway/env/wind_profile.hpp"
+
+namespace leeway::env {
+
+namespace {
+// Independent random streams of one seed.
+constexpr std::uint64_t kGustStream = 1;
+constexpr std::uint64_t kDirectionStream = 2;
+}  // namespace
+
+Wind::Wind(const WindParams& params, double duration_s, std::vector<double> heights_m,
+           std::uint64_t seed, double grid_dt_s)
+    : params_(params) {
+  if (const auto* p = std::get_if<NorsokWindParams>(&params_)) {
+    if (p->gusts) {
+      core::Rng rng = core::make_rng(seed, kGustStream);
+      gusts_ = GustField({p->U_m10, p->gust_f_max_hz, p->gust_frequencies, grid_dt_s, duration_s,
+                          std::move(heights_m)},
+                         rng);
+    }
+    if (p->direction_noise > 0.0) {
+      core::Rng rng = core::make_rng(seed, kDirectionStream);
+      flux_ = DirectionFlux({p->direction_noise, p->direction_limit_rad, grid_dt_s, duration_s}, rng);
+    }
+  }
+}
+
+double Wind::mean_speed(double height_m) const {
+  if (const auto* p = std::get_if<NorsokWindParams>(&params_))
+    return mean_wind_speed(p->U_m10, height_m);
+  return std::get<ScriptedWindParams>(params_).speed_mean;
+}
+
+double Wind::gust(double t_s, double height_m) const {
+  return gusts_.empty() ? 0.0 : gusts_(t_s, height_m);
+}
+
+core::Vec2 Wind::at(double t_s, double height_m) const {
+  if (const auto* p = std::get_if<NorsokWindParams>(&params_)) {
+    const double speed = mean_wind_speed(p->U_m10, height_m) + gust(t_s, height_m);  // eq 41
+    const double flux = flux_.empty() ? 0.0 : flux_(t_s);
+    return core::polar_toward(speed, p->from_rad + core::kPi + flux);  // eqs 42-43
+  }
+  const auto& s = std::get<ScriptedWindParams>(params_);
+  const double speed = s.speed_mean + s.speed_amplitude *
+                                          std::sin(2.0 * core::kPi * s.speed_frequency_hz * t_s);
+  const double from = s.from_mean_rad + s.from_amplitude_rad *
+                                            std::sin(2.0 * core::kPi * s.from_frequency_hz * t_s);
+  return core::polar_toward(speed, from + core::kPi);
+}
+
+}  // namespace leeway::env

@@ -1,0 +1,61 @@
+#pragma once
+// The two wind models: paper 1's (log profile, NORSOK gusts, wandering direction) and paper 2's
+// scripted cases (speed and direction each a constant plus a sinusoid, uniform in height).
+
+#include <cstdint>
+#include <variant>
+
+#include "leeway/core/vec.hpp"
+#include "leeway/env/direction_flux.hpp"
+#include "leeway/env/norsok_gusts.hpp"
+
+namespace leeway::env {
+
+// Paper 1, eqs 37-43. Directions: the wind blows FROM `from_rad` (clockwise from north).
+struct NorsokWindParams {
+  double U_m10 = 5.0;                    // mean wind speed at 10 m (m/s)
+  double from_rad = 0.0;                 // mean direction the wind comes from (rad)
+  bool gusts = true;                     // add NORSOK gusts (eqs 37-39)
+  int gust_frequencies = 1000;           // frequency lines in (0, gust_f_max] (-)
+  double gust_f_max_hz = 0.4;            // top of the gust band (Hz)
+  double direction_noise = 0.0;          // sigma of the white noise w of eq 43 (rad/sqrt(s))
+  double direction_limit_rad = 0.0872664626;  // saturation of the flux, 5 deg (rad)
+};
+
+// Paper 2, section 5.1: a(t) = speed_mean + speed_amplitude sin(2 pi speed_freq t), and the
+// direction the wind comes from likewise.
+struct ScriptedWindParams {
+  double speed_mean = 10.0;           // (m/s)
+  double speed_amplitude = 0.0;       // (m/s)
+  double speed_frequency_hz = 1.0;    // (Hz)
+  double from_mean_rad = 0.0;         // direction the wind comes from (rad)
+  double from_amplitude_rad = 0.0;    // (rad)
+  double from_frequency_hz = 1.0;     // (Hz)
+};
+
+using WindParams = std::variant<NorsokWindParams, ScriptedWindParams>;
+
+// A wind field for one run, its randomness drawn once from the seed.
+class Wind {
+ public:
+  // `heights_m` are the heights at which the boat asks for the wind (gusts are synthesised there
+  // and interpolated between); `duration_s` the length of the run.
+  Wind(const WindParams& params, double duration_s, std::vector<double> heights_m,
+       std::uint64_t seed, double grid_dt_s = 0.05);
+
+  // The true wind vector in n (north, east components of where it blows TOWARD, m/s) at time t
+  // and height h above the sea.
+  core::Vec2 at(double t_s, double height_m) const;
+
+  // Mean (gust-free) speed at height h, and the gust alone: for plots and tests.
+  double mean_speed(double height_m) const;
+  double gust(double t_s, double height_m) const;
+  const WindParams& params() const { return params_; }
+
+ private:
+  WindParams params_;
+  GustField gusts_;
+  DirectionFlux flux_;
+};
+
+}  // namespace leeway::env

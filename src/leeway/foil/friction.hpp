@@ -1,0 +1,15 @@
+#pragma once
+// Skin friction: the ITTC 1957 model-ship correlation line (paper 1, eq 16).
+
+namespace leeway::foil {
+
+inline constexpr double kSeaWaterKinematicViscosity = 1.19e-6;  // at 15 deg C (m^2/s)
+
+// The ITTC line is meant for turbulent flow; below this Reynolds number C_F is held at its value
+// here, which also keeps it away from its pole at Rn = 100.
+inline constexpr double kMinFrictionReynolds = 1.0e5;
+
+// C_F(Rn) = 0.075 / (log10(Rn) - 2)^2, with Rn clamped below at kMinFrictionReynolds (-).
+double ittc_friction(double reynolds);
+
+}  // namespace leeway::foil

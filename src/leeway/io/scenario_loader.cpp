@@ -1,0 +1,280 @@
+#include "leeway/io/scenario_loader.hpp"
+
+#include <filesystem>
+#include <limits>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "leeway/core/angles.hpp"
+#include "leeway/core/embedded_files.hpp"
+#include "leeway/core/error.hpp"
+#include "leeway/io/toml_reader.hpp"
+
+namespace leeway::io {
+
+namespace {
+
+constexpr const char* kScenarioDir = "scenarios/";
+constexpr const char* kBoatDir = "data/boats/";
+
+// toml++ mishandles some non-ASCII and control bytes: refuse them first, naming where they are.
+void require_ascii(std::string_view text, const std::string& source) {
+  int line = 1, col = 1;
+  for (unsigned char c : text) {
+    if (c == '\n') {
+      ++line;
+      col = 1;
+      continue;
+    }
+    if (c >= 0x80 || (c < 0x20 && c != '\t' && c != '\r'))
+      throw core::InputError(fmt::format("{}:{}:{}: byte 0x{:02X} is not allowed: scenario and "
+                                         "boat files must be plain ASCII text",
+                                         source, line, col, c));
+    ++col;
+  }
+}
+
+toml::table parse_toml(std::string_view text, const std::string& source) {
+  require_ascii(text, source);
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw core::InputError(fmt::format("{}: {}", where(e.source()), e.description()));
+  }
+}
+
+// Puts the value of "a.b.c=value" into root, creating tables on the way.
+void apply_override(toml::table& root, const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw core::InputError(fmt::format("--set {}: expected key=value, e.g. wind.from_deg=310", text));
+  const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
+  const std::string source = "--set " + text;
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value, source);
+  } catch (const toml::parse_error&) {
+    // Not a TOML value: take it as a bare string (controller.type=open_loop).
+    require_ascii(value, source);
+    parsed = toml::parse("v = '" + value + "'", source);
+  }
+  toml::table* t = &root;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    const std::string part = key.substr(start, dot - start);
+    if (part.empty()) throw core::InputError(source + ": empty part in key '" + key + "'");
+    if (dot == std::string::npos) {
+      t->insert_or_assign(part, *parsed.get("v"));
+      return;
+    }
+    toml::node* next = t->get(part);
+    if (!next) next = &t->insert_or_assign(part, toml::table{}).first->second;
+    if (!next->is_table())
+      throw core::InputError(fmt::format("{}: '{}' is not a table", source, key.substr(0, dot)));
+    t = next->as_table();
+    start = dot + 1;
+  }
+}
+
+// A string naming a file compiled into the binary.
+std::string embedded_data_path(TomlReader& r, const std::string& key) {
+  std::string path = r.string(key);
+  for (const auto& f : core::embedded_files())
+    if (f.path == path) return path;
+  throw core::InputError(fmt::format("{}: {} = \"{}\" is not a data file built into Leeway",
+                                     where(r.node(key)->source()), r.dotted(key), path));
+}
+
+sim::BoatParams read_boat(TomlReader boat, std::string& preset_name) {
+  const std::string model = boat.string("model", {"wille4dof"}, "wille4dof");
+  preset_name = boat.string("preset", {}, "wille2017");
+  const std::string preset_path = std::string(kBoatDir) + preset_name + ".toml";
+  std::string_view preset_text;
+  try {
+    preset_text = core::embedded_file(preset_path);
+  } catch (const std::out_of_range&) {
+    const toml::node* n = boat.node("preset");
+    std::vector<std::string> names;
+    for (const auto& f : core::embedded_files())
+      if (f.path.rfind(kBoatDir, 0) == 0 && f.path.ends_with(".toml"))
+        names.emplace_back(f.path.substr(std::string_view(kBoatDir).size(),
+                                         f.path.size() - std::string_view(kBoatDir).size() - 5));
+    throw core::InputError(fmt::format("{}: boat.preset = \"{}\" is not a built-in preset (known: {})",
+                                       n ? where(n->source()) : std::string("boat"), preset_name,
+                                       fmt::join(names, ", ")));
+  }
+  // The preset, then every other key of [boat] on top of it.
+  toml::table merged = parse_toml(preset_text, preset_path);
+  for (auto&& [k, v] : boat.raw())
+    if (k.str() != "model" && k.str() != "preset") merged.insert_or_assign(k.str(), v);
+
+  TomlReader r(merged, "boat");
+  boat::wille4dof::Params p{};
+  for (const auto& s : boat::wille4dof::param_specs()) {
+    const double v = r.number(s.key, s.min, s.max, s.unit);
+    p.*(s.member) = s.degrees ? core::deg2rad(v) : v;
+  }
+  p.keel_table = embedded_data_path(r, "keel_table");
+  p.rudder_table = embedded_data_path(r, "rudder_table");
+  p.sail_table = embedded_data_path(r, "sail_table");
+  p.hoerner_table = embedded_data_path(r, "hoerner_table");
+  r.reject_unknown();
+  return p;
+}
+
+sim::InitialConditions read_initial(TomlReader r) {
+  sim::InitialConditions ic;
+  ic.north_m = r.number("north_m", -1e7, 1e7, "m", 0.0);
+  ic.east_m = r.number("east_m", -1e7, 1e7, "m", 0.0);
+  ic.heading_rad = r.degrees("heading_deg", -360, 360, 0.0);
+  ic.roll_rad = r.degrees("roll_deg", -80, 80, 0.0);
+  ic.surge_mps = r.number("surge_mps", -10, 30, "m/s", 0.0);
+  ic.sway_mps = r.number("sway_mps", -10, 10, "m/s", 0.0);
+  ic.roll_rate_rps = r.degrees("roll_rate_dps", -180, 180, 0.0);
+  ic.yaw_rate_rps = r.degrees("yaw_rate_dps", -180, 180, 0.0);
+  ic.rudder_rad = r.degrees("rudder_deg", -90, 90, 0.0);
+  ic.sail_rad = r.degrees("sail_deg", -180, 180, 0.0);
+  r.reject_unknown();
+  return ic;
+}
+
+env::WindParams read_wind(TomlReader r) {
+  const std::string model = r.string("model", {"norsok", "scripted"}, "norsok");
+  env::WindParams out;
+  if (model == "norsok") {
+    env::NorsokWindParams w;
+    w.U_m10 = r.number("speed_10m_mps", 0, 40, "m/s");
+    w.from_rad = r.degrees("from_deg", -360, 360);
+    w.gusts = r.boolean("gusts", true);
+    w.gust_frequencies = static_cast<int>(r.integer("gust_frequencies", 1, 100000, 1000));
+    w.gust_f_max_hz = r.number("gust_f_max_hz", 0.01, 5, "Hz", 0.4);
+    w.direction_noise = r.degrees("direction_noise_deg_per_sqrt_s", 0, 10, 0.0);
+    w.direction_limit_rad = r.degrees("direction_limit_deg", 0, 45, 5.0);
+    out = w;
+  } else {
+    env::ScriptedWindParams w;
+    w.speed_mean = r.number("speed_mps", 0, 60, "m/s");
+    w.speed_amplitude = r.number("speed_amplitude_mps", 0, 60, "m/s", 0.0);
+    w.speed_frequency_hz = r.number("speed_frequency_hz", 0, 100, "Hz", 1.0);
+    w.from_mean_rad = r.degrees("from_deg", -360, 360);
+    w.from_amplitude_rad = r.degrees("from_amplitude_deg", 0, 180, 0.0);
+    w.from_frequency_hz = r.number("from_frequency_hz", 0, 100, "Hz", 1.0);
+    if (w.speed_amplitude > w.speed_mean)
+      throw core::InputError(fmt::format(
+          "{}: wind.speed_amplitude_mps = {} exceeds wind.speed_mps = {}: the speed would go negative",
+          where(r.node("speed_amplitude_mps")->source()), w.speed_amplitude, w.speed_mean));
+    out = w;
+  }
+  r.reject_unknown();
+  return out;
+}
+
+env::CurrentParams read_current(TomlReader r) {
+  env::CurrentParams c;
+  c.speed_mps = r.number("speed_mps", 0, 5, "m/s", 0.0);
+  c.toward_rad = r.degrees("toward_deg", -360, 360, 0.0);
+  r.reject_unknown();
+  return c;
+}
+
+control::ControllerParams read_controller(TomlReader r) {
+  const std::string type = r.string("type", {"open_loop", "pd_heading"});
+  control::ControllerParams out;
+  if (type == "open_loop") {
+    control::OpenLoopParams c;
+    c.rudder_rad = r.degrees("rudder_deg", -90, 90, 0.0);
+    c.sail_rad = r.degrees("sail_deg", -180, 180, 0.0);
+    out = c;
+  } else {
+    control::PdHeadingParams c;
+    c.heading_rad = r.degrees("heading_deg", -360, 360);
+    c.kp = r.number("kp", 0, 100, "rad/rad", 1.0);
+    c.kd_s = r.number("kd_s", 0, 100, "s", 1.0);
+    c.sail_rad = r.degrees("sail_deg", 0, 180, 30.0);
+    out = c;
+  }
+  r.reject_unknown();
+  return out;
+}
+
+sim::RunSettings read_run(TomlReader& r) {
+  sim::RunSettings s;
+  s.duration_s = r.number("duration_s", 1e-3, 1e6, "s", 200.0);
+  s.dt_s = r.number("dt_s", 1e-5, 1.0, "s", 0.01);
+  s.control_dt_s = r.number("control_dt_s", 1e-5, 100.0, "s", 0.1);
+  s.record_dt_s = r.number("record_dt_s", 1e-5, 1e4, "s", 0.1);
+  try {
+    sim::validate(s);
+  } catch (const core::InputError& e) {
+    throw core::InputError(where(r.raw().source()) + ": " + e.what());
+  }
+  return s;
+}
+
+std::string stem(const std::string& path) {
+  return std::filesystem::path(path).stem().string();
+}
+
+}  // namespace
+
+sim::Scenario parse_scenario(std::string_view text, const std::string& source,
+                             const std::vector<std::string>& overrides) {
+  toml::table root = parse_toml(text, source);
+  for (const auto& o : overrides) apply_override(root, o);
+
+  TomlReader r(root, "");
+  sim::Scenario sc;
+  sc.source = source;
+  sc.name = stem(source);
+  sc.text = std::string(text);
+  sc.overrides = overrides;
+  {
+    TomlReader run = r.table("run");
+    sc.run = read_run(run);
+    sc.seed = static_cast<std::uint64_t>(run.integer("seed", 0, std::numeric_limits<long long>::max(), 1));
+    sc.metrics_from_s = run.number("metrics_from_s", 0, sc.run.duration_s, "s", 0.0);
+    run.reject_unknown();
+  }
+  sc.boat = read_boat(r.table("boat"), sc.boat_preset);
+  sc.initial = read_initial(r.table("initial"));
+  sc.wind = read_wind(r.table("wind", true));
+  sc.current = read_current(r.table("current"));
+  sc.controller = read_controller(r.table("controller", true));
+  r.reject_unknown();
+  return sc;
+}
+
+std::vector<std::string> builtin_scenarios() {
+  std::vector<std::string> names;
+  for (const auto& f : core::embedded_files())
+    if (f.path.rfind(kScenarioDir, 0) == 0 && f.path.ends_with(".toml"))
+      names.push_back(stem(std::string(f.path)));
+  return names;
+}
+
+sim::Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  if (std::filesystem::exists(path)) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw core::InputError(path + ": cannot be read");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return parse_scenario(ss.str(), path, overrides);
+  }
+  const std::string builtin = std::string(kScenarioDir) + path + ".toml";
+  if (path.find('/') == std::string::npos) {
+    for (const auto& f : core::embedded_files())
+      if (f.path == builtin) {
+        sim::Scenario sc = parse_scenario(f.content, "built-in:" + path, overrides);
+        sc.name = path;
+        return sc;
+      }
+  }
+  throw core::InputError(fmt::format("{}: no such file, nor a built-in scenario (built-in: {})",
+                                     path, fmt::join(builtin_scenarios(), ", ")));
+}
+
+}  // namespace leeway::io

@@ -1,0 +1,28 @@
+#pragma once
+// Scenario files (TOML) to validated sim::Scenario, with --set key=value overrides.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "leeway/sim/scenario.hpp"
+
+namespace leeway::io {
+
+// Loads `path` from disk, or, when no such file exists and `path` has no '/', the built-in
+// scenario of that name (scenarios/NAME.toml compiled into the binary). `overrides` are
+// "dotted.key=value" strings, the value in TOML syntax (bare words are taken as strings).
+// Throws core::InputError naming the file, line, column, key, value and the allowed range.
+sim::Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Parses scenario text; `source` names it in messages.
+sim::Scenario parse_scenario(std::string_view text, const std::string& source,
+                             const std::vector<std::string>& overrides = {});
+
+// Names of the built-in scenarios.
+std::vector<std::string> builtin_scenarios();
+
+// The built-in scenario run when `leeway run` is given none.
+inline constexpr const char* kDefaultScenario = "close_hauled_pd";
+
+}  // namespace leeway::io

@@ -1,0 +1,74 @@
+#include "leeway/io/summary_json.hpp"
+
+#include <fstream>
+
+#include "leeway/core/angles.hpp"
+#include "leeway/core/error.hpp"
+
+namespace leeway::io {
+
+using core::rad2deg;
+
+nlohmann::ordered_json observation_json(const boat::Observation& o) {
+  return {{"t_s", o.t_s},
+          {"north_m", o.north_m},
+          {"east_m", o.east_m},
+          {"heading_deg", rad2deg(o.heading_rad)},
+          {"course_deg", rad2deg(o.course_rad)},
+          {"speed_over_ground_mps", o.speed_over_ground_mps},
+          {"surge_mps", o.surge_mps},
+          {"sway_mps", o.sway_mps},
+          {"roll_deg", rad2deg(o.roll_rad)},
+          {"roll_rate_dps", rad2deg(o.roll_rate_rps)},
+          {"yaw_rate_dps", rad2deg(o.yaw_rate_rps)},
+          {"rudder_deg", rad2deg(o.rudder_rad)},
+          {"sail_deg", rad2deg(o.sail_rad)},
+          {"apparent_wind_speed_mps", o.apparent_wind_speed_mps},
+          {"apparent_wind_angle_deg", rad2deg(o.apparent_wind_angle_rad)},
+          {"true_wind_speed_mps", o.true_wind_speed_mps},
+          {"true_wind_from_deg", rad2deg(o.true_wind_from_rad)}};
+}
+
+nlohmann::ordered_json metrics_json(const sim::RunMetrics& m) {
+  return {{"from_s", m.from_s},
+          {"samples", m.samples},
+          {"distance_north_m", m.distance_north_m},
+          {"distance_east_m", m.distance_east_m},
+          {"path_length_m", m.path_length_m},
+          {"mean_speed_over_ground_mps", m.mean_speed_over_ground_mps},
+          {"mean_speed_through_water_mps", m.mean_speed_through_water_mps},
+          {"mean_heel_leeward_deg", m.mean_heel_leeward_deg},
+          {"max_heel_deg", m.max_heel_deg},
+          {"mean_drift_leeward_deg", m.mean_drift_leeward_deg},
+          {"mean_abs_rudder_deg", m.mean_abs_rudder_deg},
+          {"mean_true_wind_angle_deg", m.mean_true_wind_angle_deg}};
+}
+
+nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::ScenarioResult& r,
+                                    const sim::RunMetrics& metrics) {
+  nlohmann::ordered_json j;
+  j["leeway_version"] = LEEWAY_VERSION;
+  j["scenario"] = {{"name", sc.name},
+                   {"source", sc.source},
+                   {"boat_preset", sc.boat_preset},
+                   {"seed", sc.seed},
+                   {"duration_s", sc.run.duration_s},
+                   {"dt_s", sc.run.dt_s},
+                   {"control_dt_s", sc.run.control_dt_s},
+                   {"overrides", sc.overrides},
+                   {"text", sc.text}};
+  j["status"] = r.failed ? "failed" : "ok";
+  if (r.failed) j["failure"] = {{"t_s", r.failure_time_s}, {"why", r.failure}};
+  j["final"] = observation_json(r.final_observation);
+  j["metrics"] = metrics_json(metrics);
+  return j;
+}
+
+void write_json(const std::string& path, const nlohmann::ordered_json& j) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw core::InputError(path + ": cannot be written");
+  out << j.dump(2) << '\n';
+  if (!out) throw core::InputError(path + ": write failed");
+}
+
+}  // namespace leeway::io

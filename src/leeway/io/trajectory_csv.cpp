@@ -1,0 +1,46 @@
+#include "leeway/io/trajectory_csv.hpp"
+
+#include <fstream>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include "leeway/core/angles.hpp"
+#include "leeway/core/error.hpp"
+
+namespace leeway::io {
+
+using core::rad2deg;
+
+std::string trajectory_header() {
+  return "t_s,north_m,east_m,heading_deg,course_deg,drift_deg,speed_mps,surge_mps,sway_mps,"
+         "speed_water_mps,roll_deg,roll_rate_dps,yaw_rate_dps,rudder_deg,sail_deg,"
+         "rudder_cmd_deg,sail_cmd_deg,apparent_wind_speed_mps,apparent_wind_angle_deg,"
+         "true_wind_speed_mps,true_wind_from_deg";
+}
+
+void write_trajectory_csv(std::ostream& out, const sim::Recording& rec) {
+  out << trajectory_header() << '\n';
+  for (const auto& row : rec.rows) {
+    const auto& o = row.obs;
+    fmt::print(out,
+               "{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{:.4f},{:.4f},"
+               "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n",
+               o.t_s, o.north_m, o.east_m, rad2deg(o.heading_rad), rad2deg(o.course_rad),
+               rad2deg(boat::drift_angle(o)), o.speed_over_ground_mps, o.surge_mps, o.sway_mps,
+               std::hypot(o.surge_water_mps, o.sway_water_mps), rad2deg(o.roll_rad),
+               rad2deg(o.roll_rate_rps), rad2deg(o.yaw_rate_rps), rad2deg(o.rudder_rad),
+               rad2deg(o.sail_rad), rad2deg(row.command.rudder_rad), rad2deg(row.command.sail_rad),
+               o.apparent_wind_speed_mps, rad2deg(o.apparent_wind_angle_rad),
+               o.true_wind_speed_mps, rad2deg(o.true_wind_from_rad));
+  }
+}
+
+void write_trajectory_csv(const std::string& path, const sim::Recording& rec) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw core::InputError(path + ": cannot be written");
+  write_trajectory_csv(out, rec);
+  if (!out) throw core::InputError(path + ": write failed");
+}
+
+}  // namespace leeway::io
