@@ -248,6 +248,13 @@ sim::Scenario parse_scenario(std::string_view text, const std::string& source,
   return sc;
 }
 
+sim::BoatParams load_boat_preset(const std::string& name) {
+  toml::table boat;
+  boat.insert("preset", name);
+  std::string preset;
+  return read_boat(TomlReader(boat, "boat"), preset);
+}
+
 std::vector<std::string> builtin_scenarios() {
   std::vector<std::string> names;
   for (const auto& f : core::embedded_files())

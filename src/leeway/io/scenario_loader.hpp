@@ -19,6 +19,9 @@ sim::Scenario load_scenario(const std::string& path, const std::vector<std::stri
 sim::Scenario parse_scenario(std::string_view text, const std::string& source,
                              const std::vector<std::string>& overrides = {});
 
+// The parameters of a built-in boat preset (data/boats/NAME.toml), validated.
+sim::BoatParams load_boat_preset(const std::string& name);
+
 // Names of the built-in scenarios.
 std::vector<std::string> builtin_scenarios();
 
