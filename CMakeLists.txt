@@ -18,6 +18,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+# The simulation checks its state for NaN itself; math functions need not set errno, which lets
+# the compiler merge sin/cos pairs and reuse repeated calls.
+add_compile_options(-fno-math-errno)
 
 # Data files (foil tables, hull data, boat presets, built-in scenarios) are compiled into the
 # library so the binary runs from any folder.

@@ -132,10 +132,21 @@ Vec2 relative_velocity(const State& s, const env::EnvSample& e) {
   return Vec2{s.u, s.v} - core::earth_to_body(s.psi, s.phi, e.current_n);  // eq 5
 }
 
-FoilLoad sail_load(const Model& m, const State& s, double lambda_dot, const env::EnvSample& e) {
+namespace {
+
+// cos and sin of the inflow angle beta = atan2(V_y, V_x), from V itself.
+struct Direction {
+  double c, s;
+};
+Direction direction_of(const Vec2& V, double norm) {
+  return norm > 0.0 ? Direction{V.x() / norm, V.y() / norm} : Direction{1.0, 0.0};
+}
+
+// Eqs 26-29 with the wind already in the body frame (J_2D^T V_w).
+FoilLoad sail_load_body(const Model& m, const State& s, double lambda_dot, const Vec2& wind_b) {
   const Params& P = m.params();
   const double sl = std::sin(s.lambda), cl = std::cos(s.lambda);
-  const Vec2 V_ws = core::earth_to_body(s.psi, s.phi, e.wind_n) - Vec2{s.u, s.v} -
+  const Vec2 V_ws = wind_b - Vec2{s.u, s.v} -
                     Vec2{s.r * P.l2 * sl, -s.r * (P.l1 + P.l2 * cl) + s.p * P.h1} -
                     Vec2{lambda_dot * P.l2 * sl, -lambda_dot * P.l2 * cl};  // eq 26
   FoilLoad L;
@@ -146,7 +157,7 @@ FoilLoad sail_load(const Model& m, const State& s, double lambda_dot, const env:
   const auto ld = foil::lift_drag(c, P.rho_a, P.A_s, L.V);  // eqs 21-22
   L.lift = ld.lift;
   L.drag = ld.drag;
-  const double sb = std::sin(L.beta), cb = std::cos(L.beta);
+  const auto [cb, sb] = direction_of(V_ws, L.V);
   const double Sx = -L.lift * sb + L.drag * cb;  // eq 29
   const double Sy = L.lift * cb + L.drag * sb;
   // Centre of effort at x' = -(l1 + l2 cos lambda), y' = -l2 sin lambda, z' = -h1: r x F gives
@@ -154,8 +165,6 @@ FoilLoad sail_load(const Model& m, const State& s, double lambda_dot, const env:
   L.F = foil_wrench(Sx, Sy, -(P.l1 + P.l2 * cl), -P.l2 * sl, -P.h1);
   return L;
 }
-
-namespace {
 
 // The keel and the rudder: eqs 30-33 and 34-36 have the same form, with the foil at x' = -l,
 // z' = h and the angle of attack offset by the foil's own deflection (0 for the keel).
@@ -171,7 +180,7 @@ FoilLoad underwater_load(const Model& m, const foil::Foil& foil, double area, co
   const auto ld = foil::lift_drag(c, P.rho_w, area, L.V);
   L.lift = ld.lift;
   L.drag = ld.drag;
-  const double sb = std::sin(L.beta), cb = std::cos(L.beta);
+  const auto [cb, sb] = direction_of(V, L.V);
   const double Fx = L.lift * sb + L.drag * cb;  // eqs 33, 36
   const double Fy = -L.lift * cb + L.drag * sb;
   L.F = foil_wrench(Fx, Fy, -l, 0.0, h);  // roll h (L cos - D sin), yaw l (L cos - D sin)
@@ -179,6 +188,10 @@ FoilLoad underwater_load(const Model& m, const foil::Foil& foil, double area, co
 }
 
 }  // namespace
+
+FoilLoad sail_load(const Model& m, const State& s, double lambda_dot, const env::EnvSample& e) {
+  return sail_load_body(m, s, lambda_dot, core::earth_to_body(s.psi, s.phi, e.wind_n));
+}
 
 FoilLoad keel_load(const Model& m, const State& s, const Vec2& nu_r) {
   const Params& P = m.params();
@@ -213,9 +226,11 @@ Vec4 hull_damping(const Model& m, const Vec2& nu_r, double p, double r) {
 Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
   const Params& P = m.params();
   Forces f;
-  f.nu_r = relative_velocity(s, e);
+  f.J = core::J_2D(s.psi, s.phi);  // one set of trig for the current, the wind and eq 4
+  const Eigen::Matrix2d J_T = f.J.transpose();
+  f.nu_r = Vec2{s.u, s.v} - J_T * e.current_n;  // eq 5
   f.lambda_dot = actuator::FirstOrderLag{P.T_lambda, P.lambda_sat}.rate(s.lambda, c.sail_rad);
-  f.sail = sail_load(m, s, f.lambda_dot, e);
+  f.sail = sail_load_body(m, s, f.lambda_dot, J_T * e.wind_n);
   f.keel = keel_load(m, s, f.nu_r);
   f.rudder = rudder_load(m, s, f.nu_r);
   f.C_RB_nu = {-P.m * s.v * s.r, P.m * s.u * s.r, 0.0, 0.0};  // eq 9 (see model-notes)
@@ -231,12 +246,12 @@ StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvS
   const Forces f = forces(m, s, c, e);
   // Eq 3 with nu_r_dot = nu_dot (constant current): (M_RB + M_A) nu_dot = total.
   const Vec4 nu_dot = m.mass_inverse() * f.total();
-  const double cpsi = std::cos(s.psi), spsi = std::sin(s.psi), cphi = std::cos(s.phi);
+  const Vec2 eta_dot = f.J * Vec2{s.u, s.v};  // eq 4
   StateDot d;
-  d.x = cpsi * s.u - spsi * cphi * s.v;  // eq 4
-  d.y = spsi * s.u + cpsi * cphi * s.v;
+  d.x = eta_dot.x();
+  d.y = eta_dot.y();
   d.phi = s.p;
-  d.psi = cphi * s.r;
+  d.psi = std::cos(s.phi) * s.r;
   d.u = nu_dot[0];
   d.v = nu_dot[1];
   d.p = nu_dot[2];

@@ -16,6 +16,9 @@ constexpr double rad2deg(double rad) { return rad * (180.0 / kPi); }
 // Wraps an angle to [-pi, pi). Every angle difference in Leeway goes through this one function.
 inline double wrap_pi(double a) {
   if (a >= -kPi && a < kPi) return a;
+  // Most callers are off by one turn (angle sums like beta - lambda + pi): no fmod needed.
+  if (a >= kPi && a < 3.0 * kPi) return a - 2.0 * kPi;
+  if (a < -kPi && a >= -3.0 * kPi) return a + 2.0 * kPi;
   double w = std::fmod(a + kPi, 2.0 * kPi);
   if (w < 0.0) w += 2.0 * kPi;
   return w - kPi;

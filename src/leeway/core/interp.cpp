@@ -17,6 +17,33 @@ GridPosition locate(std::span<const double> grid, double x) {
   return {i, (x - grid[i]) / (grid[i + 1] - grid[i])};
 }
 
+Grid::Grid(std::vector<double> nodes, const char* what) : x_(std::move(nodes)) {
+  if (x_.size() < 2) throw InputError(fmt::format("{}: needs at least 2 nodes", what));
+  for (std::size_t i = 1; i < x_.size(); ++i)
+    if (!(x_[i] > x_[i - 1]))
+      throw InputError(fmt::format("{}: nodes must increase strictly, but node {} = {} follows {}",
+                                   what, i, x_[i], x_[i - 1]));
+  const std::size_t buckets = 4 * (x_.size() - 1);
+  inv_bucket_width_ = static_cast<double>(buckets) / (x_.back() - x_.front());
+  bucket_segment_.resize(buckets + 1);
+  std::size_t i = 0;
+  for (std::size_t k = 0; k <= buckets; ++k) {
+    const double edge = x_.front() + static_cast<double>(k) / inv_bucket_width_;
+    while (i + 2 < x_.size() && x_[i + 1] <= edge) ++i;
+    bucket_segment_[k] = i;
+  }
+}
+
+GridPosition Grid::locate(double x) const {
+  const std::size_t n = x_.size();
+  if (!(x > x_.front())) return {0, 0.0};
+  if (x >= x_.back()) return {n - 2, 1.0};
+  const auto k = static_cast<std::size_t>((x - x_.front()) * inv_bucket_width_);
+  std::size_t i = bucket_segment_[std::min(k, bucket_segment_.size() - 1)];
+  while (i + 2 < n && x >= x_[i + 1]) ++i;
+  return {i, (x - x_[i]) / (x_[i + 1] - x_[i])};
+}
+
 Table1D::Table1D(std::vector<double> x, std::vector<double> y, const char* what)
     : x_(std::move(x)), y_(std::move(y)) {
   if (x_.size() < 2 || x_.size() != y_.size())

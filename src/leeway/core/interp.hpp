@@ -15,6 +15,23 @@ struct GridPosition {
 };
 GridPosition locate(std::span<const double> grid, double x);
 
+// A strictly increasing grid that locates x in constant time: the range is cut into equal
+// buckets that remember their first segment, so a lookup is one multiply and a short scan.
+class Grid {
+ public:
+  Grid() = default;
+  // Throws InputError (naming `what`) unless there are >= 2 strictly increasing nodes.
+  Grid(std::vector<double> nodes, const char* what = "grid");
+  GridPosition locate(double x) const;
+  const std::vector<double>& nodes() const { return x_; }
+  bool operator==(const Grid& other) const { return x_ == other.x_; }
+
+ private:
+  std::vector<double> x_;
+  double inv_bucket_width_ = 0.0;
+  std::vector<std::size_t> bucket_segment_;  // segment holding each bucket's left edge
+};
+
 // y(x) on a strictly increasing grid, held constant beyond the ends.
 class Table1D {
  public:

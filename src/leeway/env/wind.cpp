@@ -18,6 +18,8 @@ Wind::Wind(const WindParams& params, double duration_s, std::vector<double> heig
            std::uint64_t seed, double grid_dt_s)
     : params_(params) {
   if (const auto* p = std::get_if<NorsokWindParams>(&params_)) {
+    log_factor_ = p->U_m10 * 2.5 * std::sqrt(kSurfaceDragCoefficient);
+    log_roughness_ = std::log(roughness_length());
     if (p->gusts) {
       core::Rng rng = core::make_rng(seed, kGustStream);
       gusts_ = GustField({p->U_m10, p->gust_f_max_hz, p->gust_frequencies, grid_dt_s, duration_s,
@@ -43,7 +45,10 @@ double Wind::gust(double t_s, double height_m) const {
 
 core::Vec2 Wind::at(double t_s, double height_m) const {
   if (const auto* p = std::get_if<NorsokWindParams>(&params_)) {
-    const double speed = mean_wind_speed(p->U_m10, height_m) + gust(t_s, height_m);  // eq 41
+    // eq 40 as mean_wind_speed() computes it, with its constants taken out of the loop
+    const double log_h = height_m > 0.0 ? std::log(height_m) : log_roughness_;
+    const double mean = log_h > log_roughness_ ? log_factor_ * (log_h - log_roughness_) : 0.0;
+    const double speed = mean + gust(t_s, height_m);  // eq 41
     const double flux = flux_.empty() ? 0.0 : flux_(t_s);
     return core::polar_toward(speed, p->from_rad + core::kPi + flux);  // eqs 42-43
   }

@@ -54,6 +54,8 @@ class Wind {
 
  private:
   WindParams params_;
+  double log_factor_ = 0.0;     // U_m10 (5/2) sqrt(k) of eq 40 (m/s)
+  double log_roughness_ = 0.0;  // ln z0
   GustField gusts_;
   DirectionFlux flux_;
 };

@@ -1,5 +1,6 @@
 #include "leeway/foil/foil.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "leeway/foil/friction.hpp"
@@ -13,11 +14,11 @@ double FoilGeometry::chord() const {
 Coefficients Foil::coefficients(double alpha_rad, double speed_mps,
                                 double kinematic_viscosity) const {
   const FoilGeometry& g = geometry;
-  const double reynolds = speed_mps * g.chord() / kinematic_viscosity;
-  Coefficients c = table.at(alpha_rad, reynolds);
+  const double log10_re = std::log10(std::max(speed_mps * g.chord() / kinematic_viscosity, 1.0));
+  Coefficients c = table.at_log10(alpha_rad, log10_re);
   // Eq 23 (Wagner): 2/inf = 0 covers 2-D section data and foils used as tabulated.
   c.cl *= (1.0 + 2.0 / g.table_aspect_ratio) / (1.0 + 2.0 / g.aspect_ratio);
-  if (g.viscous_drag) c.cd += 2.0 * (1.0 + 2.0 * g.thickness_ratio) * ittc_friction(reynolds);  // eq 24
+  if (g.viscous_drag) c.cd += 2.0 * (1.0 + 2.0 * g.thickness_ratio) * ittc_friction_log10(log10_re);  // eq 24
   return c;
 }
 

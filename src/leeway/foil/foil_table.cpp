@@ -26,6 +26,7 @@ FoilTable FoilTable::from_csv(const core::CsvTable& csv) {
   const std::vector<double> no_re(alpha.size(), 0.0);
   const auto& re = has_re ? csv.column("Re") : no_re;
 
+  std::vector<std::vector<double>> block_alpha;
   for (std::size_t i = 0; i < alpha.size(); ++i) {
     if (t.reynolds_.empty() || re[i] != t.reynolds_.back()) {
       if (!t.reynolds_.empty() && !(re[i] > t.reynolds_.back()))
@@ -33,34 +34,44 @@ FoilTable FoilTable::from_csv(const core::CsvTable& csv) {
                                            csv.source, re[i], t.reynolds_.back()));
       t.reynolds_.push_back(re[i]);
       t.sections_.emplace_back();
+      block_alpha.emplace_back();
     }
     auto& s = t.sections_.back();
+    auto& a_block = block_alpha.back();
     const double a = core::deg2rad(alpha[i]);
-    if (!s.alpha_rad.empty() && !(a > s.alpha_rad.back()))
+    if (!a_block.empty() && !(a > a_block.back()))
       throw core::InputError(fmt::format("{}: alpha_deg must increase within a block ({} at Re {})",
                                          csv.source, alpha[i], re[i]));
-    s.alpha_rad.push_back(a);
+    a_block.push_back(a);
     s.cl.push_back(cl[i]);
     s.cd.push_back(cd[i]);
   }
   if (t.sections_.empty()) throw core::InputError(csv.source + ": no rows");
-  const double first = t.sections_.front().alpha_rad.front();
-  t.symmetric_ = std::abs(first) < kAngleTolerance;
+  t.symmetric_ = std::abs(block_alpha.front().front()) < kAngleTolerance;
   const double lo = t.symmetric_ ? 0.0 : -core::kPi;
   for (std::size_t b = 0; b < t.sections_.size(); ++b) {
-    const auto& s = t.sections_[b];
-    if (s.alpha_rad.size() < 2 || std::abs(s.alpha_rad.front() - lo) > kAngleTolerance ||
-        std::abs(s.alpha_rad.back() - core::kPi) > kAngleTolerance)
+    auto& s = t.sections_[b];
+    const auto& a_block = block_alpha[b];
+    if (a_block.size() < 2 || std::abs(a_block.front() - lo) > kAngleTolerance ||
+        std::abs(a_block.back() - core::kPi) > kAngleTolerance)
       throw core::InputError(fmt::format(
           "{}: block at Re {} must cover alpha_deg from {} to 180 (it covers {} to {})",
-          csv.source, t.reynolds_[b], t.symmetric_ ? 0 : -180, core::rad2deg(s.alpha_rad.front()),
-          core::rad2deg(s.alpha_rad.back())));
+          csv.source, t.reynolds_[b], t.symmetric_ ? 0 : -180, core::rad2deg(a_block.front()),
+          core::rad2deg(a_block.back())));
+    s.alpha_rad = core::Grid(a_block, "foil table alpha_deg");
     if (t.symmetric_ && (std::abs(s.cl.front()) > 1e-12 || std::abs(s.cl.back()) > 1e-12))
       throw core::InputError(fmt::format(
           "{}: a symmetric foil needs cl = 0 at 0 and 180 deg (Re {}: {} and {})", csv.source,
           t.reynolds_[b], s.cl.front(), s.cl.back()));
   }
-  for (double r : t.reynolds_) t.log_reynolds_.push_back(std::log10(std::max(r, 1.0)));
+  if (t.reynolds_.size() > 1) {
+    std::vector<double> log_re;
+    for (double r : t.reynolds_) log_re.push_back(std::log10(std::max(r, 1.0)));
+    t.log_reynolds_ = core::Grid(log_re, "foil table Re");
+  }
+  t.shared_alpha_ = std::all_of(t.sections_.begin(), t.sections_.end(), [&](const Section& s) {
+    return s.alpha_rad == t.sections_.front().alpha_rad;
+  });
   return t;
 }
 
@@ -68,25 +79,40 @@ FoilTable FoilTable::from_embedded(std::string_view path) {
   return from_csv(core::parse_csv(core::embedded_file(path), std::string(path)));
 }
 
-Coefficients FoilTable::section_at(const Section& s, double alpha_rad) const {
-  const auto [i, w] = core::locate(s.alpha_rad, alpha_rad);
+Coefficients FoilTable::section_at(const Section& s, std::size_t i, double w) {
   return {s.cl[i] + w * (s.cl[i + 1] - s.cl[i]), s.cd[i] + w * (s.cd[i + 1] - s.cd[i])};
 }
 
 Coefficients FoilTable::at(double alpha_rad, double reynolds) const {
+  return at_log10(alpha_rad, std::log10(std::max(reynolds, 1.0)));
+}
+
+Coefficients FoilTable::at_log10(double alpha_rad, double log10_reynolds) const {
   double a = core::wrap_pi(alpha_rad);
   double lift_sign = 1.0;
   if (symmetric_ && a < 0.0) {
     a = -a;
     lift_sign = -1.0;
   }
+  const auto at_section = [&](std::size_t b) {
+    const Section& s = sections_[b];
+    const auto [i, w] = s.alpha_rad.locate(a);
+    return section_at(s, i, w);
+  };
   Coefficients c;
   if (sections_.size() == 1) {
-    c = section_at(sections_.front(), a);
+    c = at_section(0);
   } else {
-    const auto [b, w] = core::locate(log_reynolds_, std::log10(std::max(reynolds, 1.0)));
-    const Coefficients c0 = section_at(sections_[b], a);
-    const Coefficients c1 = section_at(sections_[b + 1], a);
+    const auto [b, w] = log_reynolds_.locate(log10_reynolds);
+    Coefficients c0, c1;
+    if (shared_alpha_) {
+      const auto [i, wa] = sections_[b].alpha_rad.locate(a);
+      c0 = section_at(sections_[b], i, wa);
+      c1 = section_at(sections_[b + 1], i, wa);
+    } else {
+      c0 = at_section(b);
+      c1 = at_section(b + 1);
+    }
     c = {c0.cl + w * (c1.cl - c0.cl), c0.cd + w * (c1.cd - c0.cd)};
   }
   c.cl *= lift_sign;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "leeway/core/csv_table.hpp"
+#include "leeway/core/interp.hpp"
 
 namespace leeway::foil {
 
@@ -28,6 +29,8 @@ class FoilTable {
   // Coefficients at angle of attack alpha (rad, any value: wrapped to [-pi, pi)) and Reynolds
   // number Re (clamped to the tabulated range, interpolated linearly in log10 Re).
   Coefficients at(double alpha_rad, double reynolds) const;
+  // The same from log10(Re), for callers that already have it.
+  Coefficients at_log10(double alpha_rad, double log10_reynolds) const;
 
   bool symmetric() const { return symmetric_; }
   const std::vector<double>& reynolds_numbers() const { return reynolds_; }
@@ -35,15 +38,17 @@ class FoilTable {
 
  private:
   struct Section {
-    std::vector<double> alpha_rad, cl, cd;
+    core::Grid alpha_rad;
+    std::vector<double> cl, cd;
   };
-  Coefficients section_at(const Section& s, double alpha_rad) const;
+  static Coefficients section_at(const Section& s, std::size_t i, double w);
 
   std::string source_;
   bool symmetric_ = true;
   std::vector<double> reynolds_;      // increasing; a single entry for Re-independent tables
-  std::vector<double> log_reynolds_;  // log10 of the above
+  core::Grid log_reynolds_;           // log10 of the above (when more than one)
   std::vector<Section> sections_;     // one per Reynolds number
+  bool shared_alpha_ = false;         // every section has the same angles: locate once
 };
 
 }  // namespace leeway::foil

@@ -11,5 +11,7 @@ inline constexpr double kMinFrictionReynolds = 1.0e5;
 
 // C_F(Rn) = 0.075 / (log10(Rn) - 2)^2, with Rn clamped below at kMinFrictionReynolds (-).
 double ittc_friction(double reynolds);
+// The same from log10(Rn), for callers that already have it.
+double ittc_friction_log10(double log10_reynolds);
 
 }  // namespace leeway::foil

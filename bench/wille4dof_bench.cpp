@@ -1,0 +1,83 @@
+// Speed of the 4-DOF boat: the derivative, one RK4 step with gusts, and a whole 200 s run.
+// Targets (docs/performance.md): an RK4 step with gusts in at most 1 us.
+
+#include <benchmark/benchmark.h>
+
+#include "leeway/boat/wille4dof.hpp"
+#include "leeway/control/pd_heading.hpp"
+#include "leeway/core/angles.hpp"
+#include "leeway/core/frames.hpp"
+#include "leeway/io/scenario_loader.hpp"
+#include "leeway/sim/rk4.hpp"
+#include "leeway/sim/run_scenario.hpp"
+#include "leeway/sim/simulation.hpp"
+
+namespace {
+
+using namespace leeway;
+
+const boat::wille4dof::Model& model() {
+  static const boat::wille4dof::Model m(
+      std::get<boat::wille4dof::Params>(io::load_boat_preset("wille2017")));
+  return m;
+}
+
+env::Environment gusty_wind(double duration) {
+  env::NorsokWindParams w;
+  w.U_m10 = 5.0;
+  w.from_rad = core::deg2rad(310.0);
+  w.direction_noise = core::deg2rad(0.5);
+  return env::Environment(w, {}, duration, boat::wille4dof::wind_heights(model()), 1);
+}
+
+const boat::wille4dof::State kSailing{0, 0, 0.1, 0.05, 2.7, 0.12, 0.01, 0.005, 0.02, -0.2};
+
+void BM_Deriv(benchmark::State& state) {
+  const auto& m = model();
+  const env::EnvSample e{core::polar_toward(4.5, core::deg2rad(130.0)), {0.0, 0.0}};
+  boat::wille4dof::State s = kSailing;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s);
+    auto d = boat::wille4dof::deriv(m, s, {0.02, -0.2}, e);
+    benchmark::DoNotOptimize(d);
+  }
+}
+BENCHMARK(BM_Deriv);
+
+void BM_Rk4StepWithGusts(benchmark::State& state) {
+  const auto& m = model();
+  const auto env = gusty_wind(200.0);
+  const boat::Command c{0.02, -0.2};
+  const auto rhs = [&](double t, const boat::wille4dof::State& x) {
+    return boat::wille4dof::deriv(m, x, c, env.sample(t, boat::wille4dof::wind_height(m, x)));
+  };
+  boat::wille4dof::State s = kSailing;
+  long k = 0;
+  for (auto _ : state) {
+    const double t = 0.01 * static_cast<double>(k++ % 20000);
+    s = sim::rk4_step(rhs, t, kSailing, 0.01);
+    benchmark::DoNotOptimize(s);
+  }
+}
+BENCHMARK(BM_Rk4StepWithGusts);
+
+// A full default run: scenario loading, gust synthesis, 20000 RK4 steps, recording.
+void BM_Run200s(benchmark::State& state) {
+  const sim::Scenario sc = io::load_scenario(io::kDefaultScenario);
+  for (auto _ : state) {
+    auto r = sim::run_scenario(sc);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_Run200s)->Unit(benchmark::kMillisecond);
+
+// Gust synthesis alone (1000 frequencies, 5 heights, 0.05 s grid over 200 s).
+void BM_GustSynthesis200s(benchmark::State& state) {
+  for (auto _ : state) {
+    auto env = gusty_wind(200.0);
+    benchmark::DoNotOptimize(env);
+  }
+}
+BENCHMARK(BM_GustSynthesis200s)->Unit(benchmark::kMillisecond);
+
+}  // namespace
