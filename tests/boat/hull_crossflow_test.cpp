@@ -24,7 +24,7 @@ boat::CrossFlowForces brute_force(double rho, double v, double r, int n = 200000
 }
 
 TEST(HullCrossFlow, MatchesBruteForceIntegrationIncludingASignChangeAlongTheHull) {
-  for (const auto [v, r] : {std::pair{0.3, 0.0}, {0.0, 0.2}, {0.2, 0.1}, {-0.1, 0.3}, {0.5, -0.05}}) {
+  for (const auto& [v, r] : {std::pair{0.3, 0.0}, {0.0, 0.2}, {0.2, 0.1}, {-0.1, 0.3}, {0.5, -0.05}}) {
     const auto exact = boat::cross_flow(kHull, 1025.0, v, r);
     const auto brute = brute_force(1025.0, v, r);
     EXPECT_NEAR(exact.Y, brute.Y, 1e-6 * (1 + std::abs(brute.Y))) << v << " " << r;
