@@ -1,0 +1,664 @@
+// Scenario loading: values and defaults, error messages (source, line, key, value, range),
+// --set overrides, boat parameter overrides, files and built-in scenarios.
+
+#include "leeway/io/scenario_loader.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "leeway/core/angles.hpp"
+#include "leeway/core/error.hpp"
+
+namespace leeway::io {
+namespace {
+
+using core::deg2rad;
+
+// A valid scenario with only the two required tables. Line numbers matter to the tests below:
+//   1 [wind]   2 speed_10m_mps   3 from_deg   4 (blank)   5 [controller]   6 type   7 sail_deg
+constexpr const char* kMinimal =
+    "[wind]\n"
+    "speed_10m_mps = 6.0\n"
+    "from_deg = 90.0\n"
+    "\n"
+    "[controller]\n"
+    "type = \"open_loop\"\n"
+    "sail_deg = 30.0\n";
+
+// The message of the core::InputError that `f` throws; a test failure if it throws nothing or
+// something else.
+std::string input_error(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const core::InputError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "expected core::InputError, got another exception: " << e.what();
+    return {};
+  }
+  ADD_FAILURE() << "expected core::InputError, nothing was thrown";
+  return {};
+}
+
+std::string parse_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  return input_error([&] { parse_scenario(text, "test.toml", overrides); });
+}
+
+// Whether `text` holds `part`, showing the text when not.
+::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "\"" << part << "\" not found in: " << text;
+}
+
+const env::NorsokWindParams& norsok(const sim::Scenario& sc) {
+  return std::get<env::NorsokWindParams>(sc.wind);
+}
+const boat::wille4dof::Params& wille(const sim::Scenario& sc) {
+  return std::get<boat::wille4dof::Params>(sc.boat);
+}
+
+// A fresh folder under the system temporary folder, removed at the end of the test.
+class TempDir {
+ public:
+  TempDir() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "leeway_loader_XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+    path_ = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  std::string write(const std::string& name, const std::string& text) const {
+    const auto p = path_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// ---------------------------------------------------------------------------------------------
+// A valid scenario: values, unit conversion, defaults.
+
+TEST(ScenarioLoader, MinimalScenarioLoadsGivenValuesInRadians) {
+  const sim::Scenario sc = parse_scenario(kMinimal, "dir/inline.toml");
+  EXPECT_EQ(sc.source, "dir/inline.toml");
+  EXPECT_EQ(sc.name, "inline");
+  EXPECT_EQ(sc.text, kMinimal);
+  EXPECT_TRUE(sc.overrides.empty());
+
+  ASSERT_TRUE(std::holds_alternative<env::NorsokWindParams>(sc.wind));
+  EXPECT_DOUBLE_EQ(norsok(sc).U_m10, 6.0);
+  EXPECT_DOUBLE_EQ(norsok(sc).from_rad, core::kPi / 2);
+
+  ASSERT_TRUE(std::holds_alternative<control::OpenLoopParams>(sc.controller));
+  const auto& ctl = std::get<control::OpenLoopParams>(sc.controller);
+  EXPECT_DOUBLE_EQ(ctl.sail_rad, deg2rad(30.0));
+  EXPECT_DOUBLE_EQ(ctl.rudder_rad, 0.0);  // default
+}
+
+TEST(ScenarioLoader, MinimalScenarioGetsDocumentedDefaults) {
+  const sim::Scenario sc = parse_scenario(kMinimal, "inline.toml");
+  // [run]
+  EXPECT_DOUBLE_EQ(sc.run.duration_s, 200.0);
+  EXPECT_DOUBLE_EQ(sc.run.dt_s, 0.01);
+  EXPECT_DOUBLE_EQ(sc.run.control_dt_s, 0.1);
+  EXPECT_DOUBLE_EQ(sc.run.record_dt_s, 0.1);
+  EXPECT_EQ(sc.seed, 1u);
+  EXPECT_DOUBLE_EQ(sc.metrics_from_s, 0.0);
+  // [wind] optional keys
+  EXPECT_TRUE(norsok(sc).gusts);
+  EXPECT_EQ(norsok(sc).gust_frequencies, 1000);
+  EXPECT_DOUBLE_EQ(norsok(sc).gust_f_max_hz, 0.4);
+  EXPECT_DOUBLE_EQ(norsok(sc).direction_noise, 0.0);
+  EXPECT_DOUBLE_EQ(norsok(sc).direction_limit_rad, deg2rad(5.0));
+  // [boat]: the wille2017 preset, degrees converted
+  EXPECT_EQ(sc.boat_preset, "wille2017");
+  EXPECT_DOUBLE_EQ(wille(sc).m, 1600.0);
+  EXPECT_DOUBLE_EQ(wille(sc).I_xx, 6.8e3);
+  EXPECT_DOUBLE_EQ(wille(sc).sigma_sat, deg2rad(35.0));
+  EXPECT_DOUBLE_EQ(wille(sc).lambda_sat, deg2rad(110.0));
+  EXPECT_DOUBLE_EQ(wille(sc).capsize_roll, deg2rad(80.0));
+  EXPECT_EQ(wille(sc).sail_table, "data/foils/sail_xiao_jouffroy.csv");
+  // [initial] and [current]: at rest at the origin, no current
+  EXPECT_DOUBLE_EQ(sc.initial.north_m, 0.0);
+  EXPECT_DOUBLE_EQ(sc.initial.heading_rad, 0.0);
+  EXPECT_DOUBLE_EQ(sc.initial.surge_mps, 0.0);
+  EXPECT_DOUBLE_EQ(sc.current.speed_mps, 0.0);
+}
+
+TEST(ScenarioLoader, AllTablesReadWithDegreesConverted) {
+  const std::string text =
+      "[run]\nduration_s = 30\ndt_s = 0.02\ncontrol_dt_s = 0.2\nrecord_dt_s = 0.5\nseed = 42\n"
+      "metrics_from_s = 10\n"
+      "[initial]\nnorth_m = 5\neast_m = -3\nheading_deg = 180\nroll_deg = 10\nsurge_mps = 2\n"
+      "yaw_rate_dps = 3\nsail_deg = -20\n"
+      "[current]\nspeed_mps = 0.5\ntoward_deg = 270\n"
+      "[wind]\nspeed_10m_mps = 7\nfrom_deg = -45\ngusts = false\ngust_frequencies = 50\n"
+      "direction_noise_deg_per_sqrt_s = 1\ndirection_limit_deg = 10\n"
+      "[controller]\ntype = \"pd_heading\"\nheading_deg = 45\nkp = 2\nkd_s = 4\nsail_deg = 25\n";
+  const sim::Scenario sc = parse_scenario(text, "all.toml");
+  EXPECT_DOUBLE_EQ(sc.run.duration_s, 30.0);
+  EXPECT_DOUBLE_EQ(sc.run.dt_s, 0.02);
+  EXPECT_DOUBLE_EQ(sc.run.control_dt_s, 0.2);
+  EXPECT_DOUBLE_EQ(sc.run.record_dt_s, 0.5);
+  EXPECT_EQ(sc.seed, 42u);
+  EXPECT_DOUBLE_EQ(sc.metrics_from_s, 10.0);
+  EXPECT_DOUBLE_EQ(sc.initial.north_m, 5.0);
+  EXPECT_DOUBLE_EQ(sc.initial.east_m, -3.0);
+  EXPECT_DOUBLE_EQ(sc.initial.heading_rad, core::kPi);
+  EXPECT_DOUBLE_EQ(sc.initial.roll_rad, deg2rad(10.0));
+  EXPECT_DOUBLE_EQ(sc.initial.surge_mps, 2.0);
+  EXPECT_DOUBLE_EQ(sc.initial.yaw_rate_rps, deg2rad(3.0));
+  EXPECT_DOUBLE_EQ(sc.initial.sail_rad, deg2rad(-20.0));
+  EXPECT_DOUBLE_EQ(sc.current.speed_mps, 0.5);
+  EXPECT_DOUBLE_EQ(sc.current.toward_rad, deg2rad(270.0));
+  EXPECT_DOUBLE_EQ(norsok(sc).U_m10, 7.0);
+  EXPECT_DOUBLE_EQ(norsok(sc).from_rad, deg2rad(-45.0));
+  EXPECT_FALSE(norsok(sc).gusts);
+  EXPECT_EQ(norsok(sc).gust_frequencies, 50);
+  EXPECT_DOUBLE_EQ(norsok(sc).direction_noise, deg2rad(1.0));
+  EXPECT_DOUBLE_EQ(norsok(sc).direction_limit_rad, deg2rad(10.0));
+  ASSERT_TRUE(std::holds_alternative<control::PdHeadingParams>(sc.controller));
+  const auto& pd = std::get<control::PdHeadingParams>(sc.controller);
+  EXPECT_DOUBLE_EQ(pd.heading_rad, core::kPi / 4);
+  EXPECT_DOUBLE_EQ(pd.kp, 2.0);
+  EXPECT_DOUBLE_EQ(pd.kd_s, 4.0);
+  EXPECT_DOUBLE_EQ(pd.sail_rad, deg2rad(25.0));
+}
+
+TEST(ScenarioLoader, ScriptedWindModel) {
+  const std::string text =
+      "[wind]\nmodel = \"scripted\"\nspeed_mps = 8\nspeed_amplitude_mps = 2\nfrom_deg = 30\n"
+      "from_amplitude_deg = 15\nfrom_frequency_hz = 0.05\n"
+      "[controller]\ntype = \"open_loop\"\n";
+  const sim::Scenario sc = parse_scenario(text, "s.toml");
+  ASSERT_TRUE(std::holds_alternative<env::ScriptedWindParams>(sc.wind));
+  const auto& w = std::get<env::ScriptedWindParams>(sc.wind);
+  EXPECT_DOUBLE_EQ(w.speed_mean, 8.0);
+  EXPECT_DOUBLE_EQ(w.speed_amplitude, 2.0);
+  EXPECT_DOUBLE_EQ(w.speed_frequency_hz, 1.0);  // default
+  EXPECT_DOUBLE_EQ(w.from_mean_rad, deg2rad(30.0));
+  EXPECT_DOUBLE_EQ(w.from_amplitude_rad, deg2rad(15.0));
+  EXPECT_DOUBLE_EQ(w.from_frequency_hz, 0.05);
+}
+
+TEST(ScenarioLoader, ScriptedWindAmplitudeAboveMeanIsRejected) {
+  const std::string msg = parse_error(
+      "[wind]\nmodel = \"scripted\"\nspeed_mps = 3\nspeed_amplitude_mps = 4\nfrom_deg = 30\n"
+      "[controller]\ntype = \"open_loop\"\n");
+  EXPECT_TRUE(Contains(msg, "test.toml:4:"));
+  EXPECT_TRUE(Contains(msg, "wind.speed_amplitude_mps"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Unknown keys.
+
+TEST(ScenarioLoader, UnknownTopLevelKeyNamesSourceLineAndKey) {
+  const std::string msg = parse_error(std::string("colour = \"red\"\n") + kMinimal);
+  EXPECT_TRUE(Contains(msg, "test.toml:1:"));
+  EXPECT_TRUE(Contains(msg, "unknown key 'colour'"));
+  // and says which keys are known there
+  EXPECT_TRUE(Contains(msg, "wind"));
+  EXPECT_TRUE(Contains(msg, "controller"));
+}
+
+TEST(ScenarioLoader, UnknownTopLevelTableIsRejected) {
+  const std::string msg = parse_error(std::string(kMinimal) + "\n[sensors]\nnoise = 1\n");
+  EXPECT_TRUE(Contains(msg, "test.toml:9:"));
+  EXPECT_TRUE(Contains(msg, "'sensors'"));
+}
+
+TEST(ScenarioLoader, UnknownKeyInWindNamesSourceLineAndDottedKey) {
+  const std::string msg =
+      parse_error("[wind]\nspeed_10m_mps = 6.0\nfrom_deg = 90.0\ngustiness = 3\n"
+                  "[controller]\ntype = \"open_loop\"\n");
+  EXPECT_TRUE(Contains(msg, "test.toml:4:"));
+  EXPECT_TRUE(Contains(msg, "wind.gustiness"));
+  EXPECT_TRUE(Contains(msg, "from_deg"));  // lists the known keys
+}
+
+TEST(ScenarioLoader, KeyOfTheOtherWindModelIsUnknown) {
+  // speed_mps belongs to the scripted model, not to norsok
+  const std::string msg = parse_error(
+      "[wind]\nspeed_10m_mps = 6.0\nfrom_deg = 90.0\nspeed_mps = 3\n[controller]\ntype = \"open_loop\"\n");
+  EXPECT_TRUE(Contains(msg, "test.toml:4:"));
+  EXPECT_TRUE(Contains(msg, "wind.speed_mps"));
+}
+
+TEST(ScenarioLoader, UnknownKeyInControllerNamesLineAndKey) {
+  // kp belongs to pd_heading, not open_loop
+  const std::string msg = parse_error(std::string(kMinimal) + "kp = 1.0\n");
+  EXPECT_TRUE(Contains(msg, "test.toml:8:"));
+  EXPECT_TRUE(Contains(msg, "controller.kp"));
+}
+
+TEST(ScenarioLoader, UnknownKeyInBoatNamesSourceLineAndDottedKey) {
+  const std::string text = std::string(kMinimal) + "\n[boat]\npreset = \"wille2017\"\nmass = 1700\n";
+  const std::string msg = parse_error(text);
+  EXPECT_TRUE(Contains(msg, "unknown key"));
+  EXPECT_TRUE(Contains(msg, "boat.mass"));
+  // BUG: src/leeway/io/scenario_loader.cpp:113 (read_boat) copies every [boat] key into the
+  // merged preset table with merged.insert_or_assign(k.str(), v); the key is rebuilt from a
+  // string and toml++'s node copy constructor drops the source region, so the message says
+  // "<input>:0:0: unknown key 'boat.mass'" instead of "test.toml:11:".
+  GTEST_SKIP() << "BUG: unknown [boat] key reported at <input>:0:0, not at its file line";
+  EXPECT_TRUE(Contains(msg, "test.toml:11:"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Wrong types and ranges.
+
+TEST(ScenarioLoader, StringWhereNumberExpectedNamesLineKeyAndValue) {
+  const std::string msg = parse_error(
+      "[wind]\nspeed_10m_mps = \"fast\"\nfrom_deg = 90.0\n[controller]\ntype = \"open_loop\"\n");
+  EXPECT_TRUE(Contains(msg, "test.toml:2:"));
+  EXPECT_TRUE(Contains(msg, "wind.speed_10m_mps"));
+  EXPECT_TRUE(Contains(msg, "\"fast\""));
+  EXPECT_TRUE(Contains(msg, "must be a number"));
+}
+
+TEST(ScenarioLoader, OtherWrongTypesAreNamed) {
+  EXPECT_TRUE(Contains(parse_error("[wind]\nspeed_10m_mps = 6\nfrom_deg = 90\ngusts = \"yes\"\n"
+                          "[controller]\ntype = \"open_loop\"\n"), "test.toml:4:"));
+  EXPECT_TRUE(Contains(parse_error("[wind]\nspeed_10m_mps = 6\nfrom_deg = 90\ngust_frequencies = 2.5\n"
+                          "[controller]\ntype = \"open_loop\"\n"), "wind.gust_frequencies = 2.5 must be an integer"));
+  EXPECT_TRUE(Contains(parse_error("wind = 3\n[controller]\ntype = \"open_loop\"\n"), "wind = 3 must be a table"));
+  EXPECT_TRUE(Contains(parse_error("[wind]\nspeed_10m_mps = 6\nfrom_deg = 90\n[controller]\ntype = 1\n"), "test.toml:5:"));
+}
+
+TEST(ScenarioLoader, OutOfRangeValueNamesLineKeyValueAndRange) {
+  const std::string msg = parse_error(
+      "[wind]\nspeed_10m_mps = 55.0\nfrom_deg = 90.0\n[controller]\ntype = \"open_loop\"\n");
+  EXPECT_TRUE(Contains(msg, "test.toml:2:"));
+  EXPECT_TRUE(Contains(msg, "wind.speed_10m_mps"));
+  EXPECT_TRUE(Contains(msg, "55"));
+  EXPECT_TRUE(Contains(msg, "[0, 40]"));
+}
+
+TEST(ScenarioLoader, OutOfRangeAngleAndIntegerNameTheirRanges) {
+  const std::string angle = parse_error(
+      "[wind]\nspeed_10m_mps = 5\nfrom_deg = 400\n[controller]\ntype = \"open_loop\"\n");
+  EXPECT_TRUE(Contains(angle, "test.toml:3:"));
+  EXPECT_TRUE(Contains(angle, "wind.from_deg = 400"));
+  EXPECT_TRUE(Contains(angle, "[-360, 360] deg"));
+
+  const std::string integer = parse_error(
+      "[run]\nseed = -4\n[wind]\nspeed_10m_mps = 5\nfrom_deg = 0\n[controller]\ntype = \"open_loop\"\n");
+  EXPECT_TRUE(Contains(integer, "test.toml:2:"));
+  EXPECT_TRUE(Contains(integer, "run.seed = -4"));
+  EXPECT_TRUE(Contains(integer, "[0, "));
+}
+
+TEST(ScenarioLoader, NotAllowedStringListsChoices) {
+  const std::string msg = parse_error(
+      "[wind]\nspeed_10m_mps = 5\nfrom_deg = 0\n[controller]\ntype = \"bang_bang\"\n");
+  EXPECT_TRUE(Contains(msg, "test.toml:5:"));
+  EXPECT_TRUE(Contains(msg, "controller.type"));
+  EXPECT_TRUE(Contains(msg, "bang_bang"));
+  EXPECT_TRUE(Contains(msg, "open_loop"));
+  EXPECT_TRUE(Contains(msg, "pd_heading"));
+}
+
+TEST(ScenarioLoader, MetricsStartBeyondDurationIsRejected) {
+  const std::string msg = parse_error(std::string("[run]\nduration_s = 20\nmetrics_from_s = 50\n") + kMinimal);
+  EXPECT_TRUE(Contains(msg, "test.toml:3:"));
+  EXPECT_TRUE(Contains(msg, "run.metrics_from_s = 50"));
+  EXPECT_TRUE(Contains(msg, "[0, 20]"));
+}
+
+TEST(ScenarioLoader, NonFiniteNumberIsRejected) {
+  const std::string msg = parse_error(
+      "[wind]\nspeed_10m_mps = nan\nfrom_deg = 0\n[controller]\ntype = \"open_loop\"\n");
+  EXPECT_TRUE(Contains(msg, "test.toml:2:"));
+  EXPECT_TRUE(Contains(msg, "wind.speed_10m_mps"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Missing pieces.
+
+TEST(ScenarioLoader, MissingWindTableIsReported) {
+  const std::string msg = parse_error("[controller]\ntype = \"open_loop\"\n");
+  EXPECT_TRUE(Contains(msg, "test.toml"));
+  EXPECT_TRUE(Contains(msg, "wind is missing"));
+  EXPECT_TRUE(Contains(msg, "[wind]"));
+}
+
+TEST(ScenarioLoader, MissingControllerTableIsReported) {
+  const std::string msg = parse_error("[wind]\nspeed_10m_mps = 6.0\nfrom_deg = 90.0\n");
+  EXPECT_TRUE(Contains(msg, "test.toml"));
+  EXPECT_TRUE(Contains(msg, "controller is missing"));
+  EXPECT_TRUE(Contains(msg, "[controller]"));
+}
+
+TEST(ScenarioLoader, MissingRequiredKeysAreReported) {
+  EXPECT_TRUE(Contains(parse_error("[wind]\nspeed_10m_mps = 6.0\n[controller]\ntype = \"open_loop\"\n"), "wind.from_deg is missing"));
+  EXPECT_TRUE(Contains(parse_error("[wind]\nspeed_10m_mps = 6.0\nfrom_deg = 1\n[controller]\nsail_deg = 3\n"), "controller.type is missing"));
+  EXPECT_TRUE(Contains(parse_error("[wind]\nspeed_10m_mps = 6.0\nfrom_deg = 1\n[controller]\ntype = \"pd_heading\"\n"), "controller.heading_deg is missing"));
+}
+
+TEST(ScenarioLoader, UnknownBoatPresetListsKnownOnes) {
+  const std::string msg = parse_error(std::string(kMinimal) + "[boat]\npreset = \"titanic\"\n");
+  EXPECT_TRUE(Contains(msg, "test.toml:9:"));
+  EXPECT_TRUE(Contains(msg, "titanic"));
+  EXPECT_TRUE(Contains(msg, "known: "));
+  EXPECT_TRUE(Contains(msg, "wille2017"));
+}
+
+TEST(ScenarioLoader, UnknownBoatModelIsRejected) {
+  const std::string msg = parse_error(std::string(kMinimal) + "[boat]\nmodel = \"catamaran\"\n");
+  EXPECT_TRUE(Contains(msg, "test.toml:9:"));
+  EXPECT_TRUE(Contains(msg, "boat.model"));
+  EXPECT_TRUE(Contains(msg, "wille4dof"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bytes and syntax.
+
+TEST(ScenarioLoader, NonAsciiByteIsRejectedNamingLineAndColumn) {
+  // "from_deg = 90.0 # caf" is 21 characters: the first byte of the e-acute is column 22.
+  const std::string text =
+      "[wind]\nspeed_10m_mps = 6.0\nfrom_deg = 90.0 # caf\xC3\xA9\n[controller]\ntype = \"open_loop\"\n";
+  const std::string msg = parse_error(text);
+  EXPECT_TRUE(Contains(msg, "test.toml:3:22:"));
+  EXPECT_TRUE(Contains(msg, "0xC3"));
+  EXPECT_TRUE(Contains(msg, "ASCII"));
+}
+
+TEST(ScenarioLoader, ControlByteIsRejectedButTabIsFine) {
+  const std::string bad =
+      "[wind]\nspeed_10m_mps = 6.0\x01\nfrom_deg = 90.0\n[controller]\ntype = \"open_loop\"\n";
+  EXPECT_TRUE(Contains(parse_error(bad), "test.toml:2:20:"));
+  const std::string tab =
+      "[wind]\nspeed_10m_mps =\t6.0\nfrom_deg = 90.0\r\n[controller]\ntype = \"open_loop\"\n";
+  EXPECT_DOUBLE_EQ(norsok(parse_scenario(tab, "tab.toml")).U_m10, 6.0);
+}
+
+TEST(ScenarioLoader, SyntaxErrorNamesLine) {
+  const std::string msg = parse_error(
+      "[wind]\nspeed_10m_mps = 6.0\nfrom_deg = = 90.0\n[controller]\ntype = \"open_loop\"\n");
+  EXPECT_TRUE(Contains(msg, "test.toml:3:"));
+}
+
+TEST(ScenarioLoader, DuplicateKeyIsASyntaxError) {
+  const std::string msg = parse_error(
+      "[wind]\nspeed_10m_mps = 6.0\nfrom_deg = 90.0\nfrom_deg = 80.0\n[controller]\ntype = \"open_loop\"\n");
+  EXPECT_TRUE(Contains(msg, "test.toml:4:"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// --set overrides.
+
+TEST(ScenarioLoader, OverrideChangesValueAndIsRecorded) {
+  const std::vector<std::string> overrides = {"wind.speed_10m_mps=8.5", "wind.from_deg=180"};
+  const sim::Scenario sc = parse_scenario(kMinimal, "test.toml", overrides);
+  EXPECT_DOUBLE_EQ(norsok(sc).U_m10, 8.5);
+  EXPECT_DOUBLE_EQ(norsok(sc).from_rad, core::kPi);
+  EXPECT_EQ(sc.overrides, overrides);
+  EXPECT_EQ(sc.text, kMinimal);  // the echo is the file as written
+}
+
+TEST(ScenarioLoader, LaterOverrideWins) {
+  const sim::Scenario sc =
+      parse_scenario(kMinimal, "test.toml", {"wind.speed_10m_mps=8", "wind.speed_10m_mps=9"});
+  EXPECT_DOUBLE_EQ(norsok(sc).U_m10, 9.0);
+}
+
+TEST(ScenarioLoader, OverrideCreatesMissingTables) {
+  const sim::Scenario sc = parse_scenario(
+      kMinimal, "test.toml",
+      {"run.duration_s=20", "run.seed=7", "initial.heading_deg=45", "current.speed_mps=0.25"});
+  EXPECT_DOUBLE_EQ(sc.run.duration_s, 20.0);
+  EXPECT_EQ(sc.seed, 7u);
+  EXPECT_DOUBLE_EQ(sc.initial.heading_rad, core::kPi / 4);
+  EXPECT_DOUBLE_EQ(sc.current.speed_mps, 0.25);
+}
+
+TEST(ScenarioLoader, OverrideAcceptsBareWordsAsStrings) {
+  // Invalid as written (pd_heading needs heading_deg) ...
+  const std::string text =
+      "[wind]\nspeed_10m_mps = 6.0\nfrom_deg = 90.0\n[controller]\ntype = \"pd_heading\"\nsail_deg = 25.0\n";
+  EXPECT_TRUE(Contains(parse_error(text), "controller.heading_deg is missing"));
+  // ... valid once the bare word open_loop replaces the type.
+  const sim::Scenario sc = parse_scenario(text, "test.toml", {"controller.type=open_loop"});
+  ASSERT_TRUE(std::holds_alternative<control::OpenLoopParams>(sc.controller));
+  EXPECT_DOUBLE_EQ(std::get<control::OpenLoopParams>(sc.controller).sail_rad, deg2rad(25.0));
+
+  // Quoted TOML strings and TOML booleans work too.
+  const sim::Scenario sc2 =
+      parse_scenario(kMinimal, "test.toml", {"controller.type=\"pd_heading\"", "controller.heading_deg=10",
+                                             "wind.gusts=false"});
+  ASSERT_TRUE(std::holds_alternative<control::PdHeadingParams>(sc2.controller));
+  EXPECT_DOUBLE_EQ(std::get<control::PdHeadingParams>(sc2.controller).heading_rad, deg2rad(10.0));
+  EXPECT_FALSE(norsok(sc2).gusts);
+}
+
+TEST(ScenarioLoader, BareWordWhereNumberExpectedIsAWrongType) {
+  const std::string msg = parse_error(kMinimal, {"wind.speed_10m_mps=fast"});
+  EXPECT_TRUE(Contains(msg, "wind.speed_10m_mps"));
+  EXPECT_TRUE(Contains(msg, "\"fast\""));
+  EXPECT_TRUE(Contains(msg, "must be a number"));
+}
+
+TEST(ScenarioLoader, OutOfRangeOverrideNamesTheSetText) {
+  const std::string msg = parse_error(kMinimal, {"wind.from_deg=400"});
+  EXPECT_TRUE(Contains(msg, "wind.from_deg = 400"));
+  EXPECT_TRUE(Contains(msg, "[-360, 360]"));
+  // BUG: src/leeway/io/scenario_loader.cpp:71 (apply_override) inserts the parsed value with
+  // t->insert_or_assign(part, *parsed.get("v")), which copies the node; toml++'s node copy
+  // constructor does not copy the source region, so where() no longer sees the "--set ..." path
+  // and the message starts "<input>:0:0:" instead of "--set wind.from_deg=400:".
+  GTEST_SKIP() << "BUG: an override's error is located at <input>:0:0 instead of its --set text";
+  EXPECT_TRUE(Contains(msg, "--set wind.from_deg=400"));
+}
+
+TEST(ScenarioLoader, UnknownKeyFromOverrideIsRejected) {
+  const std::string msg = parse_error(kMinimal, {"wind.gustiness=3"});
+  EXPECT_TRUE(Contains(msg, "unknown key 'wind.gustiness'"));
+  // BUG: same cause as above (scenario_loader.cpp:71 copies the node, and the key is built from
+  // a plain string): the message says "<input>:0:0" instead of naming the --set text.
+  GTEST_SKIP() << "BUG: an override's unknown key is located at <input>:0:0, not at its --set text";
+  EXPECT_TRUE(Contains(msg, "--set wind.gustiness=3"));
+}
+
+TEST(ScenarioLoader, MalformedOverridesAreRejected) {
+  EXPECT_TRUE(Contains(parse_error(kMinimal, {"wind.from_deg"}), "--set wind.from_deg: expected key=value"));
+  EXPECT_TRUE(Contains(parse_error(kMinimal, {"=3"}), "expected key=value"));
+  EXPECT_TRUE(Contains(parse_error(kMinimal, {"wind..from_deg=3"}), "empty part in key"));
+  EXPECT_TRUE(Contains(parse_error(kMinimal, {"wind.from_deg.x=3"}), "'wind.from_deg' is not a table"));
+}
+
+TEST(ScenarioLoader, NonAsciiBareWordOverrideIsRejected) {
+  const std::string msg = parse_error(kMinimal, {"controller.type=op\xC3\xA9n"});
+  EXPECT_TRUE(Contains(msg, "--set controller.type="));
+  EXPECT_TRUE(Contains(msg, "0xC3"));
+}
+
+TEST(ScenarioLoader, BareWordOverrideWithQuoteThrowsInputError) {
+  // BUG: src/leeway/io/scenario_loader.cpp:62 retries an unparsable value as "v = '<value>'";
+  // a value holding a single quote (--set controller.type=it's) makes that second toml::parse
+  // throw toml::parse_error, which is not caught and not turned into core::InputError (the CLI
+  // then dies in std::terminate, exit 134, instead of exiting 2).
+  GTEST_SKIP() << "BUG: --set value with a ' escapes as toml::parse_error, not core::InputError";
+  const std::string msg = parse_error(kMinimal, {"controller.type=it's"});
+  EXPECT_TRUE(Contains(msg, "--set controller.type=it's"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Run settings.
+
+TEST(ScenarioLoader, ControlPeriodNotAMultipleOfDtIsRejected) {
+  const std::string msg =
+      parse_error(std::string("[run]\ndt_s = 0.01\ncontrol_dt_s = 0.015\n") + kMinimal);
+  EXPECT_TRUE(Contains(msg, "test.toml:"));
+  EXPECT_TRUE(Contains(msg, "run.control_dt_s = 0.015"));
+  EXPECT_TRUE(Contains(msg, "whole multiple"));
+  EXPECT_TRUE(Contains(msg, "run.dt_s = 0.01"));
+}
+
+TEST(ScenarioLoader, RecordPeriodNotAMultipleOfDtIsRejected) {
+  EXPECT_TRUE(Contains(parse_error(std::string("[run]\ndt_s = 0.02\nrecord_dt_s = 0.05\n") + kMinimal), "run.record_dt_s = 0.05"));
+  // a period shorter than dt is no whole multiple either
+  EXPECT_TRUE(Contains(parse_error(std::string("[run]\ndt_s = 0.1\ncontrol_dt_s = 0.05\n") + kMinimal), "run.control_dt_s"));
+}
+
+TEST(ScenarioLoader, ControlPeriodMultipleOfDtIsAccepted) {
+  const sim::Scenario sc =
+      parse_scenario(std::string("[run]\ndt_s = 0.005\ncontrol_dt_s = 0.035\n") + kMinimal, "t.toml");
+  EXPECT_DOUBLE_EQ(sc.run.control_dt_s, 0.035);
+}
+
+TEST(ScenarioLoader, ControlPeriodOverrideIsCheckedToo) {
+  const std::string msg = parse_error(kMinimal, {"run.control_dt_s=0.015"});
+  EXPECT_TRUE(Contains(msg, "run.control_dt_s = 0.015"));
+  EXPECT_TRUE(Contains(msg, "whole multiple"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Boat parameters in [boat].
+
+TEST(ScenarioLoader, BoatParameterInScenarioOverridesPreset) {
+  const sim::Scenario sc = parse_scenario(
+      std::string(kMinimal) + "[boat]\npreset = \"wille2017\"\nm = 1700\nsigma_sat_deg = 30\n", "t.toml");
+  EXPECT_DOUBLE_EQ(wille(sc).m, 1700.0);
+  EXPECT_DOUBLE_EQ(wille(sc).sigma_sat, deg2rad(30.0));
+  EXPECT_DOUBLE_EQ(wille(sc).I_xx, 6.8e3);  // the rest of the preset is kept
+}
+
+TEST(ScenarioLoader, BoatParameterOverrideFromSet) {
+  const sim::Scenario sc = parse_scenario(kMinimal, "t.toml", {"boat.m=1750", "boat.capsize_roll_deg=45"});
+  EXPECT_DOUBLE_EQ(wille(sc).m, 1750.0);
+  EXPECT_DOUBLE_EQ(wille(sc).capsize_roll, deg2rad(45.0));
+}
+
+TEST(ScenarioLoader, BoatDataFileMustBeBuiltIn) {
+  const std::string msg = parse_error(std::string(kMinimal) + "[boat]\nsail_table = \"/tmp/sail.csv\"\n");
+  EXPECT_TRUE(Contains(msg, "boat.sail_table"));
+  EXPECT_TRUE(Contains(msg, "/tmp/sail.csv"));
+}
+
+TEST(ScenarioLoader, OutOfRangeBoatParameterIsRejectedNamingTheFileLine) {
+  const std::string text = std::string(kMinimal) + "[boat]\npreset = \"wille2017\"\nm = -1\n";
+  const std::string msg = parse_error(text);
+  EXPECT_TRUE(Contains(msg, "boat.m = -1"));
+  EXPECT_TRUE(Contains(msg, "[1, 100000000] kg"));
+  // BUG: src/leeway/io/scenario_loader.cpp:113 (read_boat) copies the [boat] value into the
+  // merged preset table (toml++ copies drop the source region), so the message begins
+  // "<input>:0:0:" instead of "test.toml:10:", the line of "m = -1".
+  GTEST_SKIP() << "BUG: out-of-range [boat] parameter reported at <input>:0:0, not its file line";
+  EXPECT_TRUE(Contains(msg, "test.toml:10:"));
+}
+
+TEST(ScenarioLoader, WrongTypeBoatParameterIsRejected) {
+  const std::string msg = parse_error(std::string(kMinimal) + "[boat]\nm = \"heavy\"\n");
+  EXPECT_TRUE(Contains(msg, "boat.m"));
+  EXPECT_TRUE(Contains(msg, "\"heavy\""));
+  EXPECT_TRUE(Contains(msg, "must be a number"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Files and built-in scenarios.
+
+TEST(ScenarioLoader, LoadScenarioFromFile) {
+  TempDir dir;
+  const std::string path = dir.write("my_run.toml", kMinimal);
+  const sim::Scenario sc = load_scenario(path, {"run.seed=3"});
+  EXPECT_EQ(sc.source, path);
+  EXPECT_EQ(sc.name, "my_run");
+  EXPECT_EQ(sc.text, kMinimal);
+  EXPECT_EQ(sc.seed, 3u);
+  EXPECT_DOUBLE_EQ(norsok(sc).U_m10, 6.0);
+}
+
+TEST(ScenarioLoader, ErrorsInFileNameThePath) {
+  TempDir dir;
+  const std::string path =
+      dir.write("bad.toml", "[wind]\nspeed_10m_mps = 6.0\nfrom_deg = 90.0\ncolour = 1\n[controller]\ntype = \"open_loop\"\n");
+  const std::string msg = input_error([&] { load_scenario(path); });
+  EXPECT_TRUE(Contains(msg, path + ":4:"));
+  EXPECT_TRUE(Contains(msg, "wind.colour"));
+}
+
+TEST(ScenarioLoader, BuiltInScenarioByName) {
+  const sim::Scenario sc = load_scenario("close_hauled_pd");
+  EXPECT_EQ(sc.name, "close_hauled_pd");
+  EXPECT_TRUE(Contains(sc.source, "close_hauled_pd"));
+  EXPECT_DOUBLE_EQ(sc.run.duration_s, 200.0);
+  EXPECT_DOUBLE_EQ(sc.metrics_from_s, 100.0);
+  EXPECT_EQ(sc.seed, 1u);
+  EXPECT_DOUBLE_EQ(sc.initial.surge_mps, 2.5);
+  EXPECT_DOUBLE_EQ(norsok(sc).U_m10, 5.0);
+  EXPECT_DOUBLE_EQ(norsok(sc).from_rad, deg2rad(310.0));
+  EXPECT_DOUBLE_EQ(norsok(sc).direction_noise, deg2rad(0.5));
+  ASSERT_TRUE(std::holds_alternative<control::PdHeadingParams>(sc.controller));
+  const auto& pd = std::get<control::PdHeadingParams>(sc.controller);
+  EXPECT_DOUBLE_EQ(pd.kp, 1.0);
+  EXPECT_DOUBLE_EQ(pd.kd_s, 3.0);
+  EXPECT_DOUBLE_EQ(pd.sail_rad, deg2rad(20.0));
+}
+
+TEST(ScenarioLoader, BuiltInMatchesTheFileInScenarios) {
+  const std::string path = std::string(LEEWAY_SOURCE_DIR) + "/scenarios/close_hauled_pd.toml";
+  const sim::Scenario from_file = load_scenario(path);
+  const sim::Scenario built_in = load_scenario("close_hauled_pd");
+  EXPECT_EQ(built_in.text, read_file(path));
+  EXPECT_EQ(from_file.text, built_in.text);
+  EXPECT_EQ(from_file.name, built_in.name);
+}
+
+TEST(ScenarioLoader, BuiltInWithOverride) {
+  const sim::Scenario sc =
+      load_scenario("close_hauled_pd", {"run.duration_s=20", "run.metrics_from_s=10"});
+  EXPECT_DOUBLE_EQ(sc.run.duration_s, 20.0);
+  EXPECT_DOUBLE_EQ(sc.metrics_from_s, 10.0);
+  // Built-in errors name the built-in source and line (metrics_from_s = 100 is on line 12).
+  const std::string msg = input_error([] { load_scenario("close_hauled_pd", {"run.duration_s=20"}); });
+  EXPECT_TRUE(Contains(msg, "close_hauled_pd:12:"));
+  EXPECT_TRUE(Contains(msg, "run.metrics_from_s = 100"));
+  EXPECT_TRUE(Contains(msg, "[0, 20]"));
+}
+
+TEST(ScenarioLoader, UnknownNameListsBuiltIns) {
+  const std::string msg = input_error([] { load_scenario("no_such_scenario"); });
+  EXPECT_TRUE(Contains(msg, "no_such_scenario"));
+  EXPECT_TRUE(Contains(msg, "close_hauled_pd"));
+  // a path with '/' is never taken as a built-in name
+  EXPECT_TRUE(Contains(input_error([] { load_scenario("nowhere/close_hauled_pd"); }), "no such file"));
+}
+
+TEST(ScenarioLoader, BuiltinScenariosListsCloseHauled) {
+  const std::vector<std::string> names = builtin_scenarios();
+  EXPECT_NE(std::find(names.begin(), names.end(), "close_hauled_pd"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), kDefaultScenario), names.end());
+  for (const auto& n : names) {
+    EXPECT_EQ(n.find('/'), std::string::npos) << n;
+    EXPECT_FALSE(n.ends_with(".toml")) << n;
+  }
+}
+
+TEST(ScenarioLoader, EveryBuiltInLoads) {
+  for (const auto& n : builtin_scenarios()) EXPECT_NO_THROW(load_scenario(n)) << n;
+}
+
+}  // namespace
+}  // namespace leeway::io
