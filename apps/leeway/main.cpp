@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
   run->add_option("scenario", scenario,
                   "Scenario file, or the name of a built-in scenario (default: " +
                       std::string(leeway::io::kDefaultScenario) + ")");
-  run->add_option("--set", overrides, "Override a scenario value: key=value (repeatable), e.g. wind.from_deg=300");
+  run->add_option("--set", overrides, "Override a scenario value: key=value (repeatable), e.g. wind.from_deg=300")
+      ->allow_extra_args(false);  // one key=value per --set: a scenario file may follow
   run->add_option("--out", out_dir, "Output folder (default: out)");
 
   auto* list = app.add_subcommand("scenarios", "List the built-in scenarios");

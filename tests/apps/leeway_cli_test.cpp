@@ -199,12 +199,6 @@ TEST_F(LeewayCli, ScenarioFileAfterSetOptionIsStillTheScenario) {
   const std::string file = write("mine.toml", scenario_with());
   // the scenario before --set works
   ASSERT_EQ(leeway("run " + quote(file) + " --set run.duration_s=3 --out a").exit_code, 0);
-  // BUG: apps/leeway/main.cpp:66 declares --set as a plain vector option, which CLI11 lets
-  // swallow every following positional argument: "leeway run --set run.duration_s=3 FILE" takes
-  // FILE as a second override and fails with "--set FILE: expected key=value" (exit 2).
-  // Restricting the option to one value per flag (->expected(1) / ->allow_extra_args(false))
-  // would fix it.
-  GTEST_SKIP() << "BUG: a scenario file given after --set is taken as another --set value";
   const Result r = leeway("run --set run.duration_s=3 " + quote(file) + " --out b");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slurp(dir_ / "a" / "trajectory.csv"), slurp(dir_ / "b" / "trajectory.csv"));
@@ -264,10 +258,6 @@ TEST_F(LeewayCli, OutOfRangeOverrideExitsTwo) {
 }
 
 TEST_F(LeewayCli, OverrideWithQuoteExitsTwo) {
-  // BUG: src/leeway/io/scenario_loader.cpp:62: the bare-string retry "v = '<value>'" throws an
-  // uncaught toml::parse_error for a value holding "'"; apps/leeway/main.cpp catches only
-  // InputError and filesystem_error, so leeway dies in std::terminate (SIGABRT, exit 134).
-  GTEST_SKIP() << "BUG: --set controller.type=it's aborts (exit 134) instead of exiting 2";
   const Result r = leeway("run --set " + quote("controller.type=it's") + " --out o");
   EXPECT_EQ(r.exit_code, 2);
 }

@@ -258,11 +258,6 @@ TEST(ScenarioLoader, UnknownKeyInBoatNamesSourceLineAndDottedKey) {
   const std::string msg = parse_error(text);
   EXPECT_TRUE(Contains(msg, "unknown key"));
   EXPECT_TRUE(Contains(msg, "boat.mass"));
-  // BUG: src/leeway/io/scenario_loader.cpp:113 (read_boat) copies every [boat] key into the
-  // merged preset table with merged.insert_or_assign(k.str(), v); the key is rebuilt from a
-  // string and toml++'s node copy constructor drops the source region, so the message says
-  // "<input>:0:0: unknown key 'boat.mass'" instead of "test.toml:11:".
-  GTEST_SKIP() << "BUG: unknown [boat] key reported at <input>:0:0, not at its file line";
   EXPECT_TRUE(Contains(msg, "test.toml:11:"));
 }
 
@@ -464,20 +459,12 @@ TEST(ScenarioLoader, OutOfRangeOverrideNamesTheSetText) {
   const std::string msg = parse_error(kMinimal, {"wind.from_deg=400"});
   EXPECT_TRUE(Contains(msg, "wind.from_deg = 400"));
   EXPECT_TRUE(Contains(msg, "[-360, 360]"));
-  // BUG: src/leeway/io/scenario_loader.cpp:71 (apply_override) inserts the parsed value with
-  // t->insert_or_assign(part, *parsed.get("v")), which copies the node; toml++'s node copy
-  // constructor does not copy the source region, so where() no longer sees the "--set ..." path
-  // and the message starts "<input>:0:0:" instead of "--set wind.from_deg=400:".
-  GTEST_SKIP() << "BUG: an override's error is located at <input>:0:0 instead of its --set text";
   EXPECT_TRUE(Contains(msg, "--set wind.from_deg=400"));
 }
 
 TEST(ScenarioLoader, UnknownKeyFromOverrideIsRejected) {
   const std::string msg = parse_error(kMinimal, {"wind.gustiness=3"});
   EXPECT_TRUE(Contains(msg, "unknown key 'wind.gustiness'"));
-  // BUG: same cause as above (scenario_loader.cpp:71 copies the node, and the key is built from
-  // a plain string): the message says "<input>:0:0" instead of naming the --set text.
-  GTEST_SKIP() << "BUG: an override's unknown key is located at <input>:0:0, not at its --set text";
   EXPECT_TRUE(Contains(msg, "--set wind.gustiness=3"));
 }
 
@@ -495,11 +482,6 @@ TEST(ScenarioLoader, NonAsciiBareWordOverrideIsRejected) {
 }
 
 TEST(ScenarioLoader, BareWordOverrideWithQuoteThrowsInputError) {
-  // BUG: src/leeway/io/scenario_loader.cpp:62 retries an unparsable value as "v = '<value>'";
-  // a value holding a single quote (--set controller.type=it's) makes that second toml::parse
-  // throw toml::parse_error, which is not caught and not turned into core::InputError (the CLI
-  // then dies in std::terminate, exit 134, instead of exiting 2).
-  GTEST_SKIP() << "BUG: --set value with a ' escapes as toml::parse_error, not core::InputError";
   const std::string msg = parse_error(kMinimal, {"controller.type=it's"});
   EXPECT_TRUE(Contains(msg, "--set controller.type=it's"));
 }
@@ -562,10 +544,6 @@ TEST(ScenarioLoader, OutOfRangeBoatParameterIsRejectedNamingTheFileLine) {
   const std::string msg = parse_error(text);
   EXPECT_TRUE(Contains(msg, "boat.m = -1"));
   EXPECT_TRUE(Contains(msg, "[1, 100000000] kg"));
-  // BUG: src/leeway/io/scenario_loader.cpp:113 (read_boat) copies the [boat] value into the
-  // merged preset table (toml++ copies drop the source region), so the message begins
-  // "<input>:0:0:" instead of "test.toml:10:", the line of "m = -1".
-  GTEST_SKIP() << "BUG: out-of-range [boat] parameter reported at <input>:0:0, not its file line";
   EXPECT_TRUE(Contains(msg, "test.toml:10:"));
 }
 

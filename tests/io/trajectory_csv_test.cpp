@@ -212,11 +212,6 @@ TEST(TrajectoryCsv, CompassAnglesJustBelowFullTurnStayBelow360) {
   ASSERT_LT(o.heading_rad, 2 * core::kPi);
   const Csv csv = parse(to_csv(rec));
   ASSERT_EQ(csv.rows.size(), 1u);
-  // BUG: src/leeway/io/trajectory_csv.cpp:27-30 prints rad2deg(heading) with {:.4f} after the
-  // wrap to [0, 2 pi), so 359.99999994 deg is written "360.0000", outside the promised [0, 360)
-  // (trajectory_csv.hpp: "compass angles in [0, 360)"); the same holds for course_deg and
-  // true_wind_from_deg. Wrapping the rounded value (or rounding before the wrap) would fix it.
-  GTEST_SKIP() << "BUG: compass angle within 5e-5 deg below 360 is written as 360.0000";
   EXPECT_LT(csv.at(0, "heading_deg"), 360.0);
   EXPECT_LT(csv.at(0, "course_deg"), 360.0);
   EXPECT_LT(csv.at(0, "true_wind_from_deg"), 360.0);

@@ -28,7 +28,15 @@ inline double wrap_pi(double a) {
 inline double wrap_2pi(double a) {
   double w = std::fmod(a, 2.0 * kPi);
   if (w < 0.0) w += 2.0 * kPi;
-  return w;
+  return w < 2.0 * kPi ? w : 0.0;  // -1e-17 + 2 pi rounds to 2 pi
+}
+
+// A compass bearing in degrees for printing with `decimals` decimals: in [0, 360) after
+// rounding, so 359.99999 never prints as 360.
+inline double compass_deg(double rad, int decimals) {
+  const double d = rad2deg(wrap_2pi(rad));
+  const double half_ulp = 0.5 * std::pow(10.0, -decimals);
+  return d >= 360.0 - half_ulp ? 0.0 : d;
 }
 
 // Sign with sign(0) = 0, as used by the papers' control laws.

@@ -57,9 +57,21 @@ void apply_override(toml::table& root, const std::string& text) {
   try {
     parsed = toml::parse("v = " + value, source);
   } catch (const toml::parse_error&) {
-    // Not a TOML value: take it as a bare string (controller.type=open_loop).
+    // Not a TOML value: take it as a bare string (controller.type=open_loop), escaped so that
+    // quotes and backslashes in it stay part of the string.
     require_ascii(value, source);
-    parsed = toml::parse("v = '" + value + "'", source);
+    std::string quoted = "\"";
+    for (char ch : value) {
+      if (ch == '"' || ch == '\\') quoted += '\\';
+      quoted += ch;
+    }
+    quoted += '"';
+    try {
+      parsed = toml::parse("v = " + quoted, source);
+    } catch (const toml::parse_error& e) {
+      throw core::InputError(fmt::format("{}: the value is neither TOML nor a plain word ({})",
+                                         source, e.description()));
+    }
   }
   toml::table* t = &root;
   std::size_t start = 0;
@@ -68,7 +80,11 @@ void apply_override(toml::table& root, const std::string& text) {
     const std::string part = key.substr(start, dot - start);
     if (part.empty()) throw core::InputError(source + ": empty part in key '" + key + "'");
     if (dot == std::string::npos) {
-      t->insert_or_assign(part, *parsed.get("v"));
+      // The key gets the override's source too, so an unknown key names the --set text; the
+      // value is moved, as a copy would drop its source region.
+      toml::node& value_node = *parsed.get("v");
+      const toml::source_region region = value_node.source();
+      t->insert_or_assign(toml::key(part, region), std::move(value_node));
       return;
     }
     toml::node* next = t->get(part);
@@ -89,7 +105,10 @@ std::string embedded_data_path(TomlReader& r, const std::string& key) {
                                      where(r.node(key)->source()), r.dotted(key), path));
 }
 
-sim::BoatParams read_boat(TomlReader boat, std::string& preset_name) {
+// `boat_table` is the scenario's [boat], moved in so its entries keep their file positions
+// (toml++ copies drop them).
+sim::BoatParams read_boat(toml::table boat_table, std::string& preset_name) {
+  TomlReader boat(boat_table, "boat");
   const std::string model = boat.string("model", {"wille4dof"}, "wille4dof");
   preset_name = boat.string("preset", {}, "wille2017");
   const std::string preset_path = std::string(kBoatDir) + preset_name + ".toml";
@@ -109,10 +128,11 @@ sim::BoatParams read_boat(TomlReader boat, std::string& preset_name) {
   }
   // The preset, then every other key of [boat] on top of it.
   toml::table merged = parse_toml(preset_text, preset_path);
-  for (auto&& [k, v] : boat.raw())
-    if (k.str() != "model" && k.str() != "preset") merged.insert_or_assign(k.str(), v);
+  for (auto&& [k, v] : boat_table)
+    if (k.str() != "model" && k.str() != "preset") merged.insert_or_assign(k, std::move(v));
 
   TomlReader r(merged, "boat");
+  r.mark_read({"model", "preset"});
   boat::wille4dof::Params p{};
   for (const auto& s : boat::wille4dof::param_specs()) {
     const double v = r.number(s.key, s.min, s.max, s.unit);
@@ -210,7 +230,11 @@ sim::RunSettings read_run(TomlReader& r) {
   try {
     sim::validate(s);
   } catch (const core::InputError& e) {
-    throw core::InputError(where(r.raw().source()) + ": " + e.what());
+    const char* keys[] = {"control_dt_s", "record_dt_s", "dt_s", "duration_s"};
+    const toml::node* at = nullptr;
+    for (const char* k : keys)
+      if (!at && std::string(e.what()).find(std::string("run.") + k) != std::string::npos) at = r.node(k);
+    throw core::InputError((at ? where(at->source()) : where(r.raw().source())) + ": " + e.what());
   }
   return s;
 }
@@ -239,7 +263,13 @@ sim::Scenario parse_scenario(std::string_view text, const std::string& source,
     sc.metrics_from_s = run.number("metrics_from_s", 0, sc.run.duration_s, "s", 0.0);
     run.reject_unknown();
   }
-  sc.boat = read_boat(r.table("boat"), sc.boat_preset);
+  {
+    toml::table boat_table;
+    if (toml::table* b = root.get_as<toml::table>("boat")) boat_table = std::move(*b);
+    else r.table("boat");  // reports a [boat] that is not a table
+    r.mark_read({"boat"});
+    sc.boat = read_boat(std::move(boat_table), sc.boat_preset);
+  }
   sc.initial = read_initial(r.table("initial"));
   sc.wind = read_wind(r.table("wind", true));
   sc.current = read_current(r.table("current"));
@@ -252,7 +282,7 @@ sim::BoatParams load_boat_preset(const std::string& name) {
   toml::table boat;
   boat.insert("preset", name);
   std::string preset;
-  return read_boat(TomlReader(boat, "boat"), preset);
+  return read_boat(std::move(boat), preset);
 }
 
 std::vector<std::string> builtin_scenarios() {

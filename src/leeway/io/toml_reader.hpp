@@ -3,6 +3,7 @@
 // unread are errors. Messages name the file, line and column, the dotted key, the value and what
 // is allowed.
 
+#include <initializer_list>
 #include <optional>
 #include <set>
 #include <string>
@@ -36,6 +37,8 @@ class TomlReader {
   // A sub-table; an empty one when absent and optional.
   TomlReader table(const std::string& key, bool required = false);
 
+  // Counts keys as read that another part of the loader handles.
+  void mark_read(std::initializer_list<const char*> keys) { read_.insert(keys.begin(), keys.end()); }
   // Throws InputError for the first key never read, listing the keys this table knows.
   void reject_unknown() const;
   const std::string& path() const { return path_; }

@@ -26,13 +26,13 @@ void write_trajectory_csv(std::ostream& out, const sim::Recording& rec) {
     fmt::print(out,
                "{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{:.4f},{:.4f},"
                "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n",
-               o.t_s, o.north_m, o.east_m, rad2deg(o.heading_rad), rad2deg(o.course_rad),
+               o.t_s, o.north_m, o.east_m, core::compass_deg(o.heading_rad, 4), core::compass_deg(o.course_rad, 4),
                rad2deg(boat::drift_angle(o)), o.speed_over_ground_mps, o.surge_mps, o.sway_mps,
                std::hypot(o.surge_water_mps, o.sway_water_mps), rad2deg(o.roll_rad),
                rad2deg(o.roll_rate_rps), rad2deg(o.yaw_rate_rps), rad2deg(o.rudder_rad),
                rad2deg(o.sail_rad), rad2deg(row.command.rudder_rad), rad2deg(row.command.sail_rad),
                o.apparent_wind_speed_mps, rad2deg(o.apparent_wind_angle_rad),
-               o.true_wind_speed_mps, rad2deg(o.true_wind_from_rad));
+               o.true_wind_speed_mps, core::compass_deg(o.true_wind_from_rad, 4));
   }
 }
 

@@ -32,7 +32,7 @@ struct InitialConditions {
 };
 
 struct Scenario {
-  std::string source;          // file it came from, or "built-in: NAME"
+  std::string source;          // file it came from, or "built-in:NAME"
   std::string name;            // short name for output
   std::string text;            // the scenario as loaded, for the summary's echo
   std::vector<std::string> overrides;  // the --set key=value strings applied on top

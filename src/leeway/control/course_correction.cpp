@@ -1,0 +1,35 @@
+#include "leeway/control/course_correction.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "leeway/core/angles.hpp"
+
+namespace leeway::control {
+
+double drift_correction(const HeadingFl& fl, const ModelView& view, double lambda_dot,
+                        const CourseCorrectionParams& c) {
+  namespace w4 = boat::wille4dof;
+  const auto& m = fl.model();
+  const auto& P = m.params();
+  const auto& s = view.state;
+  const core::Vec2 nu_r = w4::relative_velocity(s, view.env);
+  const auto S = w4::sail_load(m, s, lambda_dot, view.env).F;
+  const auto R = w4::rudder_load(m, s, nu_r).F;
+  double F_U;
+  if (c.force == UnwantedForce::kPaper) {
+    F_U = -S[1] - R[1];  // eq 57
+  } else {
+    const auto D = w4::hull_damping(m, nu_r, s.p, s.r);
+    const double beta = std::atan2(s.v * std::cos(s.phi), s.u);  // eq 45
+    F_U = (S[0] + R[0] - D[0]) * std::cos(beta - core::kPi / 2) +
+          (S[1] + R[1] - D[1]) * std::sin(beta - core::kPi / 2);  // eq 56
+  }
+  const double speed2 = std::max(s.u * s.u + s.v * s.v, c.min_speed_mps * c.min_speed_mps);
+  const double C_L0 = lift_slope(m.keel(), std::sqrt(speed2), P.nu_w, fl.gains().linearisation_rad);
+  const double alpha_k = 2.0 * F_U / (P.rho_w * P.A_k * C_L0 * speed2);  // eq 58
+  const double beta_b = -alpha_k * std::cos(s.phi);                        // eq 59
+  return std::clamp(beta_b, -c.limit_rad, c.limit_rad);
+}
+
+}  // namespace leeway::control

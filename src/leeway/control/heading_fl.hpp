@@ -1,0 +1,50 @@
+#pragma once
+// The feedback-linearising heading controller of paper 1, section 3.1 (eqs 46-51). Model-based:
+// it keeps its own copy of the boat and evaluates the boat's public force functions on what the
+// sensors report, so plant and controller may differ on purpose.
+
+#include "leeway/boat/observation.hpp"
+#include "leeway/boat/wille4dof.hpp"
+
+namespace leeway::control {
+
+struct HeadingFlGains {
+  double K_p = 3e5;  // moment per heading error (N m / rad), Appendix A
+  double K_d = 1e6;  // moment per yaw rate (N m s / rad), Appendix A
+  // Eq 49 linearises lift about zero: the slope C_L0 is the secant from 0 to this angle of the
+  // controller's own (aspect-ratio corrected) rudder and keel polars at the present Re (rad).
+  double linearisation_rad = 0.0872664626;  // 5 deg
+};
+
+// The boat's state and environment as the controller's model reconstructs them from sensors.
+struct ModelView {
+  boat::wille4dof::State state;
+  env::EnvSample env;
+};
+ModelView model_view(const boat::Observation& obs);
+
+// C_L0 of eq 49: lift-curve slope (1/rad) of `foil` at inflow speed V in fluid of viscosity nu.
+double lift_slope(const foil::Foil& foil, double speed_mps, double nu, double linearisation_rad);
+
+class HeadingFl {
+ public:
+  HeadingFl(boat::wille4dof::Params model, const HeadingFlGains& gains);
+
+  // Desired rudder moment R_psi_d of eq 48 for heading error e1 (rad, wrapped) and e2 = r,
+  // cancelling the sail and keel yaw moments and the Munk moment of the design model (eq 11).
+  // lambda_dot is the boom rate the controller expects (rad/s).
+  double desired_moment(const ModelView& view, double e1, double lambda_dot) const;
+
+  // Rudder angle sigma of eq 51 that makes the linearised rudder give moment R (N m); wrapped to
+  // [-pi, pi) and limited to the rudder's saturation.
+  double rudder_for_moment(const ModelView& view, double R) const;
+
+  const boat::wille4dof::Model& model() const { return model_; }
+  const HeadingFlGains& gains() const { return gains_; }
+
+ private:
+  boat::wille4dof::Model model_;
+  HeadingFlGains gains_;
+};
+
+}  // namespace leeway::control
