@@ -100,10 +100,6 @@ TEST(ParseCsv, TextColumnsAreSkippedAndMayHoldCommas) {
 }
 
 TEST(ParseCsv, RowsCountsRowsWhenFirstColumnIsText) {
-  // BUG: src/leeway/core/csv_table.hpp, CsvTable::rows() (line 21) returns
-  // columns.front().size(), but parse_csv leaves text columns empty, so a table whose first
-  // column is a text column reports 0 rows however many it has.
-  GTEST_SKIP() << "BUG: CsvTable::rows() is 0 when the first column is a text column";
   const CsvTable t = parse_csv("name,x\nfoo,1\nbar,2\n", "names.csv", {"name"});
   EXPECT_EQ(t.column("x").size(), 2u);
   EXPECT_EQ(t.rows(), 2u);

@@ -211,17 +211,6 @@ TEST(Grid, RejectsBadNodesAndNamesTheGrid) {
 }
 
 TEST(Grid, WeightStaysInUnitIntervalJustBelowABucketEdgeNode) {
-  // BUG: src/leeway/core/interp.cpp, Grid::locate (lines 38-45): the bucket index
-  // k = (x - x0) * inv_bucket_width is computed with a rounding different from the bucket edges
-  // x0 + k / inv_bucket_width used in the constructor (line 31). When a node sits on a bucket
-  // edge, x one ulp below that node can land in the bucket whose first segment starts AT the
-  // node, and the forward-only scan never steps back: locate returns the segment to the right
-  // of x with a weight of -2.5e-15, against the documented weight in [0, 1] (binary-search
-  // locate() gives the left segment with weight 1). Example: the sail table's 5-degree grid,
-  // x = nextafter(deg2rad(105), 0) gives {21, -2.54e-15} instead of {20, 1}. Values move by
-  // ~1e-16 only (the interpolant is continuous), but any caller relying on the contract breaks.
-  // A backward step (`while (i > 0 && x < x_[i]) --i;`) fixes it.
-  GTEST_SKIP() << "BUG: Grid::locate returns a negative weight just below a node on a bucket edge";
   std::vector<double> sail;
   for (int a = 0; a <= 180; a += 5) sail.push_back(deg2rad(a));
   const Grid g(sail);

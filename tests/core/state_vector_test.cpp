@@ -79,13 +79,6 @@ struct Mixed {
 };
 
 TEST(StateVector, ConceptRejectsStructsWithNonDoubleMembers) {
-  // BUG: src/leeway/core/state_vector.hpp, concept DoubleStruct (lines 15-17) checks only
-  // trivially-copyable, standard-layout, size a multiple of 8 and alignment 8. It accepts
-  // struct { double a; float b; float c; } (and { double a; int n; }, padding included), whose
-  // floats axpy would then add as the bits of one double: the documented contract "a struct
-  // whose every member is a double" is not enforced, so a State with an int or float field would
-  // silently be integrated wrongly instead of failing to compile.
-  GTEST_SKIP() << "BUG: DoubleStruct accepts structs with float/int members";
   EXPECT_FALSE(DoubleStruct<Mixed>);
 }
 

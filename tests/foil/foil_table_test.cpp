@@ -276,12 +276,6 @@ TEST(FoilTable, RejectsDecreasingReynoldsAndMissingColumns) {
 }
 
 TEST(FoilTable, RejectsAsymmetricTableWhoseEndsDisagree) {
-  // BUG: src/leeway/foil/foil_table.cpp, FoilTable::from_csv (lines 44-57) checks that an
-  // asymmetric block covers -180..180 deg but not that its rows at -180 and +180 deg (the same
-  // angle) agree. A table with cl(-180) = 0.3 and cl(+180) = -0.3 is accepted, and at() then
-  // jumps by 0.6 across +-180 deg (at(pi) even returns the -180 row, since wrap_pi maps pi to
-  // -pi), breaking the continuity the lookup promises for any alpha.
-  GTEST_SKIP() << "BUG: asymmetric foil tables with cl/cd(-180) != cl/cd(+180) are accepted";
   error_of("alpha_deg,cl,cd\n-180,0.3,0.1\n0,0.3,0.02\n180,-0.3,0.1\n", "ends.csv");
 }
 

@@ -4,16 +4,18 @@
 
 #include <variant>
 
+#include "leeway/control/course_control.hpp"
 #include "leeway/control/open_loop.hpp"
 #include "leeway/control/pd_heading.hpp"
 
 namespace leeway::control {
 
-using ControllerParams = std::variant<OpenLoopParams, PdHeadingParams>;
+using ControllerParams = std::variant<OpenLoopParams, PdHeadingParams, CourseControlParams>;
 
 // The controller type built from a parameter type.
 template <class P> struct ControllerFor;
 template <> struct ControllerFor<OpenLoopParams> { using type = OpenLoop; };
 template <> struct ControllerFor<PdHeadingParams> { using type = PdHeading; };
+template <> struct ControllerFor<CourseControlParams> { using type = CourseControl; };
 
 }  // namespace leeway::control

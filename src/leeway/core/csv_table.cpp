@@ -84,6 +84,7 @@ CsvTable parse_csv(std::string_view text, const std::string& source,
                                      table.names[j], cell));
       table.columns[j].push_back(value);
     }
+    ++table.row_count;
   }
   if (table.names.empty()) throw InputError(source + ": no header line");
   return table;

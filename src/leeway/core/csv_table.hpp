@@ -16,7 +16,8 @@ struct CsvTable {
 
   // The column called `name`; throws InputError naming the file and the columns it has.
   const std::vector<double>& column(std::string_view name) const;
-  std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }
+  std::size_t rows() const { return row_count; }
+  std::size_t row_count = 0;                 // data lines read
 };
 
 // Parses `text`; errors name `source` and the line. Non-numeric cells are rejected, except in

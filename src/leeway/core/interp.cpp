@@ -40,6 +40,8 @@ GridPosition Grid::locate(double x) const {
   if (x >= x_.back()) return {n - 2, 1.0};
   const auto k = static_cast<std::size_t>((x - x_.front()) * inv_bucket_width_);
   std::size_t i = bucket_segment_[std::min(k, bucket_segment_.size() - 1)];
+  // Bucket edges and the bucket index round differently: the scan may need to go either way.
+  while (i > 0 && x < x_[i]) --i;
   while (i + 2 < n && x >= x_[i + 1]) ++i;
   return {i, (x - x_[i]) / (x_[i + 1] - x_[i])};
 }

@@ -7,13 +7,27 @@
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
+#include <utility>
 
 namespace leeway::core {
 
-// A struct whose every member is a double: trivially copyable and a whole number of doubles.
+namespace detail {
+// True when S can be brace-initialised from N doubles without narrowing: with N = sizeof(S) / 8
+// that rules out members of any other arithmetic type (a float or int member would narrow).
+template <class S, std::size_t... I>
+constexpr bool braces_from_doubles(std::index_sequence<I...>) {
+  // `d` is not a constant expression, so double -> float counts as narrowing.
+  return requires(double d) { S{(static_cast<void>(I), d)...}; };
+}
+}  // namespace detail
+
+// A struct whose every member is a double: trivially copyable, a whole number of doubles, and
+// brace-initialisable from that many doubles.
 template <class S>
 concept DoubleStruct = std::is_trivially_copyable_v<S> && std::is_standard_layout_v<S> &&
-                       sizeof(S) % sizeof(double) == 0 && alignof(S) == alignof(double);
+                       std::is_aggregate_v<S> && sizeof(S) % sizeof(double) == 0 &&
+                       alignof(S) == alignof(double) &&
+                       detail::braces_from_doubles<S>(std::make_index_sequence<sizeof(S) / sizeof(double)>{});
 
 template <DoubleStruct S>
 using AsArray = std::array<double, sizeof(S) / sizeof(double)>;

@@ -59,6 +59,11 @@ FoilTable FoilTable::from_csv(const core::CsvTable& csv) {
           csv.source, t.reynolds_[b], t.symmetric_ ? 0 : -180, core::rad2deg(a_block.front()),
           core::rad2deg(a_block.back())));
     s.alpha_rad = core::Grid(a_block, "foil table alpha_deg");
+    if (!t.symmetric_ && (std::abs(s.cl.front() - s.cl.back()) > 1e-12 ||
+                          std::abs(s.cd.front() - s.cd.back()) > 1e-12))
+      throw core::InputError(fmt::format(
+          "{}: -180 and +180 deg are the same angle, but at Re {} cl is {} and {}, cd {} and {}",
+          csv.source, t.reynolds_[b], s.cl.front(), s.cl.back(), s.cd.front(), s.cd.back()));
     if (t.symmetric_ && (std::abs(s.cl.front()) > 1e-12 || std::abs(s.cl.back()) > 1e-12))
       throw core::InputError(fmt::format(
           "{}: a symmetric foil needs cl = 0 at 0 and 180 deg (Re {}: {} and {})", csv.source,

@@ -201,14 +201,49 @@ env::CurrentParams read_current(TomlReader r) {
   return c;
 }
 
-control::ControllerParams read_controller(TomlReader r) {
-  const std::string type = r.string("type", {"open_loop", "pd_heading"});
+// Numeric boat parameters from `r` on top of `p`, each checked against its spec.
+void override_params(boat::wille4dof::Params& p, TomlReader& r) {
+  for (const auto& s : boat::wille4dof::param_specs())
+    if (r.has(s.key)) {
+      const double v = r.number(s.key, s.min, s.max, s.unit);
+      p.*(s.member) = s.degrees ? core::deg2rad(v) : v;
+    }
+  r.reject_unknown();
+}
+
+control::CourseControlParams read_course_control(TomlReader& r, const sim::BoatParams& plant) {
+  control::CourseControlParams c;
+  c.course_rad = r.degrees("course_deg", -360, 360);
+  const std::string mode = r.string("mode", {"heading", "course", "course_drag"}, "course");
+  c.mode = mode == "heading"  ? control::CourseMode::kHeading
+           : mode == "course" ? control::CourseMode::kCourse
+                              : control::CourseMode::kCourseWithDrag;
+  c.gains.K_p = r.number("K_p", 0, 1e9, "N m/rad", 3e5);
+  c.gains.K_d = r.number("K_d", 0, 1e10, "N m s/rad", 1e6);
+  c.gains.linearisation_rad = r.degrees("linearisation_deg", 0.5, 15, 5.0);
+  c.correction.limit_rad = r.degrees("correction_limit_deg", 0, 45, 10.0);
+  c.correction.min_speed_mps = r.number("correction_min_speed_mps", 1e-3, 5, "m/s", 0.05);
+  c.correction_filter_s = r.number("correction_filter_s", 0, 1000, "s", 5.0);
+  c.sail.heel_limit_rad = r.degrees("sail_heel_limit_deg", 0, 80, 20.0);
+  c.sail.ease_gain = r.number("sail_ease_gain", 0, 100, "rad/rad", 2.0);
+  c.sail.search_step_rad = r.degrees("sail_search_step_deg", 0.01, 5, 0.5);
+  // The controller's boat: the plant's, with [controller.model] on top (robustness studies).
+  c.model = std::get<boat::wille4dof::Params>(plant);
+  TomlReader model = r.table("model");
+  override_params(c.model, model);
+  return c;
+}
+
+control::ControllerParams read_controller(TomlReader r, const sim::BoatParams& plant) {
+  const std::string type = r.string("type", {"open_loop", "pd_heading", "course_control"});
   control::ControllerParams out;
   if (type == "open_loop") {
     control::OpenLoopParams c;
     c.rudder_rad = r.degrees("rudder_deg", -90, 90, 0.0);
     c.sail_rad = r.degrees("sail_deg", -180, 180, 0.0);
     out = c;
+  } else if (type == "course_control") {
+    out = read_course_control(r, plant);
   } else {
     control::PdHeadingParams c;
     c.heading_rad = r.degrees("heading_deg", -360, 360);
@@ -273,7 +308,7 @@ sim::Scenario parse_scenario(std::string_view text, const std::string& source,
   sc.initial = read_initial(r.table("initial"));
   sc.wind = read_wind(r.table("wind", true));
   sc.current = read_current(r.table("current"));
-  sc.controller = read_controller(r.table("controller", true));
+  sc.controller = read_controller(r.table("controller", true), sc.boat);
   r.reject_unknown();
   return sc;
 }

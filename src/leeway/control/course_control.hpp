@@ -1,0 +1,48 @@
+#pragma once
+// Paper 1's controller stack for the 4-DOF boat: the feedback-linearising heading controller
+// (eqs 46-51) steering psi_d = chi_d - beta_b, where beta_b is the drift correction of eqs 52-59
+// (zero for the plain heading controller), with Leeway's sail trim law on the sheet.
+
+#include "leeway/boat/command.hpp"
+#include "leeway/boat/observation.hpp"
+#include "leeway/control/course_correction.hpp"
+#include "leeway/control/heading_fl.hpp"
+#include "leeway/control/sail_trim.hpp"
+
+namespace leeway::control {
+
+enum class CourseMode {
+  kHeading,         // beta_b = 0: holds the heading chi_d (Table 2, "heading controller")
+  kCourse,          // beta_b from eq 57 (Table 2, "course controller")
+  kCourseWithDrag,  // beta_b from eq 56, the drag terms the paper drops kept
+};
+
+struct CourseControlParams {
+  double course_rad = 0.0;  // chi_d, desired course over ground (rad)
+  CourseMode mode = CourseMode::kCourse;
+  HeadingFlGains gains;
+  CourseCorrectionParams correction;  // its `force` follows `mode`
+  // beta_b is low-pass filtered with this time constant (s); 0 uses it raw. F_U of eqs 56-57
+  // contains the rudder's own side force, so an unfiltered beta_b closes a fast loop through the
+  // rudder (docs/model-notes.md gives its gain, about 9 with Appendix A's K_p).
+  double correction_filter_s = 5.0;
+  SailTrimParams sail;
+  boat::wille4dof::Params model;      // the controller's own copy of the boat
+};
+
+class CourseControl {
+ public:
+  explicit CourseControl(const CourseControlParams& params);
+  boat::Command update(const boat::Observation& obs, double dt_s);
+  double last_correction() const { return beta_b_; }  // beta_b of the last update (rad)
+
+ private:
+  CourseControlParams p_;
+  HeadingFl fl_;
+  SailTrim trim_;
+  double last_sail_command_ = 0.0;
+  bool started_ = false;
+  double beta_b_ = 0.0;
+};
+
+}  // namespace leeway::control

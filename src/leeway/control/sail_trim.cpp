@@ -1,0 +1,47 @@
+#include "leeway/control/sail_trim.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "leeway/core/angles.hpp"
+
+namespace leeway::control {
+
+namespace {
+// The boat's sail table has no Reynolds dependence; any positive speed serves.
+constexpr double kTableSpeed = 1.0, kTableViscosity = 1.0;
+}  // namespace
+
+SailTrim::SailTrim(foil::Foil sail, double lambda_sat, const SailTrimParams& params)
+    : sail_(std::move(sail)), lambda_sat_(lambda_sat), p_(params) {}
+
+double SailTrim::drive_coefficient(double alpha, double awa) const {
+  const auto c = sail_.coefficients(alpha, kTableSpeed, kTableViscosity);
+  return c.cl * std::sin(awa) - c.cd * std::cos(awa);
+}
+
+double SailTrim::boom_angle(const boat::Observation& obs) const {
+  const double awa = obs.apparent_wind_angle_rad;
+  const double side = boat::windward_side(obs);  // the boom goes to the side the wind blows to
+  // Boom angle lambda and angle of attack alpha are related by lambda = awa - alpha (eq 28 with
+  // beta_ws = awa + pi); alpha runs from 0 to |awa| (boom on the centreline) on the wind's side,
+  // and the boom may not pass its limit.
+  const double max_alpha = std::abs(awa);
+  double best_alpha = 0.0, best_drive = -1e300;
+  for (double a = 0.0; a <= max_alpha + 1e-12; a += p_.search_step_rad) {
+    const double alpha = side * a;
+    if (std::abs(awa - alpha) > lambda_sat_) continue;
+    const double drive = drive_coefficient(alpha, awa);
+    if (drive > best_drive) {
+      best_drive = drive;
+      best_alpha = alpha;
+    }
+  }
+  double boom = std::abs(awa - best_alpha);
+  const double excess = std::abs(obs.roll_rad) - p_.heel_limit_rad;
+  if (excess > 0.0) boom += p_.ease_gain * excess;  // ease the sheet: less angle of attack
+  boom = std::min({boom, max_alpha, lambda_sat_});
+  return side * boom;
+}
+
+}  // namespace leeway::control
