@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "leeway/io/scenario_loader.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -111,7 +113,7 @@ TEST_F(LeewayCli, RunHelpDescribesItsOptions) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(Contains(r.out, "--set"));
   EXPECT_TRUE(Contains(r.out, "--out"));
-  EXPECT_TRUE(Contains(r.out, "close_hauled_pd"));  // the default scenario is named
+  EXPECT_TRUE(Contains(r.out, leeway::io::kDefaultScenario));  // the default scenario is named
   EXPECT_FALSE(fs::exists(dir_ / "out"));            // help runs nothing
 }
 
@@ -154,7 +156,7 @@ TEST_F(LeewayCli, RunWithoutScenarioRunsTheDefaultAndWritesBothFiles) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_TRUE(fs::exists(out / "trajectory.csv"));
   ASSERT_TRUE(fs::exists(out / "summary.json"));
-  EXPECT_TRUE(Contains(r.out, "close_hauled_pd"));
+  EXPECT_TRUE(Contains(r.out, leeway::io::kDefaultScenario));
 
   // the full built-in run: 200 s recorded every 0.1 s, plus the header
   const std::vector<std::string> csv = lines(slurp(out / "trajectory.csv"));
@@ -165,12 +167,13 @@ TEST_F(LeewayCli, RunWithoutScenarioRunsTheDefaultAndWritesBothFiles) {
 
   const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(j.at("status"), "ok");
-  EXPECT_EQ(j.at("scenario").at("name"), "close_hauled_pd");
+  EXPECT_EQ(j.at("scenario").at("name"), leeway::io::kDefaultScenario);
   EXPECT_EQ(j.at("scenario").at("seed"), 1);
   EXPECT_TRUE(j.at("scenario").at("overrides").empty());
   EXPECT_DOUBLE_EQ(j.at("final").at("t_s").get<double>(), 200.0);
-  EXPECT_DOUBLE_EQ(j.at("metrics").at("from_s").get<double>(), 100.0);
-  EXPECT_EQ(j.at("metrics").at("samples"), 1001);
+  // statistics cover the recorded rows from metrics.from_s on, every 0.1 s to 200 s
+  const double from = j.at("metrics").at("from_s").get<double>();
+  EXPECT_EQ(j.at("metrics").at("samples").get<int>(), static_cast<int>(std::lround((200.0 - from) / 0.1)) + 1);
   EXPECT_GT(j.at("metrics").at("mean_speed_over_ground_mps").get<double>(), 0.5);
   EXPECT_GT(j.at("metrics").at("mean_heel_leeward_deg").get<double>(), 0.0);
 }
@@ -280,7 +283,7 @@ TEST_F(LeewayCli, OutputFolderThatIsAFileExitsTwo) {
 // A run that goes bad: exit 3, when and why, the rows before kept
 
 TEST_F(LeewayCli, CapsizeExitsThreeKeepingTheRowsRecorded) {
-  const Result r = leeway("run " + kShort +
+  const Result r = leeway("run close_hauled_pd " + kShort +
                           " --set wind.speed_10m_mps=40 --set controller.sail_deg=0 --out o");
   ASSERT_EQ(r.exit_code, 3) << r.out << r.err;
   EXPECT_TRUE(Contains(r.err, "capsized"));

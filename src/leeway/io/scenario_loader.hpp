@@ -26,6 +26,6 @@ sim::BoatParams load_boat_preset(const std::string& name);
 std::vector<std::string> builtin_scenarios();
 
 // The built-in scenario run when `leeway run` is given none.
-inline constexpr const char* kDefaultScenario = "close_hauled_pd";
+inline constexpr const char* kDefaultScenario = "course_control";
 
 }  // namespace leeway::io
