@@ -13,6 +13,9 @@
 #include "leeway/io/trajectory_csv.hpp"
 #include "leeway/sim/metrics.hpp"
 #include "leeway/sim/run_scenario.hpp"
+#include "leeway/study/course_control_repro.hpp"
+#include "leeway/study/points_of_sail.hpp"
+#include "leeway/study/sweep.hpp"
 
 namespace {
 
@@ -49,6 +52,52 @@ int run_command(const std::string& scenario_path, const std::vector<std::string>
   return kExitOk;
 }
 
+int reproduce_course_control(const std::string& out_dir, const std::vector<std::string>& overrides) {
+  const auto runs = leeway::study::reproduce_course_control(out_dir, overrides);
+  fmt::print("paper 1, Table 2 (wind from 310 deg, U_m10 = 5 m/s, 200 s, desired course 0 deg):\n");
+  fmt::print("  {:<12} {:>9} {:>9} {:>10} {:>10}   paper\n", "run", "north_m", "east_m", "error_deg", "speed_mps");
+  bool failed = false;
+  for (const auto& r : runs) {
+    const auto& f = r.figures;
+    std::string paper = "-";
+    for (const auto& p : leeway::study::kPaperTable2)
+      if (f.name == p.run) paper = fmt::format("{:.1f} / {:.2f} m, {:.2f} deg", p.north_m, p.east_m, p.error_deg);
+    fmt::print("  {:<12} {:>9.1f} {:>9.2f} {:>10.2f} {:>10.2f}   {}{}\n", f.name, f.north_m, f.east_m,
+               f.drift_error_deg, f.mean_speed_mps, paper, f.failed ? "  FAILED: " + f.failure : "");
+    failed = failed || f.failed;
+  }
+  fmt::print("  wrote {}/{{heading,course,course_drag}}.csv, summary.json, report.md, figures/\n", out_dir);
+  return failed ? kExitRunFailed : kExitOk;
+}
+
+int reproduce_points_of_sail(const std::string& out_dir, const std::vector<std::string>& overrides) {
+  const auto points = leeway::study::reproduce_points_of_sail(out_dir, overrides);
+  double worst = 0.0;
+  bool failed = false;
+  for (const auto& p : points) {
+    worst = std::max(worst, p.course.drift_error_deg);
+    failed = failed || p.course.failed || p.heading.failed;
+  }
+  fmt::print("points of sail: {} runs per controller; worst course-controller drift {:.3f} deg\n",
+             points.size(), worst);
+  fmt::print("  wrote {}/points_of_sail.csv, points_of_sail.md, figures/points_of_sail.png\n", out_dir);
+  return failed ? kExitRunFailed : kExitOk;
+}
+
+int sweep_command(const std::string& scenario, const std::vector<std::string>& overrides,
+                  const std::vector<std::string>& vary, const std::string& out_dir) {
+  std::vector<leeway::study::SweepAxis> axes;
+  for (const auto& v : vary) axes.push_back(leeway::study::parse_axis(v));
+  std::filesystem::create_directories(out_dir);
+  const auto runs = leeway::study::run_sweep(scenario, overrides, axes);
+  const std::string csv = out_dir + "/sweep.csv";
+  leeway::study::write_sweep_csv(csv, axes, runs);
+  int failed = 0;
+  for (const auto& r : runs) failed += r.result.failed ? 1 : 0;
+  fmt::print("sweep of {}: {} runs, {} failed; wrote {}\n", scenario, runs.size(), failed, csv);
+  return failed ? kExitRunFailed : kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -69,6 +118,28 @@ int main(int argc, char** argv) {
 
   auto* list = app.add_subcommand("scenarios", "List the built-in scenarios");
 
+  std::string what = "all";
+  std::vector<std::string> repro_overrides;
+  std::string repro_out = "out";
+  auto* repro = app.add_subcommand("reproduce", "Reproduce a paper's results: figures, tables, summary.json");
+  repro->add_option("what", what, "course-control (paper 1), points-of-sail, or all (default)")
+      ->check(CLI::IsMember({"course-control", "points-of-sail", "all"}));
+  repro->add_option("--set", repro_overrides, "Override a value in every run: key=value (repeatable)")
+      ->allow_extra_args(false);
+  repro->add_option("--out", repro_out, "Output folder (default: out)");
+
+  std::string sweep_scenario;
+  std::vector<std::string> sweep_overrides, sweep_vary;
+  std::string sweep_out = "out";
+  auto* sweep = app.add_subcommand("sweep", "Run a scenario over a grid of values and tabulate its metrics");
+  sweep->add_option("scenario", sweep_scenario, "Scenario file or built-in name")->required();
+  sweep->add_option("--vary", sweep_vary, "key=v1,v2,... or key=start:stop:step (repeatable: the grid is their product)")
+      ->allow_extra_args(false)
+      ->required();
+  sweep->add_option("--set", sweep_overrides, "Override a value in every run: key=value (repeatable)")
+      ->allow_extra_args(false);
+  sweep->add_option("--out", sweep_out, "Output folder (default: out); writes sweep.csv");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -79,6 +150,15 @@ int main(int argc, char** argv) {
       for (const auto& name : leeway::io::builtin_scenarios()) fmt::print("{}\n", name);
       return kExitOk;
     }
+    if (*repro) {
+      int rc = kExitOk;
+      if (what == "course-control" || what == "all")
+        rc = std::max(rc, reproduce_course_control(what == "all" ? repro_out + "/course-control" : repro_out, repro_overrides));
+      if (what == "points-of-sail" || what == "all")
+        rc = std::max(rc, reproduce_points_of_sail(what == "all" ? repro_out + "/points-of-sail" : repro_out, repro_overrides));
+      return rc;
+    }
+    if (*sweep) return sweep_command(sweep_scenario, sweep_overrides, sweep_vary, sweep_out);
     return run_command(scenario, overrides, out_dir);
   } catch (const leeway::core::InputError& e) {
     fmt::print(stderr, "leeway: {}\n", e.what());

@@ -1,0 +1,49 @@
+#include "leeway/report/gnuplot.hpp"
+
+#include <cstdlib>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "leeway/core/error.hpp"
+
+namespace leeway::report {
+
+std::string gp_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += '\'';
+    out += c;
+  }
+  return out + "'";
+}
+
+std::string png_preamble(const std::string& png_path, int width_px, int height_px) {
+  return fmt::format(
+      "set terminal pngcairo size {},{} font 'Sans,13' linewidth 1.5\n"
+      "set output {}\n"
+      "set datafile separator ','\n"
+      "set grid lc rgb '#d0d0d0'\n"
+      "set key box opaque\n"
+      "set border lw 1\n",
+      width_px, height_px, gp_quote(png_path));
+}
+
+void run_gnuplot(const std::string& script_path, const std::string& script) {
+  {
+    std::ofstream out(script_path, std::ios::binary);
+    if (!out) throw core::InputError(script_path + ": cannot be written");
+    out << script;
+  }
+  std::string shell_quoted = "'";
+  for (char c : script_path) shell_quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  shell_quoted += "'";
+  const std::string cmd = "gnuplot " + shell_quoted + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  if (status != 0)
+    throw core::InputError(fmt::format(
+        "gnuplot failed on {} (status {}); is gnuplot installed? scripts/setup.sh installs it",
+        script_path, status));
+}
+
+}  // namespace leeway::report

@@ -1,0 +1,110 @@
+#include "leeway/study/sweep.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include "leeway/core/error.hpp"
+#include "leeway/io/scenario_loader.hpp"
+
+namespace leeway::study {
+
+namespace {
+
+double parse_number(const std::string& s, const std::string& text) {
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v))
+    throw core::InputError(fmt::format("--vary {}: '{}' is not a number", text, s));
+  return v;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const auto at = s.find(sep, start);
+    parts.push_back(s.substr(start, at - start));
+    if (at == std::string::npos) return parts;
+    start = at + 1;
+  }
+}
+
+}  // namespace
+
+SweepAxis parse_axis(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw core::InputError(fmt::format("--vary {}: expected key=v1,v2,... or key=start:stop:step", text));
+  SweepAxis axis{text.substr(0, eq), {}};
+  const std::string spec = text.substr(eq + 1);
+  const auto range = split(spec, ':');
+  if (range.size() == 3) {
+    const double a = parse_number(range[0], text), b = parse_number(range[1], text),
+                 step = parse_number(range[2], text);
+    if (!(step > 0.0) || b < a)
+      throw core::InputError(fmt::format("--vary {}: needs start <= stop and step > 0", text));
+    const long n = std::lround(std::floor((b - a) / step + 0.5));
+    if (n > 100000) throw core::InputError(fmt::format("--vary {}: more than 100000 values", text));
+    for (long i = 0; i <= n; ++i) axis.values.push_back(fmt::format("{}", a + static_cast<double>(i) * step));
+  } else if (range.size() == 1) {
+    axis.values = split(spec, ',');
+    for (const auto& v : axis.values)
+      if (v.empty()) throw core::InputError(fmt::format("--vary {}: empty value", text));
+  } else {
+    throw core::InputError(fmt::format("--vary {}: a range is start:stop:step", text));
+  }
+  return axis;
+}
+
+std::vector<SweepRun> run_sweep(const std::string& scenario,
+                                const std::vector<std::string>& base_overrides,
+                                const std::vector<SweepAxis>& axes) {
+  std::vector<std::vector<std::string>> combos{{}};
+  for (const auto& axis : axes) {
+    std::vector<std::vector<std::string>> next;
+    for (const auto& c : combos)
+      for (const auto& v : axis.values) {
+        auto o = c;
+        o.push_back(axis.key + "=" + v);
+        next.push_back(std::move(o));
+      }
+    combos = std::move(next);
+  }
+  std::vector<SweepRun> runs;
+  for (const auto& c : combos) {
+    auto overrides = base_overrides;
+    overrides.insert(overrides.end(), c.begin(), c.end());
+    runs.push_back({c, io::load_scenario(scenario, overrides), {}, {}});
+  }
+  for (auto& r : runs) {
+    r.result = sim::run_scenario(r.scenario);
+    r.metrics = sim::compute_metrics(r.result.recording, r.scenario.metrics_from_s);
+  }
+  return runs;
+}
+
+void write_sweep_csv(const std::string& path, const std::vector<SweepAxis>& axes,
+                     const std::vector<SweepRun>& runs) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw core::InputError(path + ": cannot be written");
+  for (const auto& a : axes) out << a.key << ',';
+  out << "status,failure_t_s,distance_north_m,distance_east_m,path_length_m,"
+         "mean_speed_over_ground_mps,mean_speed_through_water_mps,mean_heel_leeward_deg,"
+         "max_heel_deg,mean_drift_leeward_deg,mean_abs_rudder_deg,mean_true_wind_angle_deg\n";
+  for (const auto& r : runs) {
+    for (const auto& o : r.overrides) out << o.substr(o.find('=') + 1) << ',';
+    const auto& m = r.metrics;
+    fmt::print(out, "{},{:.3f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.4f},{:.5f},{:.4f},{:.4f}\n",
+               r.result.failed ? "failed" : "ok", r.result.failed ? r.result.failure_time_s : 0.0,
+               m.distance_north_m, m.distance_east_m, m.path_length_m, m.mean_speed_over_ground_mps,
+               m.mean_speed_through_water_mps, m.mean_heel_leeward_deg, m.max_heel_deg,
+               m.mean_drift_leeward_deg, m.mean_abs_rudder_deg, m.mean_true_wind_angle_deg);
+  }
+  if (!out) throw core::InputError(path + ": write failed");
+}
+
+}  // namespace leeway::study

@@ -1,0 +1,41 @@
+#pragma once
+// Parameter sweeps: one scenario run over the Cartesian product of lists of override values,
+// each run's metrics collected in one table.
+
+#include <string>
+#include <vector>
+
+#include "leeway/sim/metrics.hpp"
+#include "leeway/sim/run_scenario.hpp"
+#include "leeway/sim/scenario.hpp"
+
+namespace leeway::study {
+
+// One swept key and its values, as TOML value strings: {"wind.from_deg", {"300", "310"}}.
+struct SweepAxis {
+  std::string key;
+  std::vector<std::string> values;
+};
+
+// Parses "key=v1,v2,..." or "key=start:stop:step" (inclusive of stop within half a step).
+// Throws core::InputError naming the text.
+SweepAxis parse_axis(const std::string& text);
+
+struct SweepRun {
+  std::vector<std::string> overrides;  // this run's key=value strings, one per axis
+  sim::Scenario scenario;
+  sim::ScenarioResult result;
+  sim::RunMetrics metrics;
+};
+
+// Loads `scenario` with `base_overrides` then each combination's overrides, and runs it. Every
+// combination is validated before the first run, so a bad value fails fast.
+std::vector<SweepRun> run_sweep(const std::string& scenario,
+                                const std::vector<std::string>& base_overrides,
+                                const std::vector<SweepAxis>& axes);
+
+// sweep.csv: one row per run, the swept values then the metrics and the run's status.
+void write_sweep_csv(const std::string& path, const std::vector<SweepAxis>& axes,
+                     const std::vector<SweepRun>& runs);
+
+}  // namespace leeway::study
