@@ -1,5 +1,6 @@
 #include "leeway/control/course_control.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "leeway/core/angles.hpp"
@@ -17,8 +18,10 @@ CourseControl::CourseControl(const CourseControlParams& params)
 boat::Command CourseControl::update(const boat::Observation& obs, double dt_s) {
   const ModelView view = model_view(obs);
   const auto& P = fl_.model().params();
-  // The boom rate the sail's lag will give for the setpoint in force (section 2.1, actuators).
-  const double lambda_dot = started_ ? (last_sail_command_ - obs.sail_rad) / P.T_lambda : 0.0;
+  const double sail = trim_.boom_angle(obs);
+  // The boom rate the sail's lag will give for the setpoint now issued (section 2.1, actuators).
+  const double lambda_dot =
+      (std::clamp(sail, -P.lambda_sat, P.lambda_sat) - obs.sail_rad) / P.T_lambda;
   if (p_.mode != CourseMode::kHeading) {
     const double raw = drift_correction(fl_, view, lambda_dot, p_.correction);
     const double keep = p_.correction_filter_s > 0.0 ? std::exp(-dt_s / p_.correction_filter_s) : 0.0;
@@ -26,10 +29,8 @@ boat::Command CourseControl::update(const boat::Observation& obs, double dt_s) {
   }
   const double e1 = core::wrap_pi(obs.heading_rad + beta_b_ - p_.course_rad);  // eq 52
   const double R = fl_.desired_moment(view, e1, lambda_dot);
-  const boat::Command cmd{fl_.rudder_for_moment(view, R), trim_.boom_angle(obs)};
-  last_sail_command_ = cmd.sail_rad;
   started_ = true;
-  return cmd;
+  return {fl_.rudder_for_moment(view, R), sail};
 }
 
 }  // namespace leeway::control

@@ -40,7 +40,6 @@ class CourseControl {
   CourseControlParams p_;
   HeadingFl fl_;
   SailTrim trim_;
-  double last_sail_command_ = 0.0;
   bool started_ = false;
   double beta_b_ = 0.0;
 };

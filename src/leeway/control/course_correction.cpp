@@ -21,11 +21,14 @@ double drift_correction(const HeadingFl& fl, const ModelView& view, double lambd
     F_U = -S[1] - R[1];  // eq 57
   } else {
     const auto D = w4::hull_damping(m, nu_r, s.p, s.r);
-    const double beta = std::atan2(s.v * std::cos(s.phi), s.u);  // eq 45
+    // eq 45 through the water: the keel's lift is perpendicular to the flow it meets
+    const double beta = std::atan2(nu_r.y() * std::cos(s.phi), nu_r.x());
     F_U = (S[0] + R[0] - D[0]) * std::cos(beta - core::kPi / 2) +
           (S[1] + R[1] - D[1]) * std::sin(beta - core::kPi / 2);  // eq 56
   }
-  const double speed2 = std::max(s.u * s.u + s.v * s.v, c.min_speed_mps * c.min_speed_mps);
+  // Eq 58 writes u^2 + v^2 under the paper's nu_r = nu (no current); the keel meets the water
+  // at nu_r, so Leeway uses it: the two agree without current.
+  const double speed2 = std::max(nu_r.squaredNorm(), c.min_speed_mps * c.min_speed_mps);
   const double C_L0 = lift_slope(m.keel(), std::sqrt(speed2), P.nu_w, fl.gains().linearisation_rad);
   const double alpha_k = 2.0 * F_U / (P.rho_w * P.A_k * C_L0 * speed2);  // eq 58
   const double beta_b = -alpha_k * std::cos(s.phi);                        // eq 59

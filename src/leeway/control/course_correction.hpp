@@ -15,8 +15,8 @@ enum class UnwantedForce {
 struct CourseCorrectionParams {
   UnwantedForce force = UnwantedForce::kPaper;
   double limit_rad = 0.174532925199;  // clamp of beta_b, 10 deg (section 3.3)
-  // Below this speed over ground (m/s) eq 58's denominator u^2 + v^2 is held at its square: the
-  // correction then saturates smoothly instead of dividing by zero.
+  // Below this speed through the water (m/s) eq 58's denominator u^2 + v^2 is held at its square:
+  // the correction then saturates smoothly instead of dividing by zero.
   double min_speed_mps = 0.05;
 };
 

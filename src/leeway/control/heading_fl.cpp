@@ -52,7 +52,9 @@ double HeadingFl::rudder_for_moment(const ModelView& view, double R) const {
   const double denom = P.l4 * P.rho_w * P.A_r * C_L0 * V2 * std::cos(beta_cr);
   double sigma;
   if (std::abs(denom) > 1e-9) {
-    sigma = core::wrap_pi(beta_cr - core::kPi + 2.0 * R / denom);  // eq 51
+    // eq 51; beta_cr - pi is wrapped on its own (it is near 0 or -2 pi), so a request beyond the
+    // rudder's reach saturates toward the right side instead of wrapping around.
+    sigma = core::wrap_pi(beta_cr - core::kPi) + 2.0 * R / denom;
   } else {
     // No flow past the rudder: no moment to be had; lay it over toward the requested turn
     // (positive rudder gives negative yaw moment when moving ahead).

@@ -35,8 +35,8 @@ class HeadingFl {
   // lambda_dot is the boom rate the controller expects (rad/s).
   double desired_moment(const ModelView& view, double e1, double lambda_dot) const;
 
-  // Rudder angle sigma of eq 51 that makes the linearised rudder give moment R (N m); wrapped to
-  // [-pi, pi) and limited to the rudder's saturation.
+  // Rudder angle sigma of eq 51 that makes the linearised rudder give moment R (N m), limited to
+  // the rudder's saturation.
   double rudder_for_moment(const ModelView& view, double R) const;
 
   const boat::wille4dof::Model& model() const { return model_; }
