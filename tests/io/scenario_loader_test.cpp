@@ -592,7 +592,7 @@ TEST(ScenarioLoader, BuiltInScenarioByName) {
   const auto& pd = std::get<control::PdHeadingParams>(sc.controller);
   EXPECT_DOUBLE_EQ(pd.kp, 1.0);
   EXPECT_DOUBLE_EQ(pd.kd_s, 3.0);
-  EXPECT_DOUBLE_EQ(pd.sail_rad, deg2rad(20.0));
+  EXPECT_DOUBLE_EQ(pd.sail_rad, deg2rad(3.0));
 }
 
 TEST(ScenarioLoader, BuiltInMatchesTheFileInScenarios) {

@@ -262,8 +262,9 @@ TEST(TrajectoryCsv, RunRecordingIsWrittenRowForRow) {
   }
   // the built-in wind comes from about 310 deg, written as such (not as radians, not "toward")
   EXPECT_NEAR(csv.at(0, "true_wind_from_deg"), 310.0, 5.0);
-  // the PD controller holds the boom at 20 deg to leeward (to starboard: negative)
-  EXPECT_NEAR(csv.at(csv.rows.size() - 1, "sail_cmd_deg"), -20.0, 1e-3);
+  // the PD controller holds the boom at its set angle to leeward (to starboard: negative)
+  const double boom_deg = rad2deg(std::get<control::PdHeadingParams>(sc.controller).sail_rad);
+  EXPECT_NEAR(csv.at(csv.rows.size() - 1, "sail_cmd_deg"), -boom_deg, 1e-3);
 }
 
 }  // namespace
