@@ -51,7 +51,7 @@ boat::Observation close_hauled(double heading_deg = -2.0, double sway = 0.15) {
   s.lambda = deg2rad(-3.0);
   env::EnvSample e;
   e.wind_n = core::polar_toward(4.6, deg2rad(130.0));  // from 310 deg
-  return w4::observe(testing::paper1_boat(), 0.0, s, e);
+  return w4::observe(testing::paper1_boat(), 0.0, s, {s.sigma, s.lambda}, e);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -44,7 +44,7 @@ w4::State ahead(double lambda_deg, double u = 2.6) {
 
 double correction(const control::HeadingFl& fl, const w4::State& s, const env::EnvSample& e,
                   const CourseCorrectionParams& c, double lambda_dot = 0.0) {
-  const auto view = control::model_view(w4::observe(fl.model(), 0.0, s, e));
+  const auto view = control::model_view(w4::observe(fl.model(), 0.0, s, {s.sigma, s.lambda}, e));
   return control::drift_correction(fl, view, lambda_dot, c);
 }
 
@@ -99,7 +99,7 @@ TEST(CourseCorrection, TurnsTheBowToWindward) {
     for (double side : {-1.0, 1.0}) {  // -1: from port (360 - off), +1: from starboard
       const auto e = wind_from(side * off, 4.6);
       w4::State s = ahead(0.0);
-      s.lambda = trim.boom_angle(w4::observe(m, 0.0, s, e));  // boom to leeward, trimmed
+      s.lambda = trim.boom_angle(w4::observe(m, 0.0, s, {s.sigma, s.lambda}, e));  // boom to leeward, trimmed
       const double S_y = w4::sail_load(m, s, 0.0, e).F[1];
       EXPECT_EQ(core::sign(S_y), -side) << off;  // the sail pushes the boat to leeward
       for (auto f : {UnwantedForce::kPaper, UnwantedForce::kWithDrag}) {

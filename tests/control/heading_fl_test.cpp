@@ -58,7 +58,7 @@ env::EnvSample sailing_env() {
 }
 
 control::ModelView view_of(const w4::State& s, const env::EnvSample& e) {
-  return control::model_view(w4::observe(testing::paper1_boat(), 0.0, s, e));
+  return control::model_view(w4::observe(testing::paper1_boat(), 0.0, s, {s.sigma, s.lambda}, e));
 }
 
 control::HeadingFl paper_controller() {
@@ -84,7 +84,7 @@ TEST(HeadingFlModelView, RoundTripsStateWindAndCurrentThroughObserve) {
       s.phi = deg2rad(phi_deg);
       s.r = -0.03;
       const env::EnvSample e = sailing_env();
-      const auto v = control::model_view(w4::observe(m, 5.0, s, e));
+      const auto v = control::model_view(w4::observe(m, 5.0, s, {s.sigma, s.lambda}, e));
       SCOPED_TRACE(::testing::Message() << "psi " << psi_deg << " phi " << phi_deg);
       // 1e-12: a few ulps of trig and a 2x2 inverse on O(1) numbers
       EXPECT_EQ(v.state.x, s.x);
@@ -114,7 +114,7 @@ TEST(HeadingFlModelView, StillWaterAndCalmAirGiveZeroCurrentAndWind) {
   const auto& m = testing::paper1_boat();
   w4::State s = sailing_state();
   s.phi = deg2rad(20.0);
-  const auto v = control::model_view(w4::observe(m, 0.0, s, env::EnvSample{}));
+  const auto v = control::model_view(w4::observe(m, 0.0, s, {s.sigma, s.lambda}, env::EnvSample{}));
   EXPECT_NEAR(v.env.current_n.norm(), 0.0, 1e-15);
   EXPECT_EQ(v.env.wind_n.norm(), 0.0);
 }

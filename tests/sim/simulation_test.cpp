@@ -26,7 +26,8 @@ State deriv(const Model& m, const State& s, const boat::Command& c, const env::E
   return {s.v, m.a + c.rudder_rad};
 }
 double wind_height(const Model&, const State&) { return 10.0; }
-boat::Observation observe(const Model&, double t, const State& s, const env::EnvSample&) {
+boat::Observation observe(const Model&, double t, const State& s, const boat::Command&,
+                          const env::EnvSample&) {
   boat::Observation o;
   o.t_s = t;
   o.north_m = s.x;

@@ -12,6 +12,7 @@ struct Observation {
   double course_rad = 0.0;           // course over ground chi, clockwise from north (rad)
   double speed_over_ground_mps = 0.0;
   double surge_mps = 0.0;            // body velocity over ground, forward (u) (m/s)
+  double surge_accel_mps2 = 0.0;     // its rate of change du/dt, as an IMU would give it (m/s^2)
   double sway_mps = 0.0;             // body velocity over ground, to starboard (v) (m/s)
   double surge_water_mps = 0.0;      // forward speed through the water (u_r) (m/s)
   double sway_water_mps = 0.0;       // sideways speed through the water (v_r) (m/s)

@@ -272,7 +272,8 @@ std::vector<double> wind_heights(const Model& m) {
   return h;
 }
 
-Observation observe(const Model& m, double t, const State& s, const env::EnvSample& e) {
+Observation observe(const Model& m, double t, const State& s, const Command& c,
+                    const env::EnvSample& e) {
   Observation o;
   o.t_s = t;
   o.north_m = s.x;
@@ -283,6 +284,7 @@ Observation observe(const Model& m, double t, const State& s, const env::EnvSamp
   // eqs 44-45: chi = psi + atan2(v cos phi, u), the direction of the ground velocity
   o.course_rad = core::wrap_2pi(std::atan2(ground.y(), ground.x()));
   o.surge_mps = s.u;
+  o.surge_accel_mps2 = deriv(m, s, c, e).u;
   o.sway_mps = s.v;
   const Vec2 nu_r = relative_velocity(s, e);
   o.surge_water_mps = nu_r.x();
@@ -297,7 +299,6 @@ Observation observe(const Model& m, double t, const State& s, const env::EnvSamp
   o.true_wind_from_rad = core::wrap_2pi(std::atan2(-e.wind_n.y(), -e.wind_n.x()));
   o.rudder_rad = s.sigma;
   o.sail_rad = s.lambda;
-  (void)m;
   return o;
 }
 

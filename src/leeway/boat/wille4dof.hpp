@@ -158,8 +158,9 @@ double wind_height(const Model& m, const State& s);
 // to the capsize limit.
 std::vector<double> wind_heights(const Model& m);
 
-// What the sensors report.
-Observation observe(const Model& m, double t, const State& s, const env::EnvSample& e);
+// What the sensors report, with command c in force (for the acceleration).
+Observation observe(const Model& m, double t, const State& s, const Command& c,
+                    const env::EnvSample& e);
 
 // Empty when the state is sound; otherwise why the run must stop (capsize).
 std::string check(const Model& m, const State& s);

@@ -1,7 +1,8 @@
 #pragma once
 // The simulation loop: fixed-step RK4 on the boat's state, the controller at its own rate with a
 // zero-order hold, the environment sampled at every integration stage, and a guard on every step.
-// Works for any boat whose namespace provides deriv, observe, wind_height and check.
+// Works for any boat whose namespace provides deriv, observe, wind_height and check. The
+// controller sees the observation taken with the command in force until then.
 
 #include <cmath>
 #include <string>
@@ -62,7 +63,8 @@ RunResult<State> simulate(const Model& model, const State& x0, Ctl& controller,
     const double t = settings.t0_s + static_cast<double>(k) * dt;  // never t += dt
     const bool control = k % control_every == 0, record = k % record_every == 0;
     if (control || record || k == n_steps) {
-      const boat::Observation obs = observe(model, t, x, env.sample(t, wind_height(model, x)));
+      const boat::Observation obs =
+          observe(model, t, x, command, env.sample(t, wind_height(model, x)));
       if (control) command = controller.update(obs, settings.control_dt_s);
       if (record || k == n_steps) result.recording.rows.push_back({obs, command});
       result.final_observation = obs;
