@@ -15,6 +15,7 @@
 #include "leeway/sim/run_scenario.hpp"
 #include "leeway/study/course_control_repro.hpp"
 #include "leeway/study/points_of_sail.hpp"
+#include "leeway/study/position_keeping_repro.hpp"
 #include "leeway/study/sweep.hpp"
 
 namespace {
@@ -84,6 +85,25 @@ int reproduce_points_of_sail(const std::string& out_dir, const std::vector<std::
   return failed ? kExitRunFailed : kExitOk;
 }
 
+int reproduce_position_keeping(const std::string& out_dir, const std::vector<std::string>& overrides) {
+  const auto runs = leeway::study::reproduce_position_keeping(out_dir, overrides);
+  int reached = 0;
+  bool failed = false;
+  const leeway::study::KeepingRun* worst = nullptr;
+  for (const auto& r : runs) {
+    failed = failed || r.failed;
+    if (!r.figures.reached) continue;
+    ++reached;
+    if (!worst || r.figures.max_distance_after_entry_m > worst->figures.max_distance_after_entry_m) worst = &r;
+  }
+  fmt::print("paper 2, position keeping: {} of {} runs reached the target area (d_T = 7 m)\n", reached, runs.size());
+  if (worst)
+    fmt::print("  worst distance after entry {:.2f} m (case {}, start {}); paper: under 6.4 m\n",
+               worst->figures.max_distance_after_entry_m, worst->wind_case, worst->start);
+  fmt::print("  wrote {}/case*.csv, summary.json, report.md, figures/\n", out_dir);
+  return failed ? kExitRunFailed : kExitOk;
+}
+
 int sweep_command(const std::string& scenario, const std::vector<std::string>& overrides,
                   const std::vector<std::string>& vary, const std::string& out_dir) {
   std::vector<leeway::study::SweepAxis> axes;
@@ -122,8 +142,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> repro_overrides;
   std::string repro_out = "out";
   auto* repro = app.add_subcommand("reproduce", "Reproduce a paper's results: figures, tables, summary.json");
-  repro->add_option("what", what, "course-control (paper 1), points-of-sail, or all (default)")
-      ->check(CLI::IsMember({"course-control", "points-of-sail", "all"}));
+  repro->add_option("what", what,
+                    "course-control (paper 1), points-of-sail (paper 1's run at 50-150 deg), "
+                    "position-keeping (paper 2), or all (default)")
+      ->check(CLI::IsMember({"course-control", "points-of-sail", "position-keeping", "all"}));
   repro->add_option("--set", repro_overrides, "Override a value in every run: key=value (repeatable)")
       ->allow_extra_args(false);
   repro->add_option("--out", repro_out, "Output folder (default: out)");
@@ -156,6 +178,8 @@ int main(int argc, char** argv) {
         rc = std::max(rc, reproduce_course_control(what == "all" ? repro_out + "/course-control" : repro_out, repro_overrides));
       if (what == "points-of-sail" || what == "all")
         rc = std::max(rc, reproduce_points_of_sail(what == "all" ? repro_out + "/points-of-sail" : repro_out, repro_overrides));
+      if (what == "position-keeping" || what == "all")
+        rc = std::max(rc, reproduce_position_keeping(what == "all" ? repro_out + "/position-keeping" : repro_out, repro_overrides));
       return rc;
     }
     if (*sweep) return sweep_command(sweep_scenario, sweep_overrides, sweep_vary, sweep_out);

@@ -105,12 +105,21 @@ std::string embedded_data_path(TomlReader& r, const std::string& key) {
                                      where(r.node(key)->source()), r.dotted(key), path));
 }
 
+// Every numeric parameter of a spec list, required, range-checked, degrees converted.
+template <class P>
+void read_numbers(P& p, std::span<const boat::ParamSpec<P>> specs, TomlReader& r) {
+  for (const auto& s : specs) {
+    const double v = r.number(s.key, s.min, s.max, s.unit);
+    p.*(s.member) = s.degrees ? core::deg2rad(v) : v;
+  }
+}
+
 // `boat_table` is the scenario's [boat], moved in so its entries keep their file positions
 // (toml++ copies drop them).
 sim::BoatParams read_boat(toml::table boat_table, std::string& preset_name) {
   TomlReader boat(boat_table, "boat");
-  const std::string model = boat.string("model", {"wille4dof"}, "wille4dof");
-  preset_name = boat.string("preset", {}, "wille2017");
+  const std::string model = boat.string("model", {"wille4dof", "melin3dof"}, "wille4dof");
+  preset_name = boat.string("preset", {}, model == "wille4dof" ? "wille2017" : "viel2018");
   const std::string preset_path = std::string(kBoatDir) + preset_name + ".toml";
   std::string_view preset_text;
   try {
@@ -133,11 +142,14 @@ sim::BoatParams read_boat(toml::table boat_table, std::string& preset_name) {
 
   TomlReader r(merged, "boat");
   r.mark_read({"model", "preset"});
-  boat::wille4dof::Params p{};
-  for (const auto& s : boat::wille4dof::param_specs()) {
-    const double v = r.number(s.key, s.min, s.max, s.unit);
-    p.*(s.member) = s.degrees ? core::deg2rad(v) : v;
+  if (model == "melin3dof") {
+    boat::melin3dof::Params p{};
+    read_numbers(p, boat::melin3dof::param_specs(), r);
+    r.reject_unknown();
+    return p;
   }
+  boat::wille4dof::Params p{};
+  read_numbers(p, boat::wille4dof::param_specs(), r);
   p.keel_table = embedded_data_path(r, "keel_table");
   p.rudder_table = embedded_data_path(r, "rudder_table");
   p.sail_table = embedded_data_path(r, "sail_table");
@@ -228,14 +240,61 @@ control::CourseControlParams read_course_control(TomlReader& r, const sim::BoatP
   c.sail.ease_gain = r.number("sail_ease_gain", 0, 100, "rad/rad", 2.0);
   c.sail.search_step_rad = r.degrees("sail_search_step_deg", 0.01, 5, 0.5);
   // The controller's boat: the plant's, with [controller.model] on top (robustness studies).
-  c.model = std::get<boat::wille4dof::Params>(plant);
+  const auto* plant4 = std::get_if<boat::wille4dof::Params>(&plant);
+  if (!plant4)
+    throw core::InputError(fmt::format(
+        "{}: controller.type = \"course_control\" is model-based on paper 1's 4-DOF boat; the "
+        "scenario's boat is not boat.model = \"wille4dof\"",
+        where(r.raw().source())));
+  c.model = *plant4;
   TomlReader model = r.table("model");
   override_params(c.model, model);
   return c;
 }
 
+control::PositionKeepingParams read_position_keeping(TomlReader& r, const sim::BoatParams& plant) {
+  control::PositionKeepingParams c;
+  c.target_north_m = r.number("target_north_m", -1e7, 1e7, "m", 0.0);
+  c.target_east_m = r.number("target_east_m", -1e7, 1e7, "m", 0.0);
+  c.d_T_m = r.number("d_T_m", 0.1, 1e5, "m", 7.0);
+  c.d_M_m = r.number("d_M_m", 0.2, 1e5, "m", 14.0);
+  c.delta_rad = r.degrees("delta_deg", 1, 89, 45.0);
+  c.k_p = r.number("k_p", 1e-6, 1e3, "1/s^2", 1.0);
+  c.k_v = r.number("k_v", 1e-6, 1e3, "1/s", 8.0);
+  c.rudder.rudder_max_rad = r.degrees("rudder_max_deg", 1, 90, 45.0);
+  c.rudder.eps_theta_rad = r.degrees("eps_theta_deg", 0, 90, 22.5);
+  c.sail.k_s = r.number("k_s", 0, 1e3, "rad s/m", 5.0);
+  c.sail.eps_delta_s_rad = r.degrees("eps_delta_s_deg", 0, 45, 5.0);
+  c.sail.sail_max_rad = r.degrees("sail_max_deg", 1, 180, 90.0);
+  // Section 4.1: d_T >= 2 r_t and d_M >= d_T + 2 r_t for the turning radius r_t. The 3-DOF boat's
+  // r_t = p8 / sin(delta_r,max) follows from its parameters; another boat's may be given.
+  double r_t = r.number("turning_radius_m", 0, 1e4, "m", 0.0);
+  if (r_t == 0.0)
+    if (const auto* m3 = std::get_if<boat::melin3dof::Params>(&plant))
+      r_t = control::turning_radius(m3->p8, c.rudder.rudder_max_rad);
+  const auto at = [&](const char* key) {
+    const toml::node* n = r.node(key);
+    return n ? where(n->source()) : where(r.raw().source());
+  };
+  if (c.d_T_m < 2.0 * r_t)
+    throw core::InputError(fmt::format("{}: controller.d_T_m = {} is below 2 r_t = {:.2f} m, twice the "
+                                       "boat's turning radius (paper 2, section 4.1)",
+                                       at("d_T_m"), c.d_T_m, 2.0 * r_t));
+  if (c.d_M_m < c.d_T_m + 2.0 * r_t)
+    throw core::InputError(fmt::format("{}: controller.d_M_m = {} is below d_T + 2 r_t = {:.2f} m "
+                                       "(paper 2, section 4.1)",
+                                       at("d_M_m"), c.d_M_m, c.d_T_m + 2.0 * r_t));
+  try {
+    control::PositionKeeping check(c);
+  } catch (const core::InputError& e) {
+    throw core::InputError(where(r.raw().source()) + ": " + e.what());
+  }
+  return c;
+}
+
 control::ControllerParams read_controller(TomlReader r, const sim::BoatParams& plant) {
-  const std::string type = r.string("type", {"open_loop", "pd_heading", "course_control"});
+  const std::string type =
+      r.string("type", {"open_loop", "pd_heading", "course_control", "position_keeping"});
   control::ControllerParams out;
   if (type == "open_loop") {
     control::OpenLoopParams c;
@@ -244,6 +303,8 @@ control::ControllerParams read_controller(TomlReader r, const sim::BoatParams& p
     out = c;
   } else if (type == "course_control") {
     out = read_course_control(r, plant);
+  } else if (type == "position_keeping") {
+    out = read_position_keeping(r, plant);
   } else {
     control::PdHeadingParams c;
     c.heading_rad = r.degrees("heading_deg", -360, 360);
@@ -313,8 +374,9 @@ sim::Scenario parse_scenario(std::string_view text, const std::string& source,
   return sc;
 }
 
-sim::BoatParams load_boat_preset(const std::string& name) {
+sim::BoatParams load_boat_preset(const std::string& name, const std::string& model) {
   toml::table boat;
+  boat.insert("model", model);
   boat.insert("preset", name);
   std::string preset;
   return read_boat(std::move(boat), preset);

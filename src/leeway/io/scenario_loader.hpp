@@ -19,8 +19,9 @@ sim::Scenario load_scenario(const std::string& path, const std::vector<std::stri
 sim::Scenario parse_scenario(std::string_view text, const std::string& source,
                              const std::vector<std::string>& overrides = {});
 
-// The parameters of a built-in boat preset (data/boats/NAME.toml), validated.
-sim::BoatParams load_boat_preset(const std::string& name);
+// The parameters of a built-in boat preset (data/boats/NAME.toml) for boat model `model`
+// ("wille4dof" or "melin3dof"), validated.
+sim::BoatParams load_boat_preset(const std::string& name, const std::string& model = "wille4dof");
 
 // Names of the built-in scenarios.
 std::vector<std::string> builtin_scenarios();

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "leeway/boat/melin3dof.hpp"
 #include "leeway/boat/wille4dof.hpp"
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
@@ -13,22 +14,51 @@ namespace leeway::sim {
 
 namespace {
 
-boat::wille4dof::State initial_state(const InitialConditions& ic) {
-  return {ic.north_m, ic.east_m,  ic.roll_rad,      ic.heading_rad,  ic.surge_mps,
-          ic.sway_mps, ic.roll_rate_rps, ic.yaw_rate_rps, ic.rudder_rad, ic.sail_rad};
-}
-
 // The actuators start within their limits (paper 1: |sigma| <= sigma_sat always).
-void check_actuator_start(const InitialConditions& ic, double rudder_limit, double sail_limit) {
+void check_actuator_start(const InitialConditions& ic, double rudder_limit, double sail_limit,
+                          const char* rudder_key, const char* sail_key) {
   const auto check = [](double v, double limit, const char* key, const char* limit_key) {
     if (std::abs(v) > limit + 1e-12)
       throw core::InputError(fmt::format("initial.{} = {:g} is outside the boat's range [-{:g}, {:g}] (boat.{})",
                                          key, core::rad2deg(v), core::rad2deg(limit),
                                          core::rad2deg(limit), limit_key));
   };
-  check(ic.rudder_rad, rudder_limit, "rudder_deg", "sigma_sat_deg");
-  check(ic.sail_rad, sail_limit, "sail_deg", "lambda_sat_deg");
+  check(ic.rudder_rad, rudder_limit, "rudder_deg", rudder_key);
+  check(ic.sail_rad, sail_limit, "sail_deg", sail_key);
 }
+
+// Each boat's model, start state and wind heights from the shared scenario terms.
+struct Wille4Dof {
+  using Model = boat::wille4dof::Model;
+  static Model model(const boat::wille4dof::Params& p, const InitialConditions& ic) {
+    Model m(p);
+    check_actuator_start(ic, m.params().sigma_sat, m.params().lambda_sat, "sigma_sat_deg", "lambda_sat_deg");
+    return m;
+  }
+  static boat::wille4dof::State start(const InitialConditions& ic) {
+    return {ic.north_m,  ic.east_m,        ic.roll_rad,     ic.heading_rad, ic.surge_mps,
+            ic.sway_mps, ic.roll_rate_rps, ic.yaw_rate_rps, ic.rudder_rad,  ic.sail_rad};
+  }
+  static std::vector<double> heights(const Model& m) { return boat::wille4dof::wind_heights(m); }
+};
+
+struct Melin3Dof {
+  using Model = boat::melin3dof::Model;
+  static Model model(const boat::melin3dof::Params& p, const InitialConditions& ic) {
+    Model m(p);
+    check_actuator_start(ic, m.params().rudder_max, m.params().sail_max, "rudder_max_deg", "sail_max_deg");
+    return m;
+  }
+  // Paper 2's letters: v forward, u lateral; roll is ignored (the boat has none).
+  static boat::melin3dof::State start(const InitialConditions& ic) {
+    return {ic.north_m, ic.east_m, ic.heading_rad, ic.surge_mps, ic.sway_mps, ic.yaw_rate_rps};
+  }
+  static std::vector<double> heights(const Model& m) { return boat::melin3dof::wind_heights(m); }
+};
+
+template <class P> struct BoatFor;
+template <> struct BoatFor<boat::wille4dof::Params> { using type = Wille4Dof; };
+template <> struct BoatFor<boat::melin3dof::Params> { using type = Melin3Dof; };
 
 template <class State>
 ScenarioResult to_scenario_result(RunResult<State>&& r) {
@@ -41,11 +71,11 @@ ScenarioResult to_scenario_result(RunResult<State>&& r) {
 ScenarioResult run_scenario(const Scenario& sc) {
   return std::visit(
       [&](const auto& boat_params) {
-        const boat::wille4dof::Model model(boat_params);
-        check_actuator_start(sc.initial, model.params().sigma_sat, model.params().lambda_sat);
+        using Boat = typename BoatFor<std::decay_t<decltype(boat_params)>>::type;
+        const auto model = Boat::model(boat_params, sc.initial);
         const env::Environment env(sc.wind, sc.current, sc.run.t0_s + sc.run.duration_s,
-                                   boat::wille4dof::wind_heights(model), sc.seed);
-        const auto x0 = initial_state(sc.initial);
+                                   Boat::heights(model), sc.seed);
+        const auto x0 = Boat::start(sc.initial);
         return std::visit(
             [&](const auto& ctl_params) {
               using Ctl = typename control::ControllerFor<std::decay_t<decltype(ctl_params)>>::type;

@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "leeway/boat/melin3dof.hpp"
 #include "leeway/boat/wille4dof.hpp"
 #include "leeway/control/controller.hpp"
 #include "leeway/env/environment.hpp"
@@ -14,7 +15,7 @@
 
 namespace leeway::sim {
 
-using BoatParams = std::variant<boat::wille4dof::Params>;
+using BoatParams = std::variant<boat::wille4dof::Params, boat::melin3dof::Params>;
 
 // The start, in the shared terms of both boats; fields a boat lacks (roll on the 3-DOF boat) are
 // ignored by it.

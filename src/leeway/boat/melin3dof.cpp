@@ -1,0 +1,123 @@
+#include "leeway/boat/melin3dof.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "leeway/core/angles.hpp"
+#include "leeway/core/error.hpp"
+
+namespace leeway::boat::melin3dof {
+
+namespace {
+
+using S = ParamSpec<Params>;
+const std::array kSpecs = {
+    S{"p1", &Params::p1, 0.0, 100, "kg/m", false, "drift coefficient"},
+    S{"p2", &Params::p2, 0.0, 1e6, "kg/s", false, "tangential friction"},
+    S{"p3", &Params::p3, 0.0, 1e8, "kg m", false, "angular friction"},
+    S{"p4", &Params::p4, 0.0, 1e6, "kg/s", false, "sail lift"},
+    S{"p5", &Params::p5, 0.0, 1e7, "kg/s", false, "rudder lift"},
+    S{"p6", &Params::p6, -50, 50, "m", false, "distance to the sail's centre of effort"},
+    S{"p7", &Params::p7, -50, 50, "m", false, "distance to the mast"},
+    S{"p8", &Params::p8, 0.01, 100, "m", false, "distance to the rudder"},
+    S{"p9", &Params::p9, 1.0, 1e8, "kg", false, "mass"},
+    S{"p10", &Params::p10, 1e-3, 1e10, "kg m^2", false, "moment of inertia"},
+    S{"p11", &Params::p11, 0.0, 10, "-", false, "rudder brake coefficient"},
+    S{"rudder_max_deg", &Params::rudder_max, 1, 90, "deg", true, "rudder limit"},
+    S{"sail_max_deg", &Params::sail_max, 1, 180, "deg", true, "sail limit"},
+    S{"wind_height_m", &Params::wind_height_m, 0.1, 100, "m", false, "wind sampling height"},
+};
+
+}  // namespace
+
+std::span<const ParamSpec<Params>> param_specs() { return kSpecs; }
+
+Model::Model(Params params) : p_(params) {
+  for (const auto& s : kSpecs) {
+    const double v = p_.*(s.member);
+    const double shown = s.degrees ? core::rad2deg(v) : v;
+    if (!(shown >= s.min && shown <= s.max))
+      throw core::InputError(fmt::format("boat parameter {} = {} {} is outside [{}, {}] ({})", s.key,
+                                         shown, s.unit, s.min, s.max, s.meaning));
+  }
+}
+
+ApparentWind apparent_wind(const State& s, const env::EnvSample& e) {
+  const double a_tw = e.wind_n.norm();
+  const double psi_tw = std::atan2(e.wind_n.y(), e.wind_n.x());
+  const double Wx = a_tw * std::cos(psi_tw - s.theta) - std::abs(s.v);  // section 2.3
+  const double Wy = a_tw * std::sin(psi_tw - s.theta);
+  return {std::hypot(Wx, Wy), std::atan2(Wy, Wx)};
+}
+
+Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
+  const Params& P = m.params();
+  Forces f;
+  f.delta_r = std::clamp(c.rudder_rad, -P.rudder_max, P.rudder_max);
+  f.delta_s = std::clamp(c.sail_rad, -P.sail_max, P.sail_max);
+  f.aw = apparent_wind(s, e);
+  f.a_tw = e.wind_n.norm();
+  f.psi_tw = std::atan2(e.wind_n.y(), e.wind_n.x());
+  f.g_rv = P.p5 * s.v * s.v * std::sin(f.delta_r);             // eq 7
+  f.g_ru = P.p5 * s.u * std::abs(s.u) * std::cos(f.delta_r);   // eq 8
+  f.g_s = P.p4 * f.aw.a_aw * std::sin(f.delta_s - f.aw.psi_aw);  // eq 9
+  return f;
+}
+
+StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
+  const Params& P = m.params();
+  const Forces f = forces(m, s, c, e);
+  const double ct = std::cos(s.theta), st = std::sin(s.theta);
+  const double wind = P.p1 * f.a_tw * f.a_tw;
+  StateDot d;
+  d.x = s.v * ct - s.u * st + e.current_n.x();  // eq 1
+  d.y = s.v * st + s.u * ct + e.current_n.y();  // eq 2
+  d.theta = s.omega;                             // eq 3
+  d.v = (f.g_s * std::sin(f.delta_s) - f.g_rv * P.p11 * std::sin(f.delta_r) -
+         P.p2 * s.v * std::abs(s.v) + wind * std::cos(f.psi_tw - s.theta)) / P.p9;  // eq 4
+  d.u = (-f.g_ru * P.p11 * std::cos(f.delta_r) - P.p2 * s.u * std::abs(s.u) +
+         wind * std::sin(f.psi_tw - s.theta)) / P.p9;  // eq 5
+  d.omega = (f.g_s * (P.p6 - P.p7 * std::cos(f.delta_s)) - f.g_rv * P.p8 * std::cos(f.delta_r) -
+             P.p3 * s.omega * s.v) / P.p10;  // eq 6
+  return d;
+}
+
+double wind_height(const Model& m, const State&) { return m.params().wind_height_m; }
+
+std::vector<double> wind_heights(const Model& m) { return {m.params().wind_height_m}; }
+
+Observation observe(const Model& m, double t, const State& s, const Command& c,
+                    const env::EnvSample& e) {
+  const Params& P = m.params();
+  Observation o;
+  o.t_s = t;
+  o.north_m = s.x;
+  o.east_m = s.y;
+  o.heading_rad = core::wrap_2pi(s.theta);
+  const StateDot d = deriv(m, s, c, e);
+  o.speed_over_ground_mps = std::hypot(d.x, d.y);
+  o.course_rad = core::wrap_2pi(std::atan2(d.y, d.x));
+  // Ground velocity in the body frame: through the water plus the current.
+  const double ct = std::cos(s.theta), st = std::sin(s.theta);
+  o.surge_mps = s.v + ct * e.current_n.x() + st * e.current_n.y();
+  o.sway_mps = s.u - st * e.current_n.x() + ct * e.current_n.y();
+  o.surge_accel_mps2 = d.v;
+  o.surge_water_mps = s.v;
+  o.sway_water_mps = s.u;
+  o.yaw_rate_rps = s.omega;
+  const ApparentWind aw = apparent_wind(s, e);
+  o.apparent_wind_speed_mps = aw.a_aw;
+  o.apparent_wind_angle_rad = core::wrap_pi(aw.psi_aw + core::kPi);  // where it comes FROM
+  o.true_wind_speed_mps = e.wind_n.norm();
+  o.true_wind_from_rad = core::wrap_2pi(std::atan2(-e.wind_n.y(), -e.wind_n.x()));
+  o.rudder_rad = std::clamp(c.rudder_rad, -P.rudder_max, P.rudder_max);
+  o.sail_rad = std::clamp(c.sail_rad, -P.sail_max, P.sail_max);
+  return o;
+}
+
+std::string check(const Model&, const State&) { return {}; }
+
+}  // namespace leeway::boat::melin3dof

@@ -1,0 +1,87 @@
+#pragma once
+// The 3-DOF sailboat of paper 2 (Viel, Vautier, Wan, Jaulin), section 2.2, eqs 1-9, after Melin
+// (2015) and Jaulin. Paper 2's letters are kept here: v is the FORWARD speed, u the LATERAL one
+// (to starboard), theta the heading, omega the yaw rate. In Leeway's NED frame (x north, y east,
+// theta clockwise from north) eqs 1-6 keep their printed form.
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "leeway/boat/command.hpp"
+#include "leeway/boat/observation.hpp"
+#include "leeway/boat/param_spec.hpp"
+#include "leeway/env/environment.hpp"
+
+namespace leeway::boat::melin3dof {
+
+// Table 1 of paper 2. SI units, radians.
+struct Params {
+  double p1;             // drift coefficient of the hull's wind force (kg/m)
+  double p2;             // tangential friction (kg/s)
+  double p3;             // angular friction (kg m)
+  double p4;             // sail lift (kg/s)
+  double p5;             // rudder lift (kg/s)
+  double p6;             // distance to the sail's centre of effort (m)
+  double p7;             // distance to the mast (m)
+  double p8;             // distance to the rudder (m)
+  double p9;             // mass (kg)
+  double p10;            // moment of inertia (kg m^2)
+  double p11;            // rudder brake coefficient (-)
+  double rudder_max;     // |delta_r| <= rudder_max (rad)
+  double sail_max;       // |delta_s| <= sail_max (rad)
+  double wind_height_m;  // height at which the wind is sampled (m)
+};
+
+std::span<const ParamSpec<Params>> param_specs();
+
+// The ODE state. Velocities are through the water (the paper has no current).
+struct State {
+  double x;      // north (m)
+  double y;      // east (m)
+  double theta;  // heading (rad)
+  double v;      // forward speed (m/s)
+  double u;      // lateral speed, to starboard (m/s)
+  double omega;  // yaw rate (rad/s)
+};
+using StateDot = State;
+
+// The apparent wind of section 2.3 as the paper writes it, in the body frame.
+struct ApparentWind {
+  double a_aw;    // speed (m/s)
+  double psi_aw;  // direction it blows TOWARD, from the bow, + to starboard (rad)
+};
+// W_c,aw = [a_tw cos(psi_tw - theta) - |v|, a_tw sin(psi_tw - theta)] (section 2.3).
+ApparentWind apparent_wind(const State& s, const env::EnvSample& e);
+
+// The forces of eqs 7-9.
+struct Forces {
+  double delta_r;  // rudder and sail angles after saturation (rad)
+  double delta_s;
+  ApparentWind aw;
+  double a_tw, psi_tw;  // true wind speed (m/s) and the direction it blows toward (rad)
+  double g_rv, g_ru, g_s;  // eqs 7, 8, 9 (N)
+};
+
+class Model {
+ public:
+  explicit Model(Params params);  // throws InputError for a parameter out of range
+  const Params& params() const { return p_; }
+
+ private:
+  Params p_;
+};
+
+Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSample& e);
+// Eqs 1-6; a current (not in the paper) carries the boat: position rates add it.
+StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvSample& e);
+double wind_height(const Model& m, const State& s);
+std::vector<double> wind_heights(const Model& m);
+// What the sensors report, with command c in force: the actuators are where c puts them (the
+// paper has no actuator dynamics), the apparent wind as section 2.3 computes it.
+Observation observe(const Model& m, double t, const State& s, const Command& c,
+                    const env::EnvSample& e);
+// The 3-DOF boat cannot capsize: always empty.
+std::string check(const Model& m, const State& s);
+
+}  // namespace leeway::boat::melin3dof

@@ -1,0 +1,61 @@
+#pragma once
+// Paper 2's strategy to reach a point and keep it (section 4): the velocity control of eq 18
+// drives the adaptive sail law, and the orientation control of section 4.3 (direct path, going
+// round the target, one tack with its memory q, the upwind stop of eqs 19-22) drives the rudder
+// law of eqs 10-11. Model-free: it sees only the observation.
+
+#include "leeway/boat/command.hpp"
+#include "leeway/boat/observation.hpp"
+#include "leeway/control/rudder_course.hpp"
+#include "leeway/control/sail_adaptive.hpp"
+
+namespace leeway::control {
+
+struct PositionKeepingParams {
+  double target_north_m = 0.0;  // p_T (m)
+  double target_east_m = 0.0;
+  double d_T_m = 7.0;           // target area radius (m)
+  double d_M_m = 14.0;          // pre-arrival area radius (m)
+  double delta_rad = 0.7853981634;  // close-hauled angle delta: half the dead zone, pi/4 (rad)
+  double k_p = 1.0;             // eq 18, per second squared
+  double k_v = 8.0;             // eq 18, per second; k_v > 2 sqrt(k_p) for no overshoot
+  RudderCourseParams rudder;
+  SailAdaptiveParams sail;
+};
+
+// The branch of section 4.3 that set the last command.
+enum class PositionBranch {
+  kDirect,        // step 1: straight for the target (or its tack-free direction)
+  kGoRound,       // step 2: pre-arrival area, turning round the target to arrive upwind
+  kTack,          // step 3: the target lies in the dead zone, close hauled on tack q
+  kUpwindStop,    // step 4, v > 0: head to wind, sail luffing (eqs 19-20)
+  kUpwindDrift,   // step 4, v <= 0: close hauled to regain way (eqs 21-22)
+};
+
+const char* to_string(PositionBranch b);
+
+class PositionKeeping {
+ public:
+  // Throws InputError unless 0 < d_T < d_M and k_v > 2 sqrt(k_p) (section 4.2).
+  explicit PositionKeeping(const PositionKeepingParams& params);
+  boat::Command update(const boat::Observation& obs, double dt_s);
+
+  // What the last update decided, for tests and plots.
+  PositionBranch branch() const { return branch_; }
+  double desired_orientation() const { return theta_bar_; }  // theta_bar (rad)
+  double desired_acceleration() const { return vdot_star_; } // vdot* of eq 18 (m/s^2)
+  int tack() const { return q_; }                             // q: +1 or -1, 0 before any tack
+
+ private:
+  PositionKeepingParams p_;
+  int q_ = 0;
+  PositionBranch branch_ = PositionBranch::kDirect;
+  double theta_bar_ = 0.0;
+  double vdot_star_ = 0.0;
+};
+
+// The turning radius r_t = p8 / sin(delta_r,max) of section 4.1 (m), with which d_T >= 2 r_t and
+// d_M >= d_T + 2 r_t are chosen.
+double turning_radius(double p8_m, double rudder_max_rad);
+
+}  // namespace leeway::control

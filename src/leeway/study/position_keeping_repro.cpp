@@ -1,0 +1,206 @@
+#include "leeway/study/position_keeping_repro.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <nlohmann/json.hpp>
+
+#include "leeway/core/angles.hpp"
+#include "leeway/core/error.hpp"
+#include "leeway/io/scenario_loader.hpp"
+#include "leeway/io/summary_json.hpp"
+#include "leeway/io/trajectory_csv.hpp"
+#include "leeway/report/gnuplot.hpp"
+#include "leeway/sim/run_scenario.hpp"
+
+namespace leeway::study {
+
+namespace {
+
+constexpr double kTargetArea = 7.0, kPreArrival = 14.0;  // d_T, d_M of section 5.1 (m)
+constexpr double kPaperBound = 6.4;                       // the paper's reported bound (m)
+constexpr double kFigureHalfWidth = 75.0;                 // (m)
+
+std::vector<std::string> case_overrides(const WindCase& c) {
+  return {"wind.model=scripted",
+          fmt::format("wind.speed_mps={}", c.speed_mps),
+          fmt::format("wind.speed_amplitude_mps={}", c.speed_amplitude_mps),
+          "wind.speed_frequency_hz=1",
+          "wind.from_deg=270",
+          fmt::format("wind.from_amplitude_deg={}", c.direction_amplitude_deg),
+          "wind.from_frequency_hz=1"};
+}
+
+std::string run_name(const KeepingRun& r) { return fmt::format("case{}_{}", r.wind_case, r.start); }
+
+void write_figures(const std::string& out_dir, const std::vector<KeepingRun>& runs) {
+  const std::string fig = out_dir + "/figures";
+  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
+  for (const auto& c : kPaper2Cases) {
+    std::string plot;
+    int i = 0;
+    for (const auto& r : runs) {
+      if (r.wind_case != c.number) continue;
+      plot += fmt::format("{}{} using 3:2 every ::1 with lines lw 1.6 lc rgb '{}' title 'start {} ({:.0f}, {:.0f}) m'",
+                          plot.empty() ? "" : ", \\\n     ",
+                          report::gp_quote(out_dir + "/" + run_name(r) + ".csv"), colours[i % 4], r.start,
+                          r.start_north_m, r.start_east_m);
+      ++i;
+    }
+    const std::string title = fmt::format(
+        "Case {}: a_{{tw}} = {:g}{} m/s, wind from 270{} deg", c.number, c.speed_mps,
+        c.speed_amplitude_mps > 0 ? fmt::format(" + {:g} sin(2{{/Symbol p}}t)", c.speed_amplitude_mps) : "",
+        c.direction_amplitude_deg > 0 ? fmt::format(" + {:g} sin(2{{/Symbol p}}t)", c.direction_amplitude_deg) : "");
+    report::run_gnuplot(
+        fig + fmt::format("/tracks_case{}.gp", c.number),
+        report::png_preamble(fig + fmt::format("/tracks_case{}.png", c.number), 850, 850) +
+            fmt::format("set title '{}'\nset xlabel 'east (m)'\nset ylabel 'north (m)'\n"
+                        "set size ratio -1\nset xrange [-{w}:{w}]\nset yrange [-{w}:{w}]\n"
+                        "set key bottom left font ',10'\n"
+                        "set object 1 circle at 0,0 size {dt} fc rgb '#2ca02c' lw 2 fs empty border lc rgb '#2ca02c'\n"
+                        "set object 2 circle at 0,0 size {dm} fc rgb '#d62728' lw 1.5 fs empty border lc rgb '#d62728'\n"
+                        "set arrow 1 from -{a0},{ay} to -{a1},{ay} lw 3 lc rgb '#d62728' head filled size 4,20\n"
+                        "set label 1 'wind' at -{a0},{ly} tc rgb '#d62728'\n"
+                        "set label 2 'd_T = {dt:g} m (green), d_M = {dm:g} m (red)' at graph 0.02, graph 0.96\n"
+                        "plot {plot}\n",
+                        title, fmt::arg("w", kFigureHalfWidth), fmt::arg("dt", kTargetArea),
+                        fmt::arg("dm", kPreArrival), fmt::arg("a0", kFigureHalfWidth - 5),
+                        fmt::arg("a1", kFigureHalfWidth - 25), fmt::arg("ay", kFigureHalfWidth - 10),
+                        fmt::arg("ly", kFigureHalfWidth - 5), fmt::arg("plot", plot)));
+  }
+  // Distance to the target against time, one panel per case.
+  std::string script = report::png_preamble(fig + "/distance.png", 1400, 900) +
+                       "set multiplot layout 2,3 title 'Distance to the target (d_T = 7 m dashed, paper bound 6.4 m dotted)'\n"
+                       "set key top right font ',9'\nset xrange [0:200]\nset yrange [0:70]\n"
+                       "set xlabel 'time (s)'\nset ylabel 'distance (m)'\n";
+  for (const auto& c : kPaper2Cases) {
+    std::string plot;
+    int i = 0;
+    for (const auto& r : runs) {
+      if (r.wind_case != c.number) continue;
+      plot += fmt::format("{}{} using 1:(sqrt($2**2 + $3**2)) every ::1 with lines lw 1.3 lc rgb '{}' title '{}'",
+                          plot.empty() ? "" : ", \\\n     ",
+                          report::gp_quote(out_dir + "/" + run_name(r) + ".csv"), colours[i % 4], r.start);
+      ++i;
+    }
+    script += fmt::format("set title 'case {}'\nplot {}, \\\n     {} with lines dt 2 lc rgb '#2ca02c' notitle, \\\n"
+                          "     {} with lines dt 3 lc rgb '#444444' notitle\n",
+                          c.number, plot, kTargetArea, kPaperBound);
+  }
+  script += "unset multiplot\n";
+  report::run_gnuplot(fig + "/distance.gp", script);
+}
+
+void write_report(const std::string& path, const std::vector<KeepingRun>& runs) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw core::InputError(path + ": cannot be written");
+  out << "# Paper 2, section 5: reaching and keeping the target\n\n"
+         "Paper: in all six cases the boat reaches the target area (d_T = 7 m), stops, comes back "
+         "when pushed out, and after entering stays under 6.4 m from the target. Leeway: the paper's "
+         "3-DOF boat (Table 1) and controllers, 200 s, dt = 0.01 s, starting at rest 60 m from the "
+         "target, facing it. Regenerate with `leeway reproduce position-keeping --out DIR`.\n\n"
+         "| case | start | reached | time to reach (s) | max distance after entry (m) | mean distance after entry (m) | final distance (m) |\n"
+         "|---|---|---|---|---|---|---|\n";
+  const KeepingRun* worst = nullptr;
+  int reached = 0;
+  for (const auto& r : runs) {
+    const auto& f = r.figures;
+    fmt::print(out, "| {} | {} | {} | {} | {} | {} | {:.2f} |{}\n", r.wind_case, r.start,
+               f.reached ? "yes" : "no", f.reached ? fmt::format("{:.1f}", f.time_to_reach_s) : "-",
+               f.reached ? fmt::format("{:.2f}", f.max_distance_after_entry_m) : "-",
+               f.reached ? fmt::format("{:.2f}", f.mean_distance_after_entry_m) : "-", f.final_distance_m,
+               r.failed ? " FAILED: " + r.failure : "");
+    if (f.reached) {
+      ++reached;
+      if (!worst || f.max_distance_after_entry_m > worst->figures.max_distance_after_entry_m) worst = &r;
+    }
+  }
+  fmt::print(out, "\n{} of {} runs reached the target area.", reached, runs.size());
+  if (worst)
+    fmt::print(out, " The worst distance after entry is {:.2f} m, in case {} from the {} start (paper: under {} m).\n",
+               worst->figures.max_distance_after_entry_m, worst->wind_case, worst->start, kPaperBound);
+}
+
+}  // namespace
+
+KeepingFigures keeping_figures(const sim::Recording& rec, double d_T_m) {
+  KeepingFigures f;
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& row : rec.rows) {
+    const double d = std::hypot(row.obs.north_m, row.obs.east_m);
+    if (!f.reached && d < d_T_m) {
+      f.reached = true;
+      f.time_to_reach_s = row.obs.t_s;
+    }
+    if (f.reached) {
+      f.max_distance_after_entry_m = std::max(f.max_distance_after_entry_m, d);
+      sum += d;
+      ++n;
+    }
+    f.final_distance_m = d;
+  }
+  if (n > 0) f.mean_distance_after_entry_m = sum / n;
+  return f;
+}
+
+std::vector<KeepingRun> run_position_keeping(const std::string& scenario,
+                                             const std::vector<std::string>& overrides) {
+  std::vector<KeepingRun> runs;
+  for (const auto& c : kPaper2Cases)
+    for (const auto& s : kPaper2Starts) {
+      auto o = case_overrides(c);
+      o.push_back(fmt::format("initial.north_m={}", s.north_m));
+      o.push_back(fmt::format("initial.east_m={}", s.east_m));
+      // At rest, facing the target.
+      o.push_back(fmt::format("initial.heading_deg={}", core::rad2deg(std::atan2(-s.east_m, -s.north_m))));
+      o.insert(o.end(), overrides.begin(), overrides.end());
+      const sim::Scenario sc = io::load_scenario(scenario, o);
+      const auto& pk = std::get<control::PositionKeepingParams>(sc.controller);
+      sim::ScenarioResult result = sim::run_scenario(sc);
+      KeepingRun r{c.number, s.name, s.north_m, s.east_m, {}, result.failed, result.failure,
+                   std::move(result.recording)};
+      sim::Recording shifted = r.recording;  // distances are to the target
+      for (auto& row : shifted.rows) {
+        row.obs.north_m -= pk.target_north_m;
+        row.obs.east_m -= pk.target_east_m;
+      }
+      r.figures = keeping_figures(shifted, pk.d_T_m);
+      runs.push_back(std::move(r));
+    }
+  return runs;
+}
+
+std::vector<KeepingRun> reproduce_position_keeping(const std::string& out_dir,
+                                                   const std::vector<std::string>& overrides) {
+  std::filesystem::create_directories(out_dir + "/figures");
+  auto runs = run_position_keeping("position_keeping", overrides);
+  nlohmann::ordered_json summary;
+  summary["paper"] = "Viel, Vautier, Wan, Jaulin: Position keeping control of an autonomous sailboat, section 5";
+  summary["d_T_m"] = kTargetArea;
+  summary["d_M_m"] = kPreArrival;
+  summary["runs"] = nlohmann::ordered_json::array();
+  for (const auto& r : runs) {
+    io::write_trajectory_csv(out_dir + "/" + run_name(r) + ".csv", r.recording);
+    const auto& f = r.figures;
+    summary["runs"].push_back({{"case", r.wind_case},
+                               {"start", r.start},
+                               {"start_north_m", r.start_north_m},
+                               {"start_east_m", r.start_east_m},
+                               {"reached", f.reached},
+                               {"time_to_reach_s", f.reached ? nlohmann::ordered_json(f.time_to_reach_s) : nlohmann::ordered_json()},
+                               {"max_distance_after_entry_m", f.reached ? nlohmann::ordered_json(f.max_distance_after_entry_m) : nlohmann::ordered_json()},
+                               {"mean_distance_after_entry_m", f.reached ? nlohmann::ordered_json(f.mean_distance_after_entry_m) : nlohmann::ordered_json()},
+                               {"final_distance_m", f.final_distance_m},
+                               {"status", r.failed ? "failed" : "ok"}});
+  }
+  io::write_json(out_dir + "/summary.json", summary);
+  write_report(out_dir + "/report.md", runs);
+  write_figures(out_dir, runs);
+  return runs;
+}
+
+}  // namespace leeway::study

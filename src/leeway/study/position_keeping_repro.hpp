@@ -1,0 +1,61 @@
+#pragma once
+// Paper 2's section 5: the 3-DOF boat reaching the target and keeping it in six wind cases, from
+// several starts (leeway reproduce position-keeping).
+
+#include <string>
+#include <vector>
+
+#include "leeway/sim/recorder.hpp"
+
+namespace leeway::study {
+
+// One of section 5.1's wind cases: a_tw = speed + speed_amp sin(2 pi t), psi_tw = pi/2 +
+// dir_amp sin(2 pi t) (toward), so the wind comes from 270 deg + dir_amp sin(2 pi t).
+struct WindCase {
+  int number;
+  double speed_mps, speed_amplitude_mps, direction_amplitude_deg;
+};
+inline constexpr WindCase kPaper2Cases[] = {
+    {1, 10, 0, 0}, {2, 5, 0, 0}, {3, 10, 5, 0}, {4, 10, 0, 15}, {5, 10, 5, 15}, {6, 10, 5, 30}};
+
+// A start position relative to the target and the mean wind, at rest, facing the target.
+struct Start {
+  const char* name;  // "downwind", "upwind", "north", "south"
+  double north_m, east_m;
+};
+// 60 m downwind (east), upwind (west) and to either side (north, south) of the target (0, 0).
+inline constexpr Start kPaper2Starts[] = {
+    {"downwind", 0, 60}, {"upwind", 0, -60}, {"north", 60, 0}, {"south", -60, 0}};
+
+struct KeepingFigures {
+  bool reached = false;            // came within d_T of the target
+  double time_to_reach_s = 0;      // first time within d_T (s)
+  double max_distance_after_entry_m = 0;
+  double mean_distance_after_entry_m = 0;
+  double final_distance_m = 0;
+};
+
+// Distance statistics of a recording against target (0, 0) and radius d_T.
+KeepingFigures keeping_figures(const sim::Recording& rec, double d_T_m);
+
+struct KeepingRun {
+  int wind_case;
+  std::string start;
+  double start_north_m, start_east_m;
+  KeepingFigures figures;
+  bool failed = false;
+  std::string failure;
+  sim::Recording recording;
+};
+
+// The built-in scenario `scenario` (position_keeping or a variant) for every case and start;
+// `overrides` apply to all runs.
+std::vector<KeepingRun> run_position_keeping(const std::string& scenario = "position_keeping",
+                                             const std::vector<std::string>& overrides = {});
+
+// Runs them and writes under out_dir: case<N>_<start>.csv per run, summary.json, report.md,
+// figures/tracks_case<N>.png and figures/distance.png.
+std::vector<KeepingRun> reproduce_position_keeping(const std::string& out_dir,
+                                                   const std::vector<std::string>& overrides = {});
+
+}  // namespace leeway::study
