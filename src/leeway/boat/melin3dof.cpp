@@ -53,12 +53,19 @@ ApparentWind apparent_wind(const State& s, const env::EnvSample& e) {
   return {std::hypot(Wx, Wy), std::atan2(Wy, Wx)};
 }
 
+double sail_angle(const Params& P, double sheet_rad, double psi_aw) {
+  // Section 3.2: "the sail cannot hold against the wind"; eq 12's range is the sail's, set by
+  // the wind, with the sheet limiting how far it opens (the sheet model of Jaulin and Melin).
+  const double opening = std::min({std::abs(sheet_rad), P.sail_max, std::abs(core::kPi - std::abs(psi_aw))});
+  return psi_aw > 0.0 ? -opening : opening;
+}
+
 Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
   const Params& P = m.params();
   Forces f;
   f.delta_r = std::clamp(c.rudder_rad, -P.rudder_max, P.rudder_max);
-  f.delta_s = std::clamp(c.sail_rad, -P.sail_max, P.sail_max);
   f.aw = apparent_wind(s, e);
+  f.delta_s = sail_angle(P, c.sail_rad, f.aw.psi_aw);
   f.a_tw = e.wind_n.norm();
   f.psi_tw = std::atan2(e.wind_n.y(), e.wind_n.x());
   f.g_rv = P.p5 * s.v * s.v * std::sin(f.delta_r);             // eq 7
@@ -80,8 +87,9 @@ StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvS
          P.p2 * s.v * std::abs(s.v) + wind * std::cos(f.psi_tw - s.theta)) / P.p9;  // eq 4
   d.u = (-f.g_ru * P.p11 * std::cos(f.delta_r) - P.p2 * s.u * std::abs(s.u) +
          wind * std::sin(f.psi_tw - s.theta)) / P.p9;  // eq 5
+  // eq 6, read with |v|: the angular friction damps the yaw whichever way the boat moves
   d.omega = (f.g_s * (P.p6 - P.p7 * std::cos(f.delta_s)) - f.g_rv * P.p8 * std::cos(f.delta_r) -
-             P.p3 * s.omega * s.v) / P.p10;  // eq 6
+             P.p3 * s.omega * std::abs(s.v)) / P.p10;
   return d;
 }
 
@@ -114,7 +122,7 @@ Observation observe(const Model& m, double t, const State& s, const Command& c,
   o.true_wind_speed_mps = e.wind_n.norm();
   o.true_wind_from_rad = core::wrap_2pi(std::atan2(-e.wind_n.y(), -e.wind_n.x()));
   o.rudder_rad = std::clamp(c.rudder_rad, -P.rudder_max, P.rudder_max);
-  o.sail_rad = std::clamp(c.sail_rad, -P.sail_max, P.sail_max);
+  o.sail_rad = sail_angle(P, c.sail_rad, aw.psi_aw);
   return o;
 }
 

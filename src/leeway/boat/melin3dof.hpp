@@ -54,6 +54,10 @@ struct ApparentWind {
 // W_c,aw = [a_tw cos(psi_tw - theta) - |v|, a_tw sin(psi_tw - theta)] (section 2.3).
 ApparentWind apparent_wind(const State& s, const env::EnvSample& e);
 
+// The sail's angle for a sheet let out to |sheet_rad|: on the leeward side, no wider than the
+// sheet, delta_s,max or eq 12's wind limit |pi - |psi_aw|| (rad).
+double sail_angle(const Params& p, double sheet_rad, double psi_aw);
+
 // The forces of eqs 7-9.
 struct Forces {
   double delta_r;  // rudder and sail angles after saturation (rad)
@@ -77,8 +81,9 @@ Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSa
 StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvSample& e);
 double wind_height(const Model& m, const State& s);
 std::vector<double> wind_heights(const Model& m);
-// What the sensors report, with command c in force: the actuators are where c puts them (the
-// paper has no actuator dynamics), the apparent wind as section 2.3 computes it.
+// What the sensors report, with command c in force: the rudder where c puts it, the sail where
+// the sheet and the wind put it (the paper has no actuator dynamics), the apparent wind as
+// section 2.3 computes it.
 Observation observe(const Model& m, double t, const State& s, const Command& c,
                     const env::EnvSample& e);
 // The 3-DOF boat cannot capsize: always empty.

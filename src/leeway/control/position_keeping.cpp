@@ -37,7 +37,14 @@ PositionKeeping::PositionKeeping(const PositionKeepingParams& params) : p_(param
 boat::Command PositionKeeping::update(const boat::Observation& obs, double dt_s) {
   const double dn = p_.target_north_m - obs.north_m, de = p_.target_east_m - obs.east_m;
   const double d = std::hypot(dn, de);
-  const double psi_tw = true_wind_toward(obs), psi_aw = apparent_wind_toward(obs);
+  const double psi_aw = apparent_wind_toward(obs);
+  // The true wind's direction, filtered as a unit vector so that it never wraps.
+  const double measured = true_wind_toward(obs);
+  const double keep = started_ && p_.wind_filter_s > 0.0 ? std::exp(-dt_s / p_.wind_filter_s) : 0.0;
+  wind_n_ = keep * wind_n_ + (1.0 - keep) * std::cos(measured);
+  wind_e_ = keep * wind_e_ + (1.0 - keep) * std::sin(measured);
+  started_ = true;
+  const double psi_tw = std::atan2(wind_e_, wind_n_);
   const double theta = obs.heading_rad, v = obs.surge_mps, u = obs.sway_mps;
   const double upwind = psi_tw + kPi;  // facing the wind
 

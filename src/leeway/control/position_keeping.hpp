@@ -19,6 +19,9 @@ struct PositionKeepingParams {
   double delta_rad = 0.7853981634;  // close-hauled angle delta: half the dead zone, pi/4 (rad)
   double k_p = 1.0;             // eq 18, per second squared
   double k_v = 8.0;             // eq 18, per second; k_v > 2 sqrt(k_p) for no overshoot
+  // The strategy steers by the true wind direction low-pass filtered with this time constant (s);
+  // 0 uses each reading as it comes (docs/model-notes.md).
+  double wind_filter_s = 0.0;
   RudderCourseParams rudder;
   SailAdaptiveParams sail;
 };
@@ -48,6 +51,8 @@ class PositionKeeping {
 
  private:
   PositionKeepingParams p_;
+  bool started_ = false;
+  double wind_n_ = 0.0, wind_e_ = 0.0;  // filtered unit vector of the true wind (toward)
   int q_ = 0;
   PositionBranch branch_ = PositionBranch::kDirect;
   double theta_bar_ = 0.0;
