@@ -1,5 +1,6 @@
 #include "leeway/study/position_keeping_repro.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -34,48 +35,63 @@ std::vector<std::string> case_overrides(const WindCase& c) {
           "wind.from_frequency_hz=1"};
 }
 
-std::string run_name(const KeepingRun& r) { return fmt::format("case{}_{}", r.wind_case, r.start); }
+std::string run_name(const KeepingRun& r) {
+  return r.wind_case == 0 ? fmt::format("4dof_{}", r.start) : fmt::format("case{}_{}", r.wind_case, r.start);
+}
 
-void write_figures(const std::string& out_dir, const std::vector<KeepingRun>& runs) {
-  const std::string fig = out_dir + "/figures";
-  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
+const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
+
+// The tracks of `runs` with the target and pre-arrival circles and a wind arrow (Fig. 3 of
+// paper 2). The wind comes from the west in every run here.
+void plot_tracks(const std::string& out_dir, const std::string& name, const std::string& title,
+                 const std::vector<const KeepingRun*>& runs, double d_T, double d_M, double half_width) {
+  std::string plot;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    plot += fmt::format("{}{} using 3:2 every ::1 with lines lw 1.6 lc rgb '{}' title 'start {}: north {:.0f} m, east {:.0f} m'",
+                        plot.empty() ? "" : ", \\\n     ",
+                        report::gp_quote(out_dir + "/" + run_name(*runs[i]) + ".csv"), kColours[i % 4],
+                        runs[i]->start, runs[i]->start_north_m, runs[i]->start_east_m);
+  const std::string fig = out_dir + "/figures/" + name;
+  report::run_gnuplot(
+      fig + ".gp",
+      report::png_preamble(fig + ".png", 850, 850) +
+          fmt::format("set title '{}'\nset xlabel 'east (m)'\nset ylabel 'north (m)'\n"
+                      "set size ratio -1\nset xrange [-{w}:{w}]\nset yrange [-{w}:{w}]\n"
+                      "set key bottom left font ',10'\n"
+                      "set object 1 circle at 0,0 size {dt} lw 2 fs empty border lc rgb '#2ca02c'\n"
+                      "set object 2 circle at 0,0 size {dm} lw 1.5 fs empty border lc rgb '#d62728'\n"
+                      "set arrow 1 from graph 0.04, graph 0.88 to graph 0.2, graph 0.88 lw 3 lc rgb '#d62728' head filled size screen 0.02,20\n"
+                      "set label 1 'wind' at graph 0.04, graph 0.84 tc rgb '#d62728'\n"
+                      "set label 2 'target area d_T = {dt:g} m (green), pre-arrival d_M = {dm:g} m (red)' at graph 0.02, graph 0.96\n"
+                      "plot {plot}\n",
+                      title, fmt::arg("w", half_width), fmt::arg("dt", d_T), fmt::arg("dm", d_M),
+                      fmt::arg("plot", plot)));
+}
+
+void write_figures(const std::string& out_dir, const std::vector<KeepingRun>& runs,
+                   const std::vector<KeepingRun>& four_dof) {
   for (const auto& c : kPaper2Cases) {
-    std::string plot;
-    int i = 0;
-    for (const auto& r : runs) {
-      if (r.wind_case != c.number) continue;
-      plot += fmt::format("{}{} using 3:2 every ::1 with lines lw 1.6 lc rgb '{}' title 'start {} ({:.0f}, {:.0f}) m'",
-                          plot.empty() ? "" : ", \\\n     ",
-                          report::gp_quote(out_dir + "/" + run_name(r) + ".csv"), colours[i % 4], r.start,
-                          r.start_north_m, r.start_east_m);
-      ++i;
-    }
+    std::vector<const KeepingRun*> subset;
+    for (const auto& r : runs)
+      if (r.wind_case == c.number) subset.push_back(&r);
     const std::string title = fmt::format(
         "Case {}: a_{{tw}} = {:g}{} m/s, wind from 270{} deg", c.number, c.speed_mps,
         c.speed_amplitude_mps > 0 ? fmt::format(" + {:g} sin(2{{/Symbol p}}t)", c.speed_amplitude_mps) : "",
         c.direction_amplitude_deg > 0 ? fmt::format(" + {:g} sin(2{{/Symbol p}}t)", c.direction_amplitude_deg) : "");
-    report::run_gnuplot(
-        fig + fmt::format("/tracks_case{}.gp", c.number),
-        report::png_preamble(fig + fmt::format("/tracks_case{}.png", c.number), 850, 850) +
-            fmt::format("set title '{}'\nset xlabel 'east (m)'\nset ylabel 'north (m)'\n"
-                        "set size ratio -1\nset xrange [-{w}:{w}]\nset yrange [-{w}:{w}]\n"
-                        "set key bottom left font ',10'\n"
-                        "set object 1 circle at 0,0 size {dt} fc rgb '#2ca02c' lw 2 fs empty border lc rgb '#2ca02c'\n"
-                        "set object 2 circle at 0,0 size {dm} fc rgb '#d62728' lw 1.5 fs empty border lc rgb '#d62728'\n"
-                        "set arrow 1 from -{a0},{ay} to -{a1},{ay} lw 3 lc rgb '#d62728' head filled size 4,20\n"
-                        "set label 1 'wind' at -{a0},{ly} tc rgb '#d62728'\n"
-                        "set label 2 'd_T = {dt:g} m (green), d_M = {dm:g} m (red)' at graph 0.02, graph 0.96\n"
-                        "plot {plot}\n",
-                        title, fmt::arg("w", kFigureHalfWidth), fmt::arg("dt", kTargetArea),
-                        fmt::arg("dm", kPreArrival), fmt::arg("a0", kFigureHalfWidth - 5),
-                        fmt::arg("a1", kFigureHalfWidth - 25), fmt::arg("ay", kFigureHalfWidth - 10),
-                        fmt::arg("ly", kFigureHalfWidth - 5), fmt::arg("plot", plot)));
+    plot_tracks(out_dir, fmt::format("tracks_case{}", c.number), title, subset, kTargetArea, kPreArrival,
+                kFigureHalfWidth);
+  }
+  if (!four_dof.empty()) {
+    std::vector<const KeepingRun*> subset;
+    for (const auto& r : four_dof) subset.push_back(&r);
+    plot_tracks(out_dir, "tracks_4dof", "Paper 1 boat (4-DOF), NORSOK gusts, U_{m10} = 5 m/s from 270 deg",
+                subset, 13.0, 26.0, 150.0);
   }
   // Distance to the target against time, one panel per case.
-  std::string script = report::png_preamble(fig + "/distance.png", 1400, 900) +
-                       "set multiplot layout 2,3 title 'Distance to the target (d_T = 7 m dashed, paper bound 6.4 m dotted)'\n"
+  std::string script = report::png_preamble(out_dir + "/figures/distance.png", 1400, 900) +
+                       "set multiplot layout 2,3 title 'Distance to the target against time (d_T = 7 m dashed, paper bound 6.4 m dotted)'\n"
                        "set key top right font ',9'\nset xrange [0:200]\nset yrange [0:70]\n"
-                       "set xlabel 'time (s)'\nset ylabel 'distance (m)'\n";
+                       "set xlabel 'time (s)'\nset ylabel 'distance to the target (m)'\n";
   for (const auto& c : kPaper2Cases) {
     std::string plot;
     int i = 0;
@@ -83,7 +99,7 @@ void write_figures(const std::string& out_dir, const std::vector<KeepingRun>& ru
       if (r.wind_case != c.number) continue;
       plot += fmt::format("{}{} using 1:(sqrt($2**2 + $3**2)) every ::1 with lines lw 1.3 lc rgb '{}' title '{}'",
                           plot.empty() ? "" : ", \\\n     ",
-                          report::gp_quote(out_dir + "/" + run_name(r) + ".csv"), colours[i % 4], r.start);
+                          report::gp_quote(out_dir + "/" + run_name(r) + ".csv"), kColours[i % 4], r.start);
       ++i;
     }
     script += fmt::format("set title 'case {}'\nplot {}, \\\n     {} with lines dt 2 lc rgb '#2ca02c' notitle, \\\n"
@@ -91,25 +107,18 @@ void write_figures(const std::string& out_dir, const std::vector<KeepingRun>& ru
                           c.number, plot, kTargetArea, kPaperBound);
   }
   script += "unset multiplot\n";
-  report::run_gnuplot(fig + "/distance.gp", script);
+  report::run_gnuplot(out_dir + "/figures/distance.gp", script);
 }
 
-void write_report(const std::string& path, const std::vector<KeepingRun>& runs) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw core::InputError(path + ": cannot be written");
-  out << "# Paper 2, section 5: reaching and keeping the target\n\n"
-         "Paper: in all six cases the boat reaches the target area (d_T = 7 m), stops, comes back "
-         "when pushed out, and after entering stays under 6.4 m from the target. Leeway: the paper's "
-         "3-DOF boat (Table 1) and controllers, 200 s, dt = 0.01 s, starting at rest 60 m from the "
-         "target, facing it. Regenerate with `leeway reproduce position-keeping --out DIR`.\n\n"
-         "| case | start | reached | time to reach (s) | max distance after entry (m) | mean distance after entry (m) | final distance (m) |\n"
+void write_table(std::ostream& out, const std::vector<KeepingRun>& runs, double bound) {
+  out << "| case | start | reached | time to reach (s) | max distance after entry (m) | mean distance after entry (m) | final distance (m) |\n"
          "|---|---|---|---|---|---|---|\n";
   const KeepingRun* worst = nullptr;
   int reached = 0;
   for (const auto& r : runs) {
     const auto& f = r.figures;
-    fmt::print(out, "| {} | {} | {} | {} | {} | {} | {:.2f} |{}\n", r.wind_case, r.start,
-               f.reached ? "yes" : "no", f.reached ? fmt::format("{:.1f}", f.time_to_reach_s) : "-",
+    fmt::print(out, "| {} | {} | {} | {} | {} | {} | {:.2f} |{}\n", r.wind_case == 0 ? std::string("4-DOF") : std::to_string(r.wind_case),
+               r.start, f.reached ? "yes" : "no", f.reached ? fmt::format("{:.1f}", f.time_to_reach_s) : "-",
                f.reached ? fmt::format("{:.2f}", f.max_distance_after_entry_m) : "-",
                f.reached ? fmt::format("{:.2f}", f.mean_distance_after_entry_m) : "-", f.final_distance_m,
                r.failed ? " FAILED: " + r.failure : "");
@@ -120,8 +129,32 @@ void write_report(const std::string& path, const std::vector<KeepingRun>& runs) 
   }
   fmt::print(out, "\n{} of {} runs reached the target area.", reached, runs.size());
   if (worst)
-    fmt::print(out, " The worst distance after entry is {:.2f} m, in case {} from the {} start (paper: under {} m).\n",
-               worst->figures.max_distance_after_entry_m, worst->wind_case, worst->start, kPaperBound);
+    fmt::print(out, " The worst distance after entry is {:.2f} m, from the {} start{}; {} runs stayed within {:g} m after entry.\n",
+               worst->figures.max_distance_after_entry_m, worst->start,
+               worst->wind_case ? fmt::format(" in case {}", worst->wind_case) : std::string(),
+               std::count_if(runs.begin(), runs.end(), [&](const KeepingRun& r) {
+                 return r.figures.reached && r.figures.max_distance_after_entry_m <= bound;
+               }),
+               bound);
+  out << "\n";
+}
+
+void write_report(const std::string& path, const std::vector<KeepingRun>& runs,
+                  const std::vector<KeepingRun>& four_dof) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw core::InputError(path + ": cannot be written");
+  out << "# Paper 2, section 5: reaching and keeping the target\n\n"
+         "Paper: in all six cases the boat reaches the target area (d_T = 7 m), stops, comes back "
+         "when pushed out, and after entering stays under 6.4 m from the target. Leeway: the paper's "
+         "3-DOF boat (Table 1) and controllers, 200 s, dt = 0.01 s, starting at rest 60 m from the "
+         "target, facing it. Regenerate with `leeway reproduce position-keeping --out DIR`.\n\n";
+  write_table(out, runs, 7.0);
+  if (!four_dof.empty()) {
+    out << "\n## The same strategy on paper 1's 4-DOF boat\n\n"
+           "scenarios/station_keeping_4dof.toml: NORSOK gusts, U_m10 = 5 m/s from 270 deg, 400 s, "
+           "d_T = 13 m and d_M = 26 m from the boat's turning radius r_t = l4 / sin(sigma_sat) = 6.45 m.\n\n";
+    write_table(out, four_dof, 13.0);
+  }
 }
 
 }  // namespace
@@ -147,46 +180,61 @@ KeepingFigures keeping_figures(const sim::Recording& rec, double d_T_m) {
   return f;
 }
 
+namespace {
+
+KeepingRun run_one(const std::string& scenario, int wind_case, const Start& s, std::vector<std::string> o,
+                   const std::vector<std::string>& overrides) {
+  o.push_back(fmt::format("initial.north_m={}", s.north_m));
+  o.push_back(fmt::format("initial.east_m={}", s.east_m));
+  // At rest, facing the target.
+  o.push_back(fmt::format("initial.heading_deg={}", core::rad2deg(std::atan2(-s.east_m, -s.north_m))));
+  o.insert(o.end(), overrides.begin(), overrides.end());
+  const sim::Scenario sc = io::load_scenario(scenario, o);
+  const auto& pk = std::get<control::PositionKeepingParams>(sc.controller);
+  sim::ScenarioResult result = sim::run_scenario(sc);
+  KeepingRun r{wind_case, s.name, s.north_m, s.east_m, {}, result.failed, result.failure,
+               std::move(result.recording)};
+  sim::Recording shifted = r.recording;  // distances are to the target
+  for (auto& row : shifted.rows) {
+    row.obs.north_m -= pk.target_north_m;
+    row.obs.east_m -= pk.target_east_m;
+  }
+  r.figures = keeping_figures(shifted, pk.d_T_m);
+  return r;
+}
+
+}  // namespace
+
 std::vector<KeepingRun> run_position_keeping(const std::string& scenario,
                                              const std::vector<std::string>& overrides) {
   std::vector<KeepingRun> runs;
   for (const auto& c : kPaper2Cases)
-    for (const auto& s : kPaper2Starts) {
-      auto o = case_overrides(c);
-      o.push_back(fmt::format("initial.north_m={}", s.north_m));
-      o.push_back(fmt::format("initial.east_m={}", s.east_m));
-      // At rest, facing the target.
-      o.push_back(fmt::format("initial.heading_deg={}", core::rad2deg(std::atan2(-s.east_m, -s.north_m))));
-      o.insert(o.end(), overrides.begin(), overrides.end());
-      const sim::Scenario sc = io::load_scenario(scenario, o);
-      const auto& pk = std::get<control::PositionKeepingParams>(sc.controller);
-      sim::ScenarioResult result = sim::run_scenario(sc);
-      KeepingRun r{c.number, s.name, s.north_m, s.east_m, {}, result.failed, result.failure,
-                   std::move(result.recording)};
-      sim::Recording shifted = r.recording;  // distances are to the target
-      for (auto& row : shifted.rows) {
-        row.obs.north_m -= pk.target_north_m;
-        row.obs.east_m -= pk.target_east_m;
-      }
-      r.figures = keeping_figures(shifted, pk.d_T_m);
-      runs.push_back(std::move(r));
-    }
+    for (const auto& s : kPaper2Starts) runs.push_back(run_one(scenario, c.number, s, case_overrides(c), overrides));
+  return runs;
+}
+
+std::vector<KeepingRun> run_station_keeping_4dof(const std::vector<std::string>& overrides) {
+  std::vector<KeepingRun> runs;
+  for (const auto& s : kPaper2Starts) runs.push_back(run_one("station_keeping_4dof", 0, s, {}, overrides));
   return runs;
 }
 
 std::vector<KeepingRun> reproduce_position_keeping(const std::string& out_dir,
                                                    const std::vector<std::string>& overrides) {
   std::filesystem::create_directories(out_dir + "/figures");
-  auto runs = run_position_keeping("position_keeping", overrides);
+  const auto runs = run_position_keeping("position_keeping", overrides);
+  const auto four_dof = run_station_keeping_4dof();
   nlohmann::ordered_json summary;
   summary["paper"] = "Viel, Vautier, Wan, Jaulin: Position keeping control of an autonomous sailboat, section 5";
   summary["d_T_m"] = kTargetArea;
   summary["d_M_m"] = kPreArrival;
   summary["runs"] = nlohmann::ordered_json::array();
-  for (const auto& r : runs) {
+  summary["four_dof"] = nlohmann::ordered_json::array();
+  for (const auto* set : {&runs, &four_dof})
+  for (const auto& r : *set) {
     io::write_trajectory_csv(out_dir + "/" + run_name(r) + ".csv", r.recording);
     const auto& f = r.figures;
-    summary["runs"].push_back({{"case", r.wind_case},
+    summary[set == &runs ? "runs" : "four_dof"].push_back({{"case", r.wind_case},
                                {"start", r.start},
                                {"start_north_m", r.start_north_m},
                                {"start_east_m", r.start_east_m},
@@ -198,8 +246,8 @@ std::vector<KeepingRun> reproduce_position_keeping(const std::string& out_dir,
                                {"status", r.failed ? "failed" : "ok"}});
   }
   io::write_json(out_dir + "/summary.json", summary);
-  write_report(out_dir + "/report.md", runs);
-  write_figures(out_dir, runs);
+  write_report(out_dir + "/report.md", runs, four_dof);
+  write_figures(out_dir, runs, four_dof);
   return runs;
 }
 

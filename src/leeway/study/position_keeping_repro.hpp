@@ -39,7 +39,7 @@ struct KeepingFigures {
 KeepingFigures keeping_figures(const sim::Recording& rec, double d_T_m);
 
 struct KeepingRun {
-  int wind_case;
+  int wind_case;                   // 1-6 for paper 2's cases, 0 for the 4-DOF boat's NORSOK wind
   std::string start;
   double start_north_m, start_east_m;
   KeepingFigures figures;
@@ -53,8 +53,12 @@ struct KeepingRun {
 std::vector<KeepingRun> run_position_keeping(const std::string& scenario = "position_keeping",
                                              const std::vector<std::string>& overrides = {});
 
-// Runs them and writes under out_dir: case<N>_<start>.csv per run, summary.json, report.md,
-// figures/tracks_case<N>.png and figures/distance.png.
+// The same strategy on paper 1's 4-DOF boat (scenarios/station_keeping_4dof.toml) from the same
+// four starts, 60 m from the target, at rest, facing it.
+std::vector<KeepingRun> run_station_keeping_4dof(const std::vector<std::string>& overrides = {});
+
+// Runs both and writes under out_dir: case<N>_<start>.csv and 4dof_<start>.csv per run,
+// summary.json, report.md, figures/tracks_case<N>.png, tracks_4dof.png and distance.png.
 std::vector<KeepingRun> reproduce_position_keeping(const std::string& out_dir,
                                                    const std::vector<std::string>& overrides = {});
 
