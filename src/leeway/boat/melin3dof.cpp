@@ -35,15 +35,7 @@ const std::array kSpecs = {
 
 std::span<const ParamSpec<Params>> param_specs() { return kSpecs; }
 
-Model::Model(Params params) : p_(params) {
-  for (const auto& s : kSpecs) {
-    const double v = p_.*(s.member);
-    const double shown = s.degrees ? core::rad2deg(v) : v;
-    if (!(shown >= s.min && shown <= s.max))
-      throw core::InputError(fmt::format("boat parameter {} = {} {} is outside [{}, {}] ({})", s.key,
-                                         shown, s.unit, s.min, s.max, s.meaning));
-  }
-}
+Model::Model(Params params) : p_(params) { validate_params<Params>(p_, kSpecs); }
 
 ApparentWind apparent_wind(const State& s, const env::EnvSample& e) {
   const double a_tw = e.wind_n.norm();

@@ -3,6 +3,11 @@
 // meaning. One list per Params struct serves loading, validation, overrides and documentation.
 
 #include <limits>
+
+#include <fmt/format.h>
+
+#include "leeway/core/angles.hpp"
+#include "leeway/core/error.hpp"
 #include <span>
 #include <string>
 
@@ -20,6 +25,18 @@ struct ParamSpec {
 };
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Throws InputError naming the first parameter of `p` outside its spec's range.
+template <class P>
+void validate_params(const P& p, std::span<const ParamSpec<P>> specs) {
+  for (const auto& s : specs) {
+    const double v = p.*(s.member);
+    const double shown = s.degrees ? core::rad2deg(v) : v;
+    if (!(shown >= s.min && shown <= s.max))
+      throw core::InputError(fmt::format("boat parameter {} = {} {} is outside [{}, {}] ({})", s.key,
+                                         shown, s.unit, s.min, s.max, s.meaning));
+  }
+}
 
 // The spec whose key is `key`, or nullptr.
 template <class P>

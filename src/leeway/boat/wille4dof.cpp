@@ -98,13 +98,7 @@ Vec4 Forces::total() const {
 }
 
 Model::Model(Params params) : p_(std::move(params)) {
-  for (const auto& s : kSpecs) {
-    const double v = p_.*(s.member);
-    const double shown = s.degrees ? core::rad2deg(v) : v;
-    if (!(shown >= s.min && shown <= s.max))
-      throw core::InputError(fmt::format("boat parameter {} = {} {} is outside [{}, {}] ({})", s.key,
-                                         shown, s.unit, s.min, s.max, s.meaning));
-  }
+  validate_params<Params>(p_, kSpecs);
   sail_ = make_foil(p_.sail_table, p_.A_s, foil::FoilGeometry{}.aspect_ratio, 0.0, false);
   keel_ = make_foil(p_.keel_table, p_.A_k, p_.Asp_k, p_.tc_k, true);
   rudder_ = make_foil(p_.rudder_table, p_.A_r, p_.Asp_r, p_.tc_r, true);
