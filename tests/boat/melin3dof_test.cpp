@@ -1,0 +1,575 @@
+#include "leeway/boat/melin3dof.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "leeway/control/open_loop.hpp"
+#include "leeway/control/position_keeping.hpp"
+#include "leeway/core/angles.hpp"
+#include "leeway/core/error.hpp"
+#include "leeway/core/frames.hpp"
+#include "leeway/io/scenario_loader.hpp"
+#include "leeway/sim/simulation.hpp"
+
+namespace leeway {
+namespace {
+
+namespace m3 = boat::melin3dof;
+using core::deg2rad;
+using core::kPi;
+
+const m3::Model& viel_boat() {
+  static const m3::Model model(std::get<m3::Params>(io::load_boat_preset("viel2018", "melin3dof")));
+  return model;
+}
+
+// A uniform wind of `speed` blowing TOWARD `toward` (paper 2's psi_tw), no current.
+env::EnvSample wind_toward(double speed, double toward) {
+  env::EnvSample e;
+  e.wind_n = core::polar_toward(speed, toward);
+  return e;
+}
+
+env::Environment scripted(const env::ScriptedWindParams& w, double duration,
+                          const env::CurrentParams& current = {}) {
+  return env::Environment(w, current, duration, {viel_boat().params().wind_height_m}, 1);
+}
+
+// A number for RecordProperty, readable at any magnitude.
+std::string sci(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3e", x);
+  return buf;
+}
+
+sim::RunSettings settings(double duration, double dt = 0.01) {
+  sim::RunSettings s;
+  s.duration_s = duration;
+  s.dt_s = dt;
+  s.control_dt_s = dt;
+  s.record_dt_s = 0.1;
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parameters: Table 1 as loaded, and the edge check
+
+TEST(Melin3Dof, PresetIsTable1) {
+  const auto& P = viel_boat().params();
+  EXPECT_DOUBLE_EQ(P.p1, 0.03);
+  EXPECT_DOUBLE_EQ(P.p2, 40.0);
+  EXPECT_DOUBLE_EQ(P.p3, 6000.0);
+  EXPECT_DOUBLE_EQ(P.p4, 200.0);
+  EXPECT_DOUBLE_EQ(P.p5, 1500.0);
+  EXPECT_DOUBLE_EQ(P.p6, 0.5);
+  EXPECT_DOUBLE_EQ(P.p7, 0.5);
+  EXPECT_DOUBLE_EQ(P.p8, 2.0);
+  EXPECT_DOUBLE_EQ(P.p9, 300.0);
+  EXPECT_DOUBLE_EQ(P.p10, 400.0);
+  EXPECT_DOUBLE_EQ(P.p11, 0.2);
+  EXPECT_NEAR(P.rudder_max, kPi / 4, 1e-12);
+  EXPECT_NEAR(P.sail_max, kPi / 2, 1e-12);
+}
+
+TEST(Melin3Dof, RejectsParametersOutOfRange) {
+  auto P = viel_boat().params();
+  P.p9 = 0.0;  // a massless boat
+  EXPECT_THROW(m3::Model{P}, core::InputError);
+  P = viel_boat().params();
+  P.rudder_max = deg2rad(120.0);
+  EXPECT_THROW(m3::Model{P}, core::InputError);
+  P = viel_boat().params();
+  P.p2 = std::nan("");
+  EXPECT_THROW(m3::Model{P}, core::InputError);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Equilibrium
+
+// At rest in calm air nothing acts: every force of eqs 4-9 carries a factor v, u, omega or a_aw,
+// so the derivative is exactly zero whatever the rudder and sheet, and a 100 s run (open loop and
+// under the position keeper, which moves the rudder and sail) leaves the state bit for bit.
+TEST(Melin3Dof, AtRestInCalmAirStaysExactlyAtRest) {
+  const auto& m = viel_boat();
+  for (double heading : {0.0, 1.1, -2.7}) {
+    const m3::State s{12.0, -7.0, heading, 0.0, 0.0, 0.0};
+    for (const boat::Command c : {boat::Command{0.0, 0.0}, boat::Command{0.4, 1.2}, boat::Command{-2.0, -0.3}}) {
+      const m3::StateDot d = m3::deriv(m, s, c, env::EnvSample{});
+      EXPECT_EQ(d.x, 0.0);
+      EXPECT_EQ(d.y, 0.0);
+      EXPECT_EQ(d.theta, 0.0);
+      EXPECT_EQ(d.v, 0.0);
+      EXPECT_EQ(d.u, 0.0);
+      EXPECT_EQ(d.omega, 0.0);
+    }
+  }
+  env::ScriptedWindParams calm;
+  calm.speed_mean = 0.0;
+  const auto env = scripted(calm, 100.0);
+  const m3::State x0{12.0, -7.0, 1.1, 0.0, 0.0, 0.0};
+  control::OpenLoop open({0.4, 1.2});
+  const auto r1 = sim::simulate(m, x0, open, env, settings(100.0));
+  control::PositionKeepingParams pk;
+  pk.target_north_m = -30.0;  // far away: the keeper wants to move and cannot
+  control::PositionKeeping keeper(pk);
+  const auto r2 = sim::simulate(m, x0, keeper, env, settings(100.0));
+  for (const auto* r : {&r1, &r2}) {
+    ASSERT_FALSE(r->failed) << r->failure;
+    EXPECT_NEAR(r->final_observation.t_s, 100.0, 1e-9);
+    EXPECT_EQ(r->final_state.x, x0.x);
+    EXPECT_EQ(r->final_state.y, x0.y);
+    EXPECT_EQ(r->final_state.theta, x0.theta);
+    EXPECT_EQ(r->final_state.v, 0.0);
+    EXPECT_EQ(r->final_state.u, 0.0);
+    EXPECT_EQ(r->final_state.omega, 0.0);
+  }
+}
+
+// A current (not in paper 2) carries a boat at rest in calm air with it: velocities through the
+// water stay zero, the position moves at the current's velocity. RK4 integrates a constant rate
+// exactly, so 1e-9 m over 40 m is rounding only.
+TEST(Melin3Dof, CurrentCarriesABoatAtRestWithIt) {
+  const auto& m = viel_boat();
+  env::ScriptedWindParams calm;
+  calm.speed_mean = 0.0;
+  env::CurrentParams current;
+  current.speed_mps = 0.4;
+  current.toward_rad = deg2rad(30.0);
+  const auto env = scripted(calm, 100.0, current);
+  const m3::State x0{1.0, 2.0, 0.7, 0.0, 0.0, 0.0};
+  control::OpenLoop open({0.3, 0.9});
+  const auto r = sim::simulate(m, x0, open, env, settings(100.0));
+  ASSERT_FALSE(r.failed) << r.failure;
+  EXPECT_NEAR(r.final_state.x, 1.0 + 40.0 * std::cos(deg2rad(30.0)), 1e-9);
+  EXPECT_NEAR(r.final_state.y, 2.0 + 40.0 * std::sin(deg2rad(30.0)), 1e-9);
+  EXPECT_EQ(r.final_state.theta, x0.theta);
+  EXPECT_EQ(r.final_state.v, 0.0);
+  EXPECT_EQ(r.final_state.u, 0.0);
+  EXPECT_EQ(r.final_state.omega, 0.0);
+  // The sensors see the drift over ground: speed and course of the current, and the ground
+  // velocity resolved in the body frame.
+  const auto& o = r.final_observation;
+  EXPECT_NEAR(o.speed_over_ground_mps, 0.4, 1e-12);
+  EXPECT_NEAR(o.course_rad, deg2rad(30.0), 1e-12);
+  EXPECT_NEAR(o.surge_mps, 0.4 * std::cos(deg2rad(30.0) - 0.7), 1e-12);
+  EXPECT_NEAR(o.sway_mps, 0.4 * std::sin(deg2rad(30.0) - 0.7), 1e-12);
+  EXPECT_EQ(o.surge_water_mps, 0.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Eqs 1-9 term by term against a hand evaluation (Python, double precision, from the equations
+// as printed; eq 6 with |v|, eq 8 with u|u| cos(delta_r), eq 12 in the plant).
+
+struct Hand {
+  m3::State s;
+  boat::Command c;
+  double a_tw, psi_tw;
+  // expected
+  double delta_r, a_aw, psi_aw, delta_s, g_rv, g_ru, g_s, xd, yd, vd, ud, wd;
+};
+
+// State 1: sailing forward, drifting to port, sheet limiting the sail (0.5 < |pi - |psi_aw||).
+// State 2: moving astern (v < 0) and turning to port, rudder beyond its limit, sheet beyond the
+// wind limit: the sail luffs (g_s = 0), and eq 6's friction with |v| adds to the rudder's moment
+// (with v instead of |v| wd would be 0.6 instead of 4.2).
+const Hand kHand[] = {
+    {{3.0, -2.0, 0.4, 1.3, -0.35, 0.12}, {0.3, 0.5}, 7.0, 2.2,
+     0.3, 7.4043958648504331, 1.9718239991911772, -0.5, 749.14372388649576, -175.54307987683009,
+     -919.33665701031509, 1.3336757120117784, 0.18387249710023601, 1.0951402108205412,
+     0.13290699313785426, -6.0591002230303754},
+    {{-4.0, 5.0, -2.5, -0.8, 0.25, -0.15}, {-1.0, 2.0}, 6.0, 0.3,
+     -0.78539816339744828, 6.7590927253899338, 2.8396592850235289, -0.30193336856626418,
+     -678.82250993908553, 66.29126073623884, 0.0, 0.79053292846353607, 0.27849181139643187,
+     -0.23805866709307366, -0.038377375992772078, 4.2},
+};
+
+// Relative 1e-12: the hand values and the code evaluate the same expressions in a different
+// order; a few roundings of 1e-16 and one cancellation (a_tw cos - |v|) stay far below it.
+void expect_close(double got, double want, const char* what) {
+  EXPECT_NEAR(got, want, 1e-12 * std::max(1.0, std::abs(want))) << what;
+}
+
+TEST(Melin3Dof, Eqs1To9TermByTermAgainstHandValues) {
+  const auto& m = viel_boat();
+  for (const Hand& h : kHand) {
+    const auto e = wind_toward(h.a_tw, h.psi_tw);
+    const m3::Forces f = m3::forces(m, h.s, h.c, e);
+    expect_close(f.delta_r, h.delta_r, "delta_r (saturated)");
+    expect_close(f.a_tw, h.a_tw, "a_tw");
+    expect_close(f.psi_tw, h.psi_tw, "psi_tw");
+    expect_close(f.aw.a_aw, h.a_aw, "a_aw (section 2.3)");
+    expect_close(f.aw.psi_aw, h.psi_aw, "psi_aw (section 2.3)");
+    expect_close(f.delta_s, h.delta_s, "delta_s (eq 12)");
+    expect_close(f.g_rv, h.g_rv, "g_rv (eq 7)");
+    expect_close(f.g_ru, h.g_ru, "g_ru (eq 8)");
+    // State 2's sail lies along the apparent wind: sin(-pi) in floating point is 1e-16, times
+    // p4 a_aw = 1352 N, so 1e-9 N is a generous zero.
+    EXPECT_NEAR(f.g_s, h.g_s, h.g_s == 0.0 ? 1e-9 : 1e-12 * std::abs(h.g_s)) << "g_s (eq 9)";
+    const m3::StateDot d = m3::deriv(m, h.s, h.c, e);
+    expect_close(d.x, h.xd, "x dot (eq 1)");
+    expect_close(d.y, h.yd, "y dot (eq 2)");
+    expect_close(d.theta, h.s.omega, "theta dot (eq 3)");
+    expect_close(d.v, h.vd, "v dot (eq 4)");
+    expect_close(d.u, h.ud, "u dot (eq 5)");
+    expect_close(d.omega, h.wd, "omega dot (eq 6)");
+  }
+}
+
+// The same equations written out in the test, at random states: each term of eqs 4-6 as the
+// paper prints it (with the readings above). Guards every sign, not only two states.
+TEST(Melin3Dof, Eqs4To6MatchThePrintedFormAtRandomStates) {
+  const auto& m = viel_boat();
+  const auto& P = m.params();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int i = 0; i < 500; ++i) {
+    const m3::State s{10 * U(rng), 10 * U(rng), 4 * U(rng), 3 * U(rng), U(rng), 0.5 * U(rng)};
+    const boat::Command c{1.2 * U(rng), 2.0 * U(rng)};
+    const double a_tw = 6.0 + 5.0 * U(rng), psi_tw = 3.1 * U(rng);
+    const auto e = wind_toward(a_tw, psi_tw);
+    const double dr = std::clamp(c.rudder_rad, -P.rudder_max, P.rudder_max);
+    const double Wx = a_tw * std::cos(psi_tw - s.theta) - std::abs(s.v), Wy = a_tw * std::sin(psi_tw - s.theta);
+    const double a_aw = std::hypot(Wx, Wy), psi_aw = std::atan2(Wy, Wx);
+    const double ds = -core::sign(psi_aw) * std::min({std::abs(c.sail_rad), P.sail_max, kPi - std::abs(psi_aw)});
+    const double g_rv = P.p5 * s.v * s.v * std::sin(dr);
+    const double g_ru = P.p5 * s.u * std::abs(s.u) * std::cos(dr);
+    const double g_s = P.p4 * a_aw * std::sin(ds - psi_aw);
+    const double vd = (g_s * std::sin(ds) - g_rv * P.p11 * std::sin(dr) - P.p2 * s.v * std::abs(s.v) +
+                       P.p1 * a_tw * a_tw * std::cos(psi_tw - s.theta)) / P.p9;
+    const double ud = (-g_ru * P.p11 * std::cos(dr) - P.p2 * s.u * std::abs(s.u) +
+                       P.p1 * a_tw * a_tw * std::sin(psi_tw - s.theta)) / P.p9;
+    const double wd = (g_s * (P.p6 - P.p7 * std::cos(ds)) - g_rv * P.p8 * std::cos(dr) -
+                       P.p3 * s.omega * std::abs(s.v)) / P.p10;
+    const m3::StateDot d = m3::deriv(m, s, c, e);
+    // 1e-9 absolute on accelerations of order 1-10: rounding of the wind vector's polar round
+    // trip (atan2 of its components) is 1e-15 relative.
+    EXPECT_NEAR(d.v, vd, 1e-9) << i;
+    EXPECT_NEAR(d.u, ud, 1e-9) << i;
+    EXPECT_NEAR(d.omega, wd, 1e-9) << i;
+    EXPECT_NEAR(d.x, s.v * std::cos(s.theta) - s.u * std::sin(s.theta), 1e-12);
+    EXPECT_NEAR(d.y, s.v * std::sin(s.theta) + s.u * std::cos(s.theta), 1e-12);
+  }
+}
+
+// Eq 6 read with |v|: the angular friction damps the yaw whether the boat moves ahead or astern.
+// Calm air, rudder amidships: only the friction acts on omega, so |omega| never grows, and it
+// decays on a boat going astern as on one going ahead (the printed p3 omega v would make it
+// grow astern).
+TEST(Melin3Dof, AngularFrictionDampsYawAheadAndAstern) {
+  const auto& m = viel_boat();
+  env::ScriptedWindParams calm;
+  calm.speed_mean = 0.0;
+  const auto env = scripted(calm, 20.0);
+  for (double v0 : {1.5, -1.5}) {
+    control::OpenLoop open({0.0, 0.0});
+    const auto r = sim::simulate(m, m3::State{0, 0, 0, v0, 0, 0.3}, open, env, settings(20.0));
+    ASSERT_FALSE(r.failed);
+    double last = 0.3;
+    for (const auto& row : r.recording.rows) {
+      EXPECT_LE(std::abs(row.obs.yaw_rate_rps), last + 1e-15) << "v0 = " << v0 << ", t = " << row.obs.t_s;
+      last = std::abs(row.obs.yaw_rate_rps);
+    }
+    EXPECT_LT(last, 0.3 * 0.9) << "v0 = " << v0;  // it did decay, not merely stay
+    EXPECT_GT(last, 0.0);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Apparent wind (section 2.3) and the sail's angle (eq 12 in the plant)
+
+// W_c,aw = [a_tw cos(psi_tw - theta) - |v|, a_tw sin(psi_tw - theta)]: going astern adds the same
+// head wind as going ahead, and the lateral speed u plays no part.
+TEST(Melin3Dof, ApparentWindAsSection23WritesIt) {
+  const auto e = wind_toward(8.0, deg2rad(100.0));
+  const m3::State ahead{0, 0, deg2rad(40.0), 2.0, 0.0, 0.0};
+  auto astern = ahead;
+  astern.v = -2.0;
+  auto drifting = ahead;
+  drifting.u = 0.7;
+  const auto a = m3::apparent_wind(ahead, e);
+  const double Wx = 8.0 * std::cos(deg2rad(60.0)) - 2.0, Wy = 8.0 * std::sin(deg2rad(60.0));
+  EXPECT_NEAR(a.a_aw, std::hypot(Wx, Wy), 1e-12);
+  EXPECT_NEAR(a.psi_aw, std::atan2(Wy, Wx), 1e-12);
+  const auto b = m3::apparent_wind(astern, e), c = m3::apparent_wind(drifting, e);
+  EXPECT_DOUBLE_EQ(b.a_aw, a.a_aw);
+  EXPECT_DOUBLE_EQ(b.psi_aw, a.psi_aw);
+  EXPECT_DOUBLE_EQ(c.a_aw, a.a_aw);
+  EXPECT_DOUBLE_EQ(c.psi_aw, a.psi_aw);
+  // At rest the apparent wind is the true wind seen from the bow; head to wind it blows toward
+  // the stern (psi_aw = +-pi), dead downwind toward the bow (0).
+  const m3::State rest{0, 0, deg2rad(40.0), 0, 0, 0};
+  EXPECT_NEAR(m3::apparent_wind(rest, e).a_aw, 8.0, 1e-12);
+  EXPECT_NEAR(m3::apparent_wind(rest, e).psi_aw, deg2rad(60.0), 1e-12);
+  const m3::State head_to_wind{0, 0, deg2rad(280.0), 1.0, 0, 0};
+  EXPECT_NEAR(std::abs(m3::apparent_wind(head_to_wind, e).psi_aw), kPi, 1e-12);
+  EXPECT_NEAR(m3::apparent_wind(head_to_wind, e).a_aw, 9.0, 1e-12);
+  const m3::State running{0, 0, deg2rad(100.0), 3.0, 0, 0};
+  EXPECT_NEAR(m3::apparent_wind(running, e).psi_aw, 0.0, 1e-12);
+  EXPECT_NEAR(m3::apparent_wind(running, e).a_aw, 5.0, 1e-12);
+}
+
+// The sail: on the leeward side (boom sign = -sign(psi_aw)), never wider than the sheet, sail_max
+// or |pi - |psi_aw||, and exactly the narrowest of the three (a sheet holds the boom where the
+// wind pushes it). Property test over random sheets and winds, with two sail limits.
+TEST(Melin3Dof, SailAngleIsLeewardAndWithinSheetLimitAndWind) {
+  auto P = viel_boat().params();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> sheet_d(-3.5, 3.5), psi_d(-kPi, kPi);
+  for (double sail_max : {kPi / 2, 1.0}) {
+    P.sail_max = sail_max;
+    for (int i = 0; i < 20000; ++i) {
+      const double sheet = sheet_d(rng), psi_aw = psi_d(rng);
+      const double ds = m3::sail_angle(P, sheet, psi_aw);
+      const double wind_limit = std::abs(kPi - std::abs(psi_aw));
+      EXPECT_LE(std::abs(ds), std::abs(sheet));
+      EXPECT_LE(std::abs(ds), sail_max);
+      EXPECT_LE(std::abs(ds), wind_limit);
+      EXPECT_EQ(std::abs(ds), std::min({std::abs(sheet), sail_max, wind_limit}));
+      if (ds != 0.0) {
+        EXPECT_EQ(core::sign(ds), -core::sign(psi_aw)) << psi_aw;
+      }
+    }
+  }
+  P.sail_max = kPi / 2;
+  // Wind from starboard (blowing toward port, psi_aw < 0): boom to port (+).
+  EXPECT_DOUBLE_EQ(m3::sail_angle(P, 0.4, -1.0), 0.4);
+  EXPECT_DOUBLE_EQ(m3::sail_angle(P, -0.4, -1.0), 0.4);  // the sheet's sign does not choose the side
+  EXPECT_DOUBLE_EQ(m3::sail_angle(P, 0.4, 1.0), -0.4);
+  // Close hauled the wind limit binds: psi_aw = 150 deg lets the sail out 30 deg at most.
+  EXPECT_NEAR(m3::sail_angle(P, 1.2, deg2rad(150.0)), -deg2rad(30.0), 1e-12);
+  // Running: sail_max binds.
+  EXPECT_NEAR(m3::sail_angle(P, 3.0, deg2rad(-5.0)), kPi / 2, 1e-12);
+  // Head to wind the sail can only luff.
+  EXPECT_EQ(m3::sail_angle(P, 1.0, kPi), 0.0);
+}
+
+// A sail let out to the wind limit lies along the apparent wind and gives no force (g_s = 0 in
+// eq 9): the slow-down end of eq 12's range is physically the luffing sail.
+TEST(Melin3Dof, SailAtTheWindLimitLuffs) {
+  const auto& m = viel_boat();
+  for (double toward_deg : {30.0, 120.0, 170.0, -60.0, -150.0}) {
+    const m3::State s{0, 0, 0.0, 1.0, 0.0, 0.0};
+    const auto f = m3::forces(m, s, {0.0, kPi}, wind_toward(9.0, deg2rad(toward_deg)));
+    if (std::abs(kPi - std::abs(f.aw.psi_aw)) > m.params().sail_max) continue;  // sail_max binds
+    EXPECT_NEAR(f.g_s, 0.0, 1e-9) << toward_deg;
+  }
+}
+
+// The sensors report the plant: the saturated rudder, the sail where the sheet and wind put it,
+// the apparent wind where it comes FROM, and the rates of eqs 1-4.
+TEST(Melin3Dof, ObservationReportsThePlant) {
+  const auto& m = viel_boat();
+  const Hand& h = kHand[0];
+  const auto e = wind_toward(h.a_tw, h.psi_tw);
+  const auto o = m3::observe(m, 3.5, h.s, h.c, e);
+  EXPECT_EQ(o.t_s, 3.5);
+  EXPECT_EQ(o.north_m, h.s.x);
+  EXPECT_EQ(o.east_m, h.s.y);
+  EXPECT_NEAR(o.heading_rad, h.s.theta, 1e-15);
+  EXPECT_NEAR(o.speed_over_ground_mps, std::hypot(h.xd, h.yd), 1e-12);
+  EXPECT_NEAR(o.course_rad, std::atan2(h.yd, h.xd), 1e-12);
+  EXPECT_NEAR(o.surge_accel_mps2, h.vd, 1e-12);
+  EXPECT_EQ(o.surge_mps, h.s.v);  // no current: over ground = through the water
+  EXPECT_EQ(o.sway_mps, h.s.u);
+  EXPECT_EQ(o.yaw_rate_rps, h.s.omega);
+  EXPECT_NEAR(o.apparent_wind_speed_mps, h.a_aw, 1e-12);
+  EXPECT_NEAR(core::wrap_pi(o.apparent_wind_angle_rad - (h.psi_aw + kPi)), 0.0, 1e-12);
+  EXPECT_NEAR(o.true_wind_speed_mps, h.a_tw, 1e-12);
+  EXPECT_NEAR(core::wrap_pi(o.true_wind_from_rad - (h.psi_tw + kPi)), 0.0, 1e-12);
+  EXPECT_NEAR(o.rudder_rad, h.delta_r, 1e-15);
+  EXPECT_NEAR(o.sail_rad, h.delta_s, 1e-15);
+  const auto o2 = m3::observe(m, 0.0, kHand[1].s, kHand[1].c, wind_toward(kHand[1].a_tw, kHand[1].psi_tw));
+  EXPECT_NEAR(o2.rudder_rad, -kPi / 4, 1e-15);  // -1.0 rad saturated
+  EXPECT_NEAR(o2.sail_rad, kHand[1].delta_s, 1e-15);
+}
+
+// Positive rudder turns the boat to port (boat/command.hpp) when it moves ahead: eq 6's rudder
+// moment -g_rv p8 cos(delta_r) is negative for delta_r > 0, v > 0.
+TEST(Melin3Dof, PositiveRudderTurnsToPort) {
+  const auto& m = viel_boat();
+  const m3::State s{0, 0, 0, 2.0, 0, 0};
+  const auto e = env::EnvSample{};
+  EXPECT_LT(m3::deriv(m, s, {0.3, 0.0}, e).omega, 0.0);
+  EXPECT_GT(m3::deriv(m, s, {-0.3, 0.0}, e).omega, 0.0);
+  // and the rudder brakes (eq 4's -g_rv p11 sin(delta_r)) on either side
+  EXPECT_LT(m3::deriv(m, s, {0.3, 0.0}, e).v, m3::deriv(m, s, {0.0, 0.0}, e).v);
+  EXPECT_LT(m3::deriv(m, s, {-0.3, 0.0}, e).v, m3::deriv(m, s, {0.0, 0.0}, e).v);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Symmetries of whole runs
+
+struct Track {
+  std::vector<boat::Observation> rows;
+  m3::State final_state;
+};
+
+template <class Ctl>
+Track simulate_track(const m3::State& x0, Ctl& ctl, const env::ScriptedWindParams& w, double duration) {
+  const auto env = scripted(w, duration);
+  const auto r = sim::simulate(viel_boat(), x0, ctl, env, settings(duration));
+  EXPECT_FALSE(r.failed) << r.failure;
+  Track out;
+  for (const auto& row : r.recording.rows) out.rows.push_back(row.obs);
+  out.final_state = r.final_state;
+  return out;
+}
+
+// A gusty, veering wind: speed and direction both oscillate, so the run covers many apparent
+// wind angles on both sides.
+env::ScriptedWindParams veering(double from_deg, double sign = 1.0) {
+  env::ScriptedWindParams w;
+  w.speed_mean = 8.0;
+  w.speed_amplitude = 3.0;
+  w.speed_frequency_hz = 0.3;
+  w.from_mean_rad = sign * deg2rad(from_deg);
+  w.from_amplitude_rad = sign * deg2rad(20.0);
+  w.from_frequency_hz = 0.05;
+  return w;
+}
+
+m3::State mirrored(const m3::State& s) { return {s.x, -s.y, -s.theta, s.v, -s.u, -s.omega}; }
+
+// The position keeper, noting which branches of section 4.3 it took.
+struct BranchLog {
+  control::PositionKeeping pk;
+  std::set<control::PositionBranch> seen;
+  boat::Command update(const boat::Observation& o, double dt) {
+    const boat::Command c = pk.update(o, dt);
+    seen.insert(pk.branch());
+    return c;
+  }
+};
+
+// Port/starboard mirror: east -> -east, theta -> -theta, u -> -u, omega -> -omega, the rudder
+// negated, the wind mirrored (from -> -from). Every term of eqs 1-9 maps exactly onto its mirror
+// image (sin and atan2 are odd, cos even, and the plant's sail flips side with psi_aw), so the
+// trajectories agree to rounding; 1e-9 allows error growth over 100 s of circling.
+void expect_mirrored(const Track& a, const Track& b, double tol) {
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.rows.size(); ++i) {
+    const auto &p = a.rows[i], &q = b.rows[i];
+    worst = std::max({worst, std::abs(p.north_m - q.north_m), std::abs(p.east_m + q.east_m),
+                      std::abs(core::wrap_pi(p.heading_rad + q.heading_rad)),
+                      std::abs(p.surge_water_mps - q.surge_water_mps),
+                      std::abs(p.sway_water_mps + q.sway_water_mps),
+                      std::abs(p.yaw_rate_rps + q.yaw_rate_rps), std::abs(p.rudder_rad + q.rudder_rad),
+                      std::abs(p.sail_rad + q.sail_rad)});
+  }
+  EXPECT_LE(worst, tol);
+  ::testing::Test::RecordProperty("mirror_worst_difference", sci(worst));
+}
+
+TEST(Melin3Dof, MirrorSymmetryOpenLoop) {
+  const m3::State x0{5.0, 3.0, 0.3, 0.5, 0.1, 0.05};
+  control::OpenLoop a_ctl({0.2, 0.7}), b_ctl({-0.2, -0.7});
+  const Track a = simulate_track(x0, a_ctl, veering(250.0), 100.0);
+  const Track b = simulate_track(mirrored(x0), b_ctl, veering(250.0, -1.0), 100.0);
+  // The boat really moved and turned, so the comparison is not between two boats at rest.
+  EXPECT_GT(std::hypot(a.final_state.x - x0.x, a.final_state.y - x0.y), 5.0);
+  EXPECT_GT(std::abs(a.final_state.theta - x0.theta), 1.0);
+  expect_mirrored(a, b, 1e-9);
+}
+
+TEST(Melin3Dof, MirrorSymmetryUnderThePositionKeeper) {
+  const m3::State x0{40.0, 25.0, 2.0, 0.0, 0.0, 0.0};
+  control::PositionKeepingParams pa;
+  pa.target_north_m = 3.0;
+  pa.target_east_m = 4.0;
+  pa.wind_filter_s = 5.0;
+  auto pb = pa;
+  pb.target_east_m = -4.0;
+  BranchLog a_ctl{control::PositionKeeping(pa), {}}, b_ctl{control::PositionKeeping(pb), {}};
+  const Track a = simulate_track(x0, a_ctl, veering(265.0), 120.0);
+  const Track b = simulate_track(mirrored(x0), b_ctl, veering(265.0, -1.0), 120.0);
+  const auto& f = a.rows.back();
+  EXPECT_LT(std::hypot(f.north_m - 3.0, f.east_m - 4.0), 14.0);  // it got there
+  EXPECT_GE(a_ctl.seen.size(), 3u);  // through several of section 4.3's branches
+  EXPECT_EQ(a_ctl.seen, b_ctl.seen);
+  expect_mirrored(a, b, 1e-9);
+}
+
+// Rotating the world by R (wind direction, start position and heading, and the target) rotates
+// the trajectory: eqs 1-9 see only psi_tw - theta, and the controller only differences of
+// bearings. R = 37 deg and 200 deg are generic, so no branch threshold of the controller
+// (d = d_T, v = 0, the dead zone's edge) is met to rounding at a sampled instant.
+struct Rotation {
+  double R;
+  double north(double n, double e) const { return n * std::cos(R) - e * std::sin(R); }
+  double east(double n, double e) const { return n * std::sin(R) + e * std::cos(R); }
+  m3::State operator()(const m3::State& s) const { return {north(s.x, s.y), east(s.x, s.y), s.theta + R, s.v, s.u, s.omega}; }
+  env::ScriptedWindParams operator()(env::ScriptedWindParams w) const {
+    w.from_mean_rad += R;
+    return w;
+  }
+};
+
+double rotation_error(const Track& a, const Track& b, const Rotation& rot) {
+  EXPECT_EQ(a.rows.size(), b.rows.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < std::min(a.rows.size(), b.rows.size()); ++i) {
+    const auto &p = a.rows[i], &q = b.rows[i];
+    worst = std::max({worst, std::abs(rot.north(p.north_m, p.east_m) - q.north_m),
+                      std::abs(rot.east(p.north_m, p.east_m) - q.east_m),
+                      std::abs(core::wrap_pi(p.heading_rad + rot.R - q.heading_rad)),
+                      std::abs(p.surge_water_mps - q.surge_water_mps), std::abs(p.sway_water_mps - q.sway_water_mps),
+                      std::abs(p.yaw_rate_rps - q.yaw_rate_rps), std::abs(p.sail_rad - q.sail_rad),
+                      std::abs(p.rudder_rad - q.rudder_rad)});
+  }
+  return worst;
+}
+
+// Open loop: the rotated start differs from the exact one by rounding (1e-15 relative); the
+// circling boat is neutrally stable in heading, so the error grows at most linearly: 1e-8 over
+// 100 s and tens of metres.
+TEST(Melin3Dof, RotationInvarianceOpenLoop) {
+  const m3::State x0{5.0, 3.0, 0.3, 0.5, 0.1, 0.05};
+  control::OpenLoop a_ctl({0.2, 0.7});
+  const Track a = simulate_track(x0, a_ctl, veering(250.0), 100.0);
+  for (double R_deg : {37.0, 200.0}) {
+    const Rotation rot{deg2rad(R_deg)};
+    control::OpenLoop b_ctl({0.2, 0.7});
+    const Track b = simulate_track(rot(x0), b_ctl, rot(veering(250.0)), 100.0);
+    const double err = rotation_error(a, b, rot);
+    EXPECT_LE(err, 1e-8) << R_deg;
+    RecordProperty("rotation_open_loop_" + std::to_string(int(R_deg)), sci(err));
+  }
+}
+
+// Closed loop under the position keeper (the target rotated too). The run switches between the
+// section 4.3 branches; rounding differences (1e-15) still must not flip a single decision.
+// Measured: about 1e-11 after 120 s. 1e-8 leaves a thousandfold margin for rounding growth that a
+// single flipped branch (a rudder jump of tens of degrees) would exceed by orders of magnitude.
+TEST(Melin3Dof, RotationInvarianceUnderThePositionKeeper) {
+  const m3::State x0{40.0, 25.0, 2.0, 0.0, 0.0, 0.0};
+  control::PositionKeepingParams pa;
+  pa.target_north_m = 3.0;
+  pa.target_east_m = 4.0;
+  pa.wind_filter_s = 5.0;
+  BranchLog a_ctl{control::PositionKeeping(pa), {}};
+  const Track a = simulate_track(x0, a_ctl, veering(265.0), 120.0);
+  EXPECT_GE(a_ctl.seen.size(), 3u);
+  for (double R_deg : {37.0, 200.0}) {
+    const Rotation rot{deg2rad(R_deg)};
+    auto pb = pa;
+    pb.target_north_m = rot.north(pa.target_north_m, pa.target_east_m);
+    pb.target_east_m = rot.east(pa.target_north_m, pa.target_east_m);
+    BranchLog b_ctl{control::PositionKeeping(pb), {}};
+    const Track b = simulate_track(rot(x0), b_ctl, rot(veering(265.0)), 120.0);
+    const double err = rotation_error(a, b, rot);
+    EXPECT_LE(err, 1e-8) << R_deg;
+    EXPECT_EQ(a_ctl.seen, b_ctl.seen);
+    RecordProperty("rotation_closed_loop_" + std::to_string(int(R_deg)), sci(err));
+  }
+}
+
+}  // namespace
+}  // namespace leeway
