@@ -149,10 +149,12 @@ TEST(Melin3Dof, CurrentCarriesABoatAtRestWithIt) {
   ASSERT_FALSE(r.failed) << r.failure;
   EXPECT_NEAR(r.final_state.x, 1.0 + 40.0 * std::cos(deg2rad(30.0)), 1e-9);
   EXPECT_NEAR(r.final_state.y, 2.0 + 40.0 * std::sin(deg2rad(30.0)), 1e-9);
-  EXPECT_EQ(r.final_state.theta, x0.theta);
-  EXPECT_EQ(r.final_state.v, 0.0);
-  EXPECT_EQ(r.final_state.u, 0.0);
-  EXPECT_EQ(r.final_state.omega, 0.0);
+  // The drifting boat meets the air at the current's speed; its sail then lies along that
+  // breeze (the sheet is longer than eq 12's limit), so the force is zero up to rounding.
+  EXPECT_NEAR(r.final_state.theta, x0.theta, 1e-12);
+  EXPECT_NEAR(r.final_state.v, 0.0, 1e-12);
+  EXPECT_NEAR(r.final_state.u, 0.0, 1e-12);
+  EXPECT_NEAR(r.final_state.omega, 0.0, 1e-12);
   // The sensors see the drift over ground: speed and course of the current, and the ground
   // velocity resolved in the body frame.
   const auto& o = r.final_observation;
@@ -160,7 +162,7 @@ TEST(Melin3Dof, CurrentCarriesABoatAtRestWithIt) {
   EXPECT_NEAR(o.course_rad, deg2rad(30.0), 1e-12);
   EXPECT_NEAR(o.surge_mps, 0.4 * std::cos(deg2rad(30.0) - 0.7), 1e-12);
   EXPECT_NEAR(o.sway_mps, 0.4 * std::sin(deg2rad(30.0) - 0.7), 1e-12);
-  EXPECT_EQ(o.surge_water_mps, 0.0);
+  EXPECT_NEAR(o.surge_water_mps, 0.0, 1e-12);
 }
 
 // ---------------------------------------------------------------------------------------------

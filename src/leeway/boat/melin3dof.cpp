@@ -1,3 +1,4 @@
+#include <numbers>
 #include "leeway/boat/melin3dof.hpp"
 
 #include <algorithm>
@@ -40,8 +41,13 @@ Model::Model(Params params) : p_(params) { validate_params<Params>(p_, kSpecs); 
 ApparentWind apparent_wind(const State& s, const env::EnvSample& e) {
   const double a_tw = e.wind_n.norm();
   const double psi_tw = std::atan2(e.wind_n.y(), e.wind_n.x());
-  const double Wx = a_tw * std::cos(psi_tw - s.theta) - std::abs(s.v);  // section 2.3
-  const double Wy = a_tw * std::sin(psi_tw - s.theta);
+  // Section 2.3; the paper has no current: with one, the hull also moves with the water, so its
+  // body-frame components come off the wind as well.
+  const double ct = std::cos(s.theta), st = std::sin(s.theta);
+  const double c_x = ct * e.current_n.x() + st * e.current_n.y();
+  const double c_y = -st * e.current_n.x() + ct * e.current_n.y();
+  const double Wx = a_tw * std::cos(psi_tw - s.theta) - std::abs(s.v) - c_x;
+  const double Wy = a_tw * std::sin(psi_tw - s.theta) - c_y;
   return {std::hypot(Wx, Wy), std::atan2(Wy, Wx)};
 }
 

@@ -4,6 +4,7 @@
 // (to starboard), theta the heading, omega the yaw rate. In Leeway's NED frame (x north, y east,
 // theta clockwise from north) eqs 1-6 keep their printed form.
 
+#include <numbers>
 #include <span>
 #include <string>
 #include <vector>
@@ -51,7 +52,8 @@ struct ApparentWind {
   double a_aw;    // speed (m/s)
   double psi_aw;  // direction it blows TOWARD, from the bow, + to starboard (rad)
 };
-// W_c,aw = [a_tw cos(psi_tw - theta) - |v|, a_tw sin(psi_tw - theta)] (section 2.3).
+// W_c,aw = [a_tw cos(psi_tw - theta) - |v|, a_tw sin(psi_tw - theta)] (section 2.3), less the
+// current's body-frame components (the paper has none).
 ApparentWind apparent_wind(const State& s, const env::EnvSample& e);
 
 // The sail's angle for a sheet let out to |sheet_rad|: on the leeward side, no wider than the

@@ -3,6 +3,7 @@
 // that lets the keel's lift balance the side forces, so that a heading controller steering
 // psi_d = chi_d - beta_b holds the course chi_d.
 
+#include <numbers>
 #include "leeway/control/heading_fl.hpp"
 
 namespace leeway::control {
@@ -14,7 +15,7 @@ enum class UnwantedForce {
 
 struct CourseCorrectionParams {
   UnwantedForce force = UnwantedForce::kPaper;
-  double limit_rad = 0.174532925199;  // clamp of beta_b, 10 deg (section 3.3)
+  double limit_rad = std::numbers::pi / 18;  // clamp of beta_b, 10 deg (section 3.3)
   // Below this speed through the water (m/s) eq 58's denominator u^2 + v^2 is held at its square:
   // the correction then saturates smoothly instead of dividing by zero.
   double min_speed_mps = 0.05;

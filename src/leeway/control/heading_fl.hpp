@@ -3,6 +3,7 @@
 // it keeps its own copy of the boat and evaluates the boat's public force functions on what the
 // sensors report, so plant and controller may differ on purpose.
 
+#include <numbers>
 #include "leeway/boat/observation.hpp"
 #include "leeway/boat/wille4dof.hpp"
 
@@ -13,7 +14,7 @@ struct HeadingFlGains {
   double K_d = 1e6;  // moment per yaw rate (N m s / rad), Appendix A
   // Eq 49 linearises lift about zero: the slope C_L0 is the secant from 0 to this angle of the
   // controller's own (aspect-ratio corrected) rudder and keel polars at the present Re (rad).
-  double linearisation_rad = 0.0872664626;  // 5 deg
+  double linearisation_rad = std::numbers::pi / 36;  // 5 deg
 };
 
 // The boat's state and environment as the controller's model reconstructs them from sensors.

@@ -1,3 +1,4 @@
+#include <numbers>
 #include "leeway/control/position_keeping.hpp"
 
 #include <cmath>
@@ -28,7 +29,7 @@ PositionKeeping::PositionKeeping(const PositionKeepingParams& params) : p_(param
   if (!(p_.d_T_m > 0.0 && p_.d_M_m > p_.d_T_m))
     throw core::InputError(fmt::format("position keeping needs 0 < d_T < d_M (d_T = {} m, d_M = {} m)",
                                        p_.d_T_m, p_.d_M_m));
-  if (!(p_.k_v > 2.0 * std::sqrt(p_.k_p)))
+  if (!(p_.k_p > 0.0 && p_.k_v > 2.0 * std::sqrt(p_.k_p)))
     throw core::InputError(fmt::format(
         "position keeping needs k_v > 2 sqrt(k_p) for an approach without overshoot (k_v = {}, k_p = {})",
         p_.k_v, p_.k_p));
@@ -93,7 +94,10 @@ boat::Command PositionKeeping::update(const boat::Observation& obs, double dt_s)
     double v0 = u * std::tan(theta - theta_bar_);
     v0 = std::isfinite(v0) ? std::max(0.0, v0) : 0.0;
     vdot_star_ = -p_.k_v * (v - v0) + p_.k_p * d;  // eq 18
-    sail = adaptive_sail(obs, vdot_star_, theta_bar_, dt_s, p_.sail);
+    // The sail law sees the wind direction the strategy steers by (eq 15 with the same psi_tw).
+    boat::Observation seen = obs;
+    seen.true_wind_from_rad = psi_tw + kPi;
+    sail = adaptive_sail(seen, vdot_star_, theta_bar_, dt_s, p_.sail);
   }
   return {rudder_for_course(obs, theta_bar_, p_.rudder), sail};
 }

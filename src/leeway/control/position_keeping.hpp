@@ -4,6 +4,7 @@
 // round the target, one tack with its memory q, the upwind stop of eqs 19-22) drives the rudder
 // law of eqs 10-11. Model-free: it sees only the observation.
 
+#include <numbers>
 #include "leeway/boat/command.hpp"
 #include "leeway/boat/observation.hpp"
 #include "leeway/control/rudder_course.hpp"
@@ -16,7 +17,7 @@ struct PositionKeepingParams {
   double target_east_m = 0.0;
   double d_T_m = 7.0;           // target area radius (m)
   double d_M_m = 14.0;          // pre-arrival area radius (m)
-  double delta_rad = 0.7853981634;  // close-hauled angle delta: half the dead zone, pi/4 (rad)
+  double delta_rad = std::numbers::pi / 4;  // close-hauled angle delta: half the dead zone, pi/4 (rad)
   double k_p = 1.0;             // eq 18, per second squared
   double k_v = 8.0;             // eq 18, per second; k_v > 2 sqrt(k_p) for no overshoot
   // The strategy steers by the true wind direction low-pass filtered with this time constant (s);
@@ -39,7 +40,7 @@ const char* to_string(PositionBranch b);
 
 class PositionKeeping {
  public:
-  // Throws InputError unless 0 < d_T < d_M and k_v > 2 sqrt(k_p) (section 4.2).
+  // Throws InputError unless 0 < d_T < d_M, k_p > 0 and k_v > 2 sqrt(k_p) (section 4.2).
   explicit PositionKeeping(const PositionKeepingParams& params);
   boat::Command update(const boat::Observation& obs, double dt_s);
 

@@ -3,13 +3,14 @@
 // while the boat's course and heading agree within eps_theta, the heading otherwise.
 // Model-free: it uses only the observation.
 
+#include <numbers>
 #include "leeway/boat/observation.hpp"
 
 namespace leeway::control {
 
 struct RudderCourseParams {
-  double rudder_max_rad = 0.7853981634;  // delta_r,max, pi/4 (rad)
-  double eps_theta_rad = 0.3926990817;   // eps_theta in [0, pi/2], pi/8 as the authors' code (rad)
+  double rudder_max_rad = std::numbers::pi / 4;  // delta_r,max, pi/4 (rad)
+  double eps_theta_rad = std::numbers::pi / 8;   // eps_theta in [0, pi/2], pi/8 as the authors' code (rad)
 };
 
 // Theta of eq 10: the course phi if cos(theta - phi) - cos(eps_theta) >= 0, else the heading.

@@ -3,14 +3,15 @@
 // speed up, ease toward the luffing limit to slow down, at a rate proportional to the error in
 // acceleration. Model-free: it uses only the observation.
 
+#include <numbers>
 #include "leeway/boat/observation.hpp"
 
 namespace leeway::control {
 
 struct SailAdaptiveParams {
   double k_s = 5.0;                   // gain of eq 13 (rad per m/s^2 per s)
-  double eps_delta_s_rad = 0.0872664626;  // eps_delta_s of eq 16, pi/36 (rad)
-  double sail_max_rad = 1.5707963268; // delta_s,max, pi/2 (rad)
+  double eps_delta_s_rad = std::numbers::pi / 36;  // eps_delta_s of eq 16, pi/36 (rad)
+  double sail_max_rad = std::numbers::pi / 2; // delta_s,max, pi/2 (rad)
 };
 
 // psi_aw of paper 2: the direction the apparent wind blows TOWARD, off the bow (rad).

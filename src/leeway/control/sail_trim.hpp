@@ -4,15 +4,16 @@
 // whose angle of attack gives the most forward drive by the controller's own sail polar, on the
 // leeward side, then eases the sheet in proportion to heel beyond a limit.
 
+#include <numbers>
 #include "leeway/boat/observation.hpp"
 #include "leeway/foil/foil.hpp"
 
 namespace leeway::control {
 
 struct SailTrimParams {
-  double heel_limit_rad = 0.3490658504;  // easing starts beyond this heel, 20 deg (rad)
+  double heel_limit_rad = std::numbers::pi / 9;  // easing starts beyond this heel, 20 deg (rad)
   double ease_gain = 2.0;                // boom eased per unit of heel beyond the limit (rad/rad)
-  double search_step_rad = 0.0087266463; // resolution of the search over angle of attack, 0.5 deg
+  double search_step_rad = std::numbers::pi / 360; // resolution of the search over angle of attack, 0.5 deg
 };
 
 class SailTrim {

@@ -2,6 +2,7 @@
 // The two wind models: paper 1's (log profile, NORSOK gusts, wandering direction) and paper 2's
 // scripted cases (speed and direction each a constant plus a sinusoid, uniform in height).
 
+#include <numbers>
 #include <cstdint>
 #include <variant>
 
@@ -19,7 +20,7 @@ struct NorsokWindParams {
   int gust_frequencies = 1000;           // frequency lines in (0, gust_f_max] (-)
   double gust_f_max_hz = 0.4;            // top of the gust band (Hz)
   double direction_noise = 0.0;          // sigma of the white noise w of eq 43 (rad/sqrt(s))
-  double direction_limit_rad = 0.0872664626;  // saturation of the flux, 5 deg (rad)
+  double direction_limit_rad = std::numbers::pi / 36;  // saturation of the flux, 5 deg (rad)
 };
 
 // Paper 2, section 5.1: a(t) = speed_mean + speed_amplitude sin(2 pi speed_freq t), and the

@@ -35,7 +35,7 @@ struct Wille4Dof {
     check_actuator_start(ic, m.params().sigma_sat, m.params().lambda_sat, "sigma_sat_deg", "lambda_sat_deg");
     return m;
   }
-  static boat::wille4dof::State start(const InitialConditions& ic) {
+  static boat::wille4dof::State start(const InitialConditions& ic, const env::Environment&) {
     return {ic.north_m,  ic.east_m,        ic.roll_rad,     ic.heading_rad, ic.surge_mps,
             ic.sway_mps, ic.roll_rate_rps, ic.yaw_rate_rps, ic.rudder_rad,  ic.sail_rad};
   }
@@ -49,9 +49,17 @@ struct Melin3Dof {
     check_actuator_start(ic, m.params().rudder_max, m.params().sail_max, "rudder_max_deg", "sail_max_deg");
     return m;
   }
-  // Paper 2's letters: v forward, u lateral; roll is ignored (the boat has none).
-  static boat::melin3dof::State start(const InitialConditions& ic) {
-    return {ic.north_m, ic.east_m, ic.heading_rad, ic.surge_mps, ic.sway_mps, ic.yaw_rate_rps};
+  // Paper 2's letters: v forward, u lateral, through the water, so the start's velocities over
+  // ground lose the current; roll is ignored (the boat has none).
+  static boat::melin3dof::State start(const InitialConditions& ic, const env::Environment& env) {
+    const double ct = std::cos(ic.heading_rad), st = std::sin(ic.heading_rad);
+    const core::Vec2& c = env.current_n();
+    return {ic.north_m,
+            ic.east_m,
+            ic.heading_rad,
+            ic.surge_mps - (ct * c.x() + st * c.y()),
+            ic.sway_mps - (-st * c.x() + ct * c.y()),
+            ic.yaw_rate_rps};
   }
   static std::vector<double> heights(const Model& m) { return boat::melin3dof::wind_heights(m); }
 };
@@ -75,7 +83,7 @@ ScenarioResult run_scenario(const Scenario& sc) {
         const auto model = Boat::model(boat_params, sc.initial);
         const env::Environment env(sc.wind, sc.current, sc.run.t0_s + sc.run.duration_s,
                                    Boat::heights(model), sc.seed);
-        const auto x0 = Boat::start(sc.initial);
+        const auto x0 = Boat::start(sc.initial, env);
         return std::visit(
             [&](const auto& ctl_params) {
               using Ctl = typename control::ControllerFor<std::decay_t<decltype(ctl_params)>>::type;
