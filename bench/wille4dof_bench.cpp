@@ -22,11 +22,12 @@ const boat::wille4dof::Model& model() {
   return m;
 }
 
-env::Environment gusty_wind(double duration) {
+// NORSOK gusts; with `wandering` also the direction fluctuation of eq 43.
+env::Environment gusty_wind(double duration, bool wandering = false) {
   env::NorsokWindParams w;
   w.U_m10 = 5.0;
   w.from_rad = core::deg2rad(310.0);
-  w.direction_noise = core::deg2rad(0.5);
+  w.direction_noise = wandering ? core::deg2rad(0.5) : 0.0;
   return env::Environment(w, {}, duration, boat::wille4dof::wind_heights(model()), 1);
 }
 
@@ -44,9 +45,10 @@ void BM_Deriv(benchmark::State& state) {
 }
 BENCHMARK(BM_Deriv);
 
+// One RK4 step in gusts (state.range(0) = 1 adds the wandering direction).
 void BM_Rk4StepWithGusts(benchmark::State& state) {
   const auto& m = model();
-  const auto env = gusty_wind(200.0);
+  const auto env = gusty_wind(200.0, state.range(0) != 0);
   const boat::Command c{0.02, -0.2};
   const auto rhs = [&](double t, const boat::wille4dof::State& x) {
     return boat::wille4dof::deriv(m, x, c, env.sample(t, boat::wille4dof::wind_height(m, x)));
@@ -59,7 +61,7 @@ void BM_Rk4StepWithGusts(benchmark::State& state) {
     benchmark::DoNotOptimize(s);
   }
 }
-BENCHMARK(BM_Rk4StepWithGusts);
+BENCHMARK(BM_Rk4StepWithGusts)->Arg(0)->Arg(1);
 
 // A full default run: scenario loading, gust synthesis, 20000 RK4 steps, recording.
 void BM_Run200s(benchmark::State& state) {
@@ -74,7 +76,7 @@ BENCHMARK(BM_Run200s)->Unit(benchmark::kMillisecond);
 // Gust synthesis alone (1000 frequencies, 5 heights, 0.05 s grid over 200 s).
 void BM_GustSynthesis200s(benchmark::State& state) {
   for (auto _ : state) {
-    auto env = gusty_wind(200.0);
+    auto env = gusty_wind(200.0, true);
     benchmark::DoNotOptimize(env);
   }
 }

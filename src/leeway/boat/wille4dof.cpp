@@ -220,7 +220,8 @@ Vec4 hull_damping(const Model& m, const Vec2& nu_r, double p, double r) {
 Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
   const Params& P = m.params();
   Forces f;
-  f.J = core::J_2D(s.psi, s.phi);  // one set of trig for the current, the wind and eq 4
+  f.cos_phi = std::cos(s.phi);
+  f.J << std::cos(s.psi), -std::sin(s.psi) * f.cos_phi, std::sin(s.psi), std::cos(s.psi) * f.cos_phi;  // eq 6, trig once for the current, the wind and eq 4
   const Eigen::Matrix2d J_T = f.J.transpose();
   f.nu_r = Vec2{s.u, s.v} - J_T * e.current_n;  // eq 5
   f.lambda_dot = actuator::FirstOrderLag{P.T_lambda, P.lambda_sat}.rate(s.lambda, c.sail_rad);
@@ -245,7 +246,7 @@ StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvS
   d.x = eta_dot.x();
   d.y = eta_dot.y();
   d.phi = s.p;
-  d.psi = std::cos(s.phi) * s.r;
+  d.psi = f.cos_phi * s.r;
   d.u = nu_dot[0];
   d.v = nu_dot[1];
   d.p = nu_dot[2];

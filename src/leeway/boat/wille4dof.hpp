@@ -101,6 +101,7 @@ struct FoilLoad {
 // Every term of eq 3, each as a generalised force [X, Y, K, N] on the side where it appears.
 struct Forces {
   Eigen::Matrix2d J;   // J_2D(psi, phi) of eq 6
+  double cos_phi;      // cos(phi), shared with eq 4's yaw row
   core::Vec2 nu_r;     // (u_r, v_r) of eq 5 (m/s)
   FoilLoad sail;       // S, eqs 26-29
   FoilLoad keel;       // K, eqs 30-33

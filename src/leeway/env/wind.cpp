@@ -20,6 +20,7 @@ Wind::Wind(const WindParams& params, double duration_s, std::vector<double> heig
   if (const auto* p = std::get_if<NorsokWindParams>(&params_)) {
     log_factor_ = p->U_m10 * 2.5 * std::sqrt(kSurfaceDragCoefficient);
     log_roughness_ = std::log(roughness_length());
+    toward_ = core::polar_toward(1.0, p->from_rad + core::kPi);
     if (p->gusts) {
       core::Rng rng = core::make_rng(seed, kGustStream);
       gusts_ = GustField({p->U_m10, p->gust_f_max_hz, p->gust_frequencies, grid_dt_s, duration_s,
@@ -49,8 +50,8 @@ core::Vec2 Wind::at(double t_s, double height_m) const {
     const double log_h = height_m > 0.0 ? std::log(height_m) : log_roughness_;
     const double mean = log_h > log_roughness_ ? log_factor_ * (log_h - log_roughness_) : 0.0;
     const double speed = mean + gust(t_s, height_m);  // eq 41
-    const double flux = flux_.empty() ? 0.0 : flux_(t_s);
-    return core::polar_toward(speed, p->from_rad + core::kPi + flux);  // eqs 42-43
+    if (flux_.empty()) return speed * toward_;  // eq 42, steady direction
+    return core::polar_toward(speed, p->from_rad + core::kPi + flux_(t_s));  // eqs 42-43
   }
   const auto& s = std::get<ScriptedWindParams>(params_);
   const double speed = s.speed_mean + s.speed_amplitude *

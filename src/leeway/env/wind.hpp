@@ -57,6 +57,7 @@ class Wind {
   WindParams params_;
   double log_factor_ = 0.0;     // U_m10 (5/2) sqrt(k) of eq 40 (m/s)
   double log_roughness_ = 0.0;  // ln z0
+  core::Vec2 toward_{1.0, 0.0};  // unit vector of the mean direction the wind blows toward
   GustField gusts_;
   DirectionFlux flux_;
 };
