@@ -1,0 +1,67 @@
+#include "leeway/study/sweep.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "leeway/core/error.hpp"
+
+namespace leeway {
+namespace {
+
+TEST(Sweep, ParsesListsAndInclusiveRanges) {
+  const auto list = study::parse_axis("wind.from_deg=300,310,320");
+  EXPECT_EQ(list.key, "wind.from_deg");
+  EXPECT_EQ(list.values, (std::vector<std::string>{"300", "310", "320"}));
+  const auto range = study::parse_axis("run.seed=1:4:1");
+  EXPECT_EQ(range.values, (std::vector<std::string>{"1", "2", "3", "4"}));
+  // a stop within half a step of the grid is included; the count comes from rounding
+  EXPECT_EQ(study::parse_axis("x=0:1:0.25").values.size(), 5u);
+}
+
+TEST(Sweep, RejectsMalformedAxesNamingThem) {
+  for (const char* bad : {"novalue", "=1,2", "k=", "k=1:0:1", "k=0:1:0", "k=a:1:1", "k=1:2", "k=1,,2"}) {
+    try {
+      study::parse_axis(bad);
+      FAIL() << bad << " accepted";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--vary"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The grid is the product of the axes, each run gets its own overrides, and the same seed
+// gives the same run whatever the order.
+TEST(Sweep, RunsTheProductAndTabulatesEachRun) {
+  const std::vector<study::SweepAxis> axes = {study::parse_axis("run.seed=1,2"),
+                                              study::parse_axis("wind.speed_10m_mps=4,6")};
+  const auto runs = study::run_sweep("course_control", {"run.duration_s=5"}, axes);
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[1].overrides, (std::vector<std::string>{"run.seed=1", "wind.speed_10m_mps=6"}));
+  EXPECT_EQ(runs[2].scenario.seed, 2u);
+  for (const auto& r : runs) EXPECT_FALSE(r.result.failed) << r.result.failure;
+  // more wind, more speed
+  EXPECT_GT(runs[1].metrics.distance_north_m, runs[0].metrics.distance_north_m);
+
+  const std::string path = ::testing::TempDir() + "/leeway_sweep_test.csv";
+  study::write_sweep_csv(path, axes, runs);
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("run.seed,wind.speed_10m_mps,status,", 0), 0u) << header;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    EXPECT_NE(line.find(",ok,"), std::string::npos) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+}
+
+TEST(Sweep, ABadValueFailsBeforeAnyRun) {
+  EXPECT_THROW(study::run_sweep("course_control", {}, {study::parse_axis("wind.speed_10m_mps=5,400")}),
+               core::InputError);
+}
+
+}  // namespace
+}  // namespace leeway
