@@ -21,8 +21,10 @@
 namespace {
 
 constexpr int kExitOk = 0;
+constexpr int kExitInternal = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitRunFailed = 3;
+constexpr int kExitOutput = 4;
 
 int run_command(const std::string& scenario_path, const std::vector<std::string>& overrides,
                 const std::string& out_dir) {
@@ -39,7 +41,7 @@ int run_command(const std::string& scenario_path, const std::vector<std::string>
   const auto& f = result.final_observation;
   fmt::print("scenario {} ({}), seed {}: {:.1f} s simulated\n", sc.name, sc.source, sc.seed, f.t_s);
   fmt::print("  final position  north {:.1f} m, east {:.1f} m; heading {:.1f} deg, course {:.1f} deg\n",
-             f.north_m, f.east_m, core::rad2deg(f.heading_rad), core::rad2deg(f.course_rad));
+             f.north_m, f.east_m, core::compass_deg(f.heading_rad, 1), core::compass_deg(f.course_rad, 1));
   fmt::print("  from t = {:.0f} s: speed over ground {:.2f} m/s, through water {:.2f} m/s, heel {:.1f} deg "
              "and drift {:.2f} deg to leeward\n",
              metrics.from_s, metrics.mean_speed_over_ground_mps, metrics.mean_speed_through_water_mps,
@@ -187,8 +189,14 @@ int main(int argc, char** argv) {
   } catch (const leeway::core::InputError& e) {
     fmt::print(stderr, "leeway: {}\n", e.what());
     return kExitBadInput;
+  } catch (const leeway::core::OutputError& e) {
+    fmt::print(stderr, "leeway: {}\n", e.what());
+    return kExitOutput;
   } catch (const std::filesystem::filesystem_error& e) {
     fmt::print(stderr, "leeway: {}\n", e.what());
-    return kExitBadInput;
+    return kExitOutput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "leeway: internal error: {}\n", e.what());
+    return kExitInternal;
   }
 }

@@ -272,10 +272,11 @@ TEST_F(LeewayCli, UnknownScenarioNameExitsTwoListingBuiltIns) {
   EXPECT_TRUE(Contains(r.err, "close_hauled_pd"));
 }
 
-TEST_F(LeewayCli, OutputFolderThatIsAFileExitsTwo) {
+// Output that cannot be written is not bad input: exit 4.
+TEST_F(LeewayCli, OutputFolderThatIsAFileExitsFour) {
   write("occupied", "not a folder\n");
   const Result r = leeway("run " + kShort + " --out occupied");
-  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.exit_code, 4);
   EXPECT_FALSE(r.err.empty());
 }
 
@@ -299,16 +300,16 @@ TEST_F(LeewayCli, CapsizeExitsThreeKeepingTheRowsRecorded) {
   EXPECT_NEAR(j.at("failure").at("t_s").get<double>(), t_fail, 0.006);
   EXPECT_TRUE(Contains(j.at("failure").at("why").get<std::string>(), "capsized"));
 
-  // the trajectory holds every row recorded before the failure (every 0.1 s from 0), no more
+  // the trajectory holds every row recorded before the failure (every 0.1 s from 0) and then
+  // the last sound state, one integration step before the failure
   const std::vector<std::string> csv = lines(slurp(dir_ / "o" / "trajectory.csv"));
   ASSERT_GE(csv.size(), 2u);
   const std::size_t rows = csv.size() - 1;
-  EXPECT_EQ(rows, static_cast<std::size_t>(std::floor(t_fail / 0.1 - 1e-9)) + 1);
+  EXPECT_EQ(rows, static_cast<std::size_t>(std::floor(t_fail / 0.1 - 1e-9)) + 2);
   EXPECT_TRUE(Contains(r.err, std::to_string(rows) + " rows"));
   EXPECT_EQ(csv[1].rfind("0.000,", 0), 0u);
   const double t_last = std::stod(csv.back());
-  EXPECT_LT(t_last, t_fail);
-  EXPECT_GT(t_last, t_fail - 0.1 - 1e-9);
+  EXPECT_NEAR(t_last, t_fail - 0.01, 1e-6);
 }
 
 TEST_F(LeewayCli, LowCapsizeLimitAlsoStopsTheRun) {

@@ -254,13 +254,13 @@ TEST(SummaryJson, WriteJsonRoundTrips) {
   EXPECT_NE(text.find("\n  \"scenario\": {"), std::string::npos);  // 2-space indentation
 }
 
-TEST(SummaryJson, WriteJsonToUnwritablePathThrowsInputError) {
+TEST(SummaryJson, WriteJsonToUnwritablePathThrowsOutputError) {
   TempDir dir;
   const std::string path = (dir.path() / "missing" / "summary.json").string();
   try {
     write_json(path, ordered_json{{"a", 1}});
-    FAIL() << "expected core::InputError";
-  } catch (const core::InputError& e) {
+    FAIL() << "expected core::OutputError";
+  } catch (const core::OutputError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
 }

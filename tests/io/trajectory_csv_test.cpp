@@ -228,13 +228,13 @@ TEST(TrajectoryCsv, WritesFileWithTheSameBytes) {
   EXPECT_EQ(ss.str(), to_csv(rec));
 }
 
-TEST(TrajectoryCsv, UnwritablePathThrowsInputErrorNamingIt) {
+TEST(TrajectoryCsv, UnwritablePathThrowsOutputErrorNamingIt) {
   TempDir dir;
   const std::string path = (dir.path() / "no_such_folder" / "trajectory.csv").string();
   try {
     write_trajectory_csv(path, two_rows());
-    FAIL() << "expected core::InputError";
-  } catch (const core::InputError& e) {
+    FAIL() << "expected core::OutputError";
+  } catch (const core::OutputError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
 }

@@ -29,7 +29,7 @@ TEST(Gnuplot, WritesTheScriptBesideAPng) {
 
 TEST(Gnuplot, AFailingScriptIsReported) {
   const std::string gp = ::testing::TempDir() + "/leeway_bad.gp";
-  EXPECT_THROW(report::run_gnuplot(gp, "this is not gnuplot\n"), core::InputError);
+  EXPECT_THROW(report::run_gnuplot(gp, "this is not gnuplot\n"), core::OutputError);
 }
 
 TEST(Gnuplot, QuotesSingleQuotesByDoublingThem) {

@@ -124,6 +124,11 @@ Observation observe(const Model& m, double t, const State& s, const Command& c,
   return o;
 }
 
-std::string check(const Model&, const State&) { return {}; }
+std::string check(const Model&, const State& s) {
+  // Faster than any sailing boat: the integration has diverged.
+  if (std::hypot(s.v, s.u) > 100.0)
+    return fmt::format("the state diverged (speed {:.3g} m/s): try a smaller run.dt_s", std::hypot(s.v, s.u));
+  return {};
+}
 
 }  // namespace leeway::boat::melin3dof

@@ -88,7 +88,7 @@ std::vector<double> wind_heights(const Model& m);
 // section 2.3 computes it.
 Observation observe(const Model& m, double t, const State& s, const Command& c,
                     const env::EnvSample& e);
-// The 3-DOF boat cannot capsize: always empty.
+// Empty while the state is sound; the 3-DOF boat cannot capsize, only diverge.
 std::string check(const Model& m, const State& s);
 
 }  // namespace leeway::boat::melin3dof

@@ -4,7 +4,10 @@
 
 namespace leeway::boat {
 
-double drift_angle(const Observation& obs) { return core::wrap_pi(obs.course_rad - obs.heading_rad); }
+double drift_angle(const Observation& obs) {
+  if (obs.speed_over_ground_mps < kMinCourseSpeed) return 0.0;  // no course at rest
+  return core::wrap_pi(obs.course_rad - obs.heading_rad);
+}
 
 double windward_side(const Observation& obs) {
   return obs.apparent_wind_angle_rad < 0.0 ? -1.0 : 1.0;

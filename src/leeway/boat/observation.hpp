@@ -27,7 +27,10 @@ struct Observation {
   double sail_rad = 0.0;
 };
 
-// Drift angle beta = course - heading (rad), wrapped.
+// Below this speed over ground (m/s) the course is undefined and the drift angle taken as 0.
+inline constexpr double kMinCourseSpeed = 1e-3;
+
+// Drift angle beta = course - heading (rad), wrapped; 0 at rest.
 double drift_angle(const Observation& obs);
 
 // +1 when the apparent wind comes from starboard, -1 from port (starboard at exactly 0 or pi):

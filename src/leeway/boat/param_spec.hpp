@@ -2,7 +2,6 @@
 // A description of each numeric parameter of a struct: its key in files, unit, allowed range and
 // meaning. One list per Params struct serves loading, validation, overrides and documentation.
 
-#include <limits>
 
 #include <fmt/format.h>
 
@@ -24,8 +23,6 @@ struct ParamSpec {
   const char* meaning;
 };
 
-inline constexpr double kInf = std::numeric_limits<double>::infinity();
-
 // Throws InputError naming the first parameter of `p` outside its spec's range.
 template <class P>
 void validate_params(const P& p, std::span<const ParamSpec<P>> specs) {
@@ -38,12 +35,5 @@ void validate_params(const P& p, std::span<const ParamSpec<P>> specs) {
   }
 }
 
-// The spec whose key is `key`, or nullptr.
-template <class P>
-const ParamSpec<P>* find_spec(std::span<const ParamSpec<P>> specs, const std::string& key) {
-  for (const auto& s : specs)
-    if (key == s.key) return &s;
-  return nullptr;
-}
 
 }  // namespace leeway::boat

@@ -21,6 +21,8 @@ using core::Vec4;
 
 namespace {
 
+constexpr double kDivergedSpeed = 100.0;  // (m/s)
+
 using S = ParamSpec<Params>;
 const std::array kSpecs = {
     S{"rho_w", &Params::rho_w, 900, 1100, "kg/m^3", false, "sea water density"},
@@ -118,7 +120,12 @@ Model::Model(Params params) : p_(std::move(params)) {
   M_ = M_RB + M_A;
   Eigen::LLT<core::Mat4> llt(M_);
   if (llt.info() != Eigen::Success)
-    throw core::InputError("boat parameters: M_RB + M_A is not positive definite");
+    throw core::InputError(fmt::format(
+        "boat parameters: M_RB + M_A is not positive definite (m = {}, I_xx = {}, I_zz = {}, I_xz = {}, "
+        "X_udot = {}, Y_vdot = {}, Y_pdot = {}, Y_rdot = {}, K_pdot = {}, K_rdot = {}, N_rdot = {}): "
+        "check the inertias and added-mass terms of the boat or of [controller.model]",
+        p_.m, p_.I_xx, p_.I_zz, p_.I_xz, p_.X_udot, p_.Y_vdot, p_.Y_pdot, p_.Y_rdot, p_.K_pdot,
+        p_.K_rdot, p_.N_rdot));
   M_inv_ = llt.solve(core::Mat4::Identity());
 }
 
@@ -298,6 +305,10 @@ Observation observe(const Model& m, double t, const State& s, const Command& c,
 }
 
 std::string check(const Model& m, const State& s) {
+  // Far beyond any capsize, or faster than any sailing boat: the integration has diverged.
+  if (std::abs(s.phi) > core::kPi || std::hypot(s.u, s.v) > kDivergedSpeed)
+    return fmt::format("the state diverged (roll {:.3g} deg, speed {:.3g} m/s): try a smaller run.dt_s",
+                       core::rad2deg(s.phi), std::hypot(s.u, s.v));
   if (std::abs(s.phi) > m.params().capsize_roll)
     return fmt::format("capsized: roll {:.1f} deg exceeds the limit of {:.1f} deg",
                        core::rad2deg(s.phi), core::rad2deg(m.params().capsize_roll));

@@ -1,5 +1,6 @@
 #pragma once
-// The two kinds of failure a user sees: bad input (exit 2) and a run that went bad (exit 3).
+// Failures a user sees: bad input (exit 2) and output that cannot be written (exit 4). A run that
+// goes bad (exit 3) is not an exception: the simulation returns it with what was recorded.
 
 #include <stdexcept>
 #include <string>
@@ -13,17 +14,11 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A run that went bad: NaN or Inf in the state, capsize, divergence. The message says when and
-// why; whatever was recorded before stays available to the caller.
-class RunError : public std::runtime_error {
+// Output that cannot be written: a folder or file, or gnuplot missing or failing. What was
+// computed before is already on disk.
+class OutputError : public std::runtime_error {
  public:
-  RunError(double time_s, const std::string& why)
-      : std::runtime_error("run stopped at t = " + std::to_string(time_s) + " s: " + why),
-        time_s_(time_s) {}
-  double time_s() const { return time_s_; }
-
- private:
-  double time_s_;
+  using std::runtime_error::runtime_error;
 };
 
 }  // namespace leeway::core

@@ -10,7 +10,7 @@ namespace leeway::core {
 
 GridPosition locate(std::span<const double> grid, double x) {
   const std::size_t n = grid.size();
-  if (x <= grid.front()) return {0, 0.0};
+  if (!(x > grid.front())) return {0, 0.0};  // NaN lands here too: never read past the grid
   if (x >= grid.back()) return {n - 2, 1.0};
   const auto it = std::upper_bound(grid.begin(), grid.end(), x);
   const std::size_t i = static_cast<std::size_t>(it - grid.begin()) - 1;

@@ -29,7 +29,6 @@ class Environment {
   EnvSample sample(double t_s, double wind_height_m) const {
     return {wind_.at(t_s, wind_height_m), current_n_};
   }
-  const Wind& wind() const { return wind_; }
   const core::Vec2& current_n() const { return current_n_; }
 
  private:

@@ -36,7 +36,6 @@ class GustField {
   // The variance the synthesis carries at height h: sum of S(f_i, h) df (m^2/s^2).
   double line_variance(double height_m) const;
 
-  const GustSynthesis& synthesis() const { return synthesis_; }
   bool empty() const { return values_.empty(); }
 
  private:

@@ -66,9 +66,9 @@ nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::Scenario
 
 void write_json(const std::string& path, const nlohmann::ordered_json& j) {
   std::ofstream out(path, std::ios::binary);
-  if (!out) throw core::InputError(path + ": cannot be written");
+  if (!out) throw core::OutputError(path + ": cannot be written");
   out << j.dump(2) << '\n';
-  if (!out) throw core::InputError(path + ": write failed");
+  if (!out) throw core::OutputError(path + ": write failed");
 }
 
 }  // namespace leeway::io

@@ -18,7 +18,7 @@ nlohmann::ordered_json metrics_json(const sim::RunMetrics& m);
 nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::ScenarioResult& result,
                                     const sim::RunMetrics& metrics);
 
-// Writes JSON with 2-space indentation; throws core::InputError when the file cannot be written.
+// Writes JSON with 2-space indentation; throws core::OutputError when the file cannot be written.
 void write_json(const std::string& path, const nlohmann::ordered_json& j);
 
 }  // namespace leeway::io

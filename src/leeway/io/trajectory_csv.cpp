@@ -38,9 +38,9 @@ void write_trajectory_csv(std::ostream& out, const sim::Recording& rec) {
 
 void write_trajectory_csv(const std::string& path, const sim::Recording& rec) {
   std::ofstream out(path, std::ios::binary);
-  if (!out) throw core::InputError(path + ": cannot be written");
+  if (!out) throw core::OutputError(path + ": cannot be written");
   write_trajectory_csv(out, rec);
-  if (!out) throw core::InputError(path + ": write failed");
+  if (!out) throw core::OutputError(path + ": write failed");
 }
 
 }  // namespace leeway::io

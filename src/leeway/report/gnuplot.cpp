@@ -1,6 +1,8 @@
 #include "leeway/report/gnuplot.hpp"
 
 #include <cstdlib>
+#include <filesystem>
+#include <iterator>
 #include <fstream>
 
 #include <fmt/format.h>
@@ -32,18 +34,28 @@ std::string png_preamble(const std::string& png_path, int width_px, int height_p
 void run_gnuplot(const std::string& script_path, const std::string& script) {
   {
     std::ofstream out(script_path, std::ios::binary);
-    if (!out) throw core::InputError(script_path + ": cannot be written");
+    if (!out) throw core::OutputError(script_path + ": cannot be written");
     out << script;
   }
   std::string shell_quoted = "'";
   for (char c : script_path) shell_quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
   shell_quoted += "'";
-  const std::string cmd = "gnuplot " + shell_quoted + " 2>&1";
+  // gnuplot's own messages go to a log beside the script, quoted here if it fails.
+  const std::string log = script_path + ".log";
+  std::string log_quoted = "'";
+  for (char c : log) log_quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  log_quoted += "'";
+  const std::string cmd = "gnuplot " + shell_quoted + " > " + log_quoted + " 2>&1";
   const int status = std::system(cmd.c_str());
-  if (status != 0)
-    throw core::InputError(fmt::format(
-        "gnuplot failed on {} (status {}); is gnuplot installed? scripts/setup.sh installs it",
-        script_path, status));
+  if (status != 0) {
+    std::ifstream in(log);
+    std::string said((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (said.size() > 600) said = "..." + said.substr(said.size() - 600);
+    throw core::OutputError(fmt::format(
+        "gnuplot failed on {} (status {}); is gnuplot installed? scripts/setup.sh installs it. gnuplot said: {}",
+        script_path, status, said));
+  }
+  std::filesystem::remove(log);
 }
 
 }  // namespace leeway::report

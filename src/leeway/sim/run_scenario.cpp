@@ -33,6 +33,9 @@ struct Wille4Dof {
   static Model model(const boat::wille4dof::Params& p, const InitialConditions& ic) {
     Model m(p);
     check_actuator_start(ic, m.params().sigma_sat, m.params().lambda_sat, "sigma_sat_deg", "lambda_sat_deg");
+    if (std::abs(ic.roll_rad) > m.params().capsize_roll)
+      throw core::InputError(fmt::format("initial.roll_deg = {:g} is beyond the boat's capsize limit of {:g} deg (boat.capsize_roll_deg)",
+                                         core::rad2deg(ic.roll_rad), core::rad2deg(m.params().capsize_roll)));
     return m;
   }
   static boat::wille4dof::State start(const InitialConditions& ic, const env::Environment&) {

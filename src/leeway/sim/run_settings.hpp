@@ -11,8 +11,8 @@ struct RunSettings {
   double record_dt_s = 0.1;   // recording period, a whole multiple of dt (s)
 };
 
-// Throws InputError unless every period is positive and the control and record periods are
-// whole multiples of dt.
+// Throws InputError unless every period is positive, the duration and the control and record
+// periods are whole multiples of dt, and the recording stays below 1e7 rows.
 void validate(const RunSettings& s);
 
 }  // namespace leeway::sim

@@ -56,8 +56,21 @@ RunResult<State> simulate(const Model& model, const State& x0, Ctl& controller,
     result.failure_time_s = t;
     result.failure = std::move(why);
   };
-  if (!core::all_finite(x0)) fail(settings.t0_s, "the initial state is not finite");
-  else if (auto why = check(model, x0); !why.empty()) fail(settings.t0_s, "initial state: " + why);
+  // The state and time of the last sound step, recorded if a failure cuts the run short.
+  const auto keep_last = [&](double t) {
+    const boat::Observation obs = observe(model, t, x, command, env.sample(t, wind_height(model, x)));
+    result.final_state = x;
+    result.final_observation = obs;
+    auto& rows = result.recording.rows;
+    if (rows.empty() || rows.back().obs.t_s < t) rows.push_back({obs, command});
+  };
+  if (!core::all_finite(x0)) {
+    fail(settings.t0_s, "the initial state is not finite");
+    result.final_state = x0;
+  } else if (auto why = check(model, x0); !why.empty()) {
+    fail(settings.t0_s, "initial state: " + why);
+    keep_last(settings.t0_s);
+  }
 
   for (long k = 0; !result.failed; ++k) {
     const double t = settings.t0_s + static_cast<double>(k) * dt;  // never t += dt
@@ -74,8 +87,10 @@ RunResult<State> simulate(const Model& model, const State& x0, Ctl& controller,
     const State next = rk4_step(rhs, t, x, dt);
     if (!core::all_finite(next)) {
       fail(t + dt, "the state became NaN or infinite (numerical divergence; try a smaller dt_s)");
+      keep_last(t);
     } else if (auto why = check(model, next); !why.empty()) {
       fail(t + dt, why);
+      keep_last(t);
     } else {
       x = next;
     }

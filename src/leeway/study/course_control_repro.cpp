@@ -83,7 +83,7 @@ void write_fig4_fig5(const std::string& dir, const std::string& out_dir) {
 
 void write_report(const std::string& path, const std::vector<CourseControlRun>& runs) {
   std::ofstream out(path, std::ios::binary);
-  if (!out) throw core::InputError(path + ": cannot be written");
+  if (!out) throw core::OutputError(path + ": cannot be written");
   out << "# Paper 1, Table 2: drift under the heading and course controllers\n\n"
          "Run: U_m10 = 5 m/s, mean wind from 310 deg (toward 130 deg), NORSOK gusts, no current, "
          "200 s, desired course 0 deg. Error = |atan(east / north)|, as the paper computes it. "

@@ -56,7 +56,7 @@ std::vector<PointOfSail> reproduce_points_of_sail(const std::string& out_dir,
   const std::string csv = out_dir + "/points_of_sail.csv";
   {
     std::ofstream out(csv, std::ios::binary);
-    if (!out) throw core::InputError(csv + ": cannot be written");
+    if (!out) throw core::OutputError(csv + ": cannot be written");
     out << "true_wind_angle_deg,tack,heading_signed_drift_deg,course_signed_drift_deg,"
            "course_drift_error_deg,heading_speed_mps,course_speed_mps,course_heel_deg,status\n";
     for (const auto& p : points)

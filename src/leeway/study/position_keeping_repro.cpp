@@ -142,7 +142,7 @@ void write_table(std::ostream& out, const std::vector<KeepingRun>& runs, double 
 void write_report(const std::string& path, const std::vector<KeepingRun>& runs,
                   const std::vector<KeepingRun>& four_dof) {
   std::ofstream out(path, std::ios::binary);
-  if (!out) throw core::InputError(path + ": cannot be written");
+  if (!out) throw core::OutputError(path + ": cannot be written");
   out << "# Paper 2, section 5: reaching and keeping the target\n\n"
          "Paper: in all six cases the boat reaches the target area (d_T = 7 m), stops, comes back "
          "when pushed out, and after entering stays under 6.4 m from the target. Leeway: the paper's "

@@ -90,7 +90,7 @@ std::vector<SweepRun> run_sweep(const std::string& scenario,
 void write_sweep_csv(const std::string& path, const std::vector<SweepAxis>& axes,
                      const std::vector<SweepRun>& runs) {
   std::ofstream out(path, std::ios::binary);
-  if (!out) throw core::InputError(path + ": cannot be written");
+  if (!out) throw core::OutputError(path + ": cannot be written");
   for (const auto& a : axes) out << a.key << ',';
   out << "status,failure_t_s,distance_north_m,distance_east_m,path_length_m,"
          "mean_speed_over_ground_mps,mean_speed_through_water_mps,mean_heel_leeward_deg,"
@@ -104,7 +104,7 @@ void write_sweep_csv(const std::string& path, const std::vector<SweepAxis>& axes
                m.mean_speed_through_water_mps, m.mean_heel_leeward_deg, m.max_heel_deg,
                m.mean_drift_leeward_deg, m.mean_abs_rudder_deg, m.mean_true_wind_angle_deg);
   }
-  if (!out) throw core::InputError(path + ": write failed");
+  if (!out) throw core::OutputError(path + ": write failed");
 }
 
 }  // namespace leeway::study
