@@ -88,21 +88,26 @@ int reproduce_points_of_sail(const std::string& out_dir, const std::vector<std::
 }
 
 int reproduce_position_keeping(const std::string& out_dir, const std::vector<std::string>& overrides) {
-  const auto runs = leeway::study::reproduce_position_keeping(out_dir, overrides);
-  int reached = 0;
+  const auto repro = leeway::study::reproduce_position_keeping(out_dir, overrides);
   bool failed = false;
-  const leeway::study::KeepingRun* worst = nullptr;
-  for (const auto& r : runs) {
-    failed = failed || r.failed;
-    if (!r.figures.reached) continue;
-    ++reached;
-    if (!worst || r.figures.max_distance_after_entry_m > worst->figures.max_distance_after_entry_m) worst = &r;
+  for (const auto* set : {&repro.paper, &repro.four_dof}) {
+    int reached = 0;
+    const leeway::study::KeepingRun* worst = nullptr;
+    for (const auto& r : *set) {
+      failed = failed || r.failed;
+      if (!r.figures.reached) continue;
+      ++reached;
+      if (!worst || r.figures.max_distance_after_entry_m > worst->figures.max_distance_after_entry_m) worst = &r;
+    }
+    fmt::print("{}: {} of {} runs reached the target area (d_T = {:g} m)\n",
+               set == &repro.paper ? "paper 2, position keeping" : "  the same on paper 1's 4-DOF boat",
+               reached, set->size(), set->front().d_T_m);
+    if (worst)
+      fmt::print("  worst distance after entry {:.2f} m ({}start {}){}\n", worst->figures.max_distance_after_entry_m,
+                 worst->wind_case ? fmt::format("case {}, ", worst->wind_case) : std::string(), worst->start,
+                 set == &repro.paper ? "; paper: under 6.4 m" : "");
   }
-  fmt::print("paper 2, position keeping: {} of {} runs reached the target area (d_T = 7 m)\n", reached, runs.size());
-  if (worst)
-    fmt::print("  worst distance after entry {:.2f} m (case {}, start {}); paper: under 6.4 m\n",
-               worst->figures.max_distance_after_entry_m, worst->wind_case, worst->start);
-  fmt::print("  wrote {}/case*.csv, summary.json, report.md, figures/\n", out_dir);
+  fmt::print("  wrote {}/case*.csv, 4dof_*.csv, summary.json, report.md, figures/\n", out_dir);
   return failed ? kExitRunFailed : kExitOk;
 }
 
@@ -114,10 +119,14 @@ int sweep_command(const std::string& scenario, const std::vector<std::string>& o
   const auto runs = leeway::study::run_sweep(scenario, overrides, axes);
   const std::string csv = out_dir + "/sweep.csv";
   leeway::study::write_sweep_csv(csv, axes, runs);
-  int failed = 0;
-  for (const auto& r : runs) failed += r.result.failed ? 1 : 0;
-  fmt::print("sweep of {}: {} runs, {} failed; wrote {}\n", scenario, runs.size(), failed, csv);
-  return failed ? kExitRunFailed : kExitOk;
+  int failed = 0, bad = 0;
+  for (const auto& r : runs) {
+    failed += r.result.failed ? 1 : 0;
+    bad += r.bad_input.empty() ? 0 : 1;
+  }
+  fmt::print("sweep of {}: {} runs, {} failed, {} refused as bad input; wrote {}\n", scenario, runs.size(),
+             failed, bad, csv);
+  return bad ? kExitBadInput : failed ? kExitRunFailed : kExitOk;
 }
 
 }  // namespace
@@ -150,7 +159,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"course-control", "points-of-sail", "position-keeping", "all"}));
   repro->add_option("--set", repro_overrides, "Override a value in every run: key=value (repeatable)")
       ->allow_extra_args(false);
-  repro->add_option("--out", repro_out, "Output folder (default: out)");
+  repro->add_option("--out", repro_out,
+                    "Output folder (default: out); `all` writes one subfolder per reproduction");
 
   std::string sweep_scenario;
   std::vector<std::string> sweep_overrides, sweep_vary;

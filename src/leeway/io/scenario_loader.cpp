@@ -215,11 +215,13 @@ env::CurrentParams read_current(TomlReader r) {
 
 // Numeric boat parameters from `r` on top of `p`, each checked against its spec.
 void override_params(boat::wille4dof::Params& p, TomlReader& r) {
-  for (const auto& s : boat::wille4dof::param_specs())
+  for (const auto& s : boat::wille4dof::param_specs()) {
     if (r.has(s.key)) {
       const double v = r.number(s.key, s.min, s.max, s.unit);
       p.*(s.member) = s.degrees ? core::deg2rad(v) : v;
     }
+    r.mark_read({s.key});  // so that an unknown key's message lists them all
+  }
   r.reject_unknown();
 }
 
@@ -392,6 +394,8 @@ std::vector<std::string> builtin_scenarios() {
 }
 
 sim::Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  if (std::filesystem::is_directory(path))
+    throw core::InputError(path + ": is a folder, not a scenario file");
   if (std::filesystem::exists(path)) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw core::InputError(path + ": cannot be read");
@@ -399,12 +403,13 @@ sim::Scenario load_scenario(const std::string& path, const std::vector<std::stri
     ss << in.rdbuf();
     return parse_scenario(ss.str(), path, overrides);
   }
-  const std::string builtin = std::string(kScenarioDir) + path + ".toml";
+  const std::string name = path.ends_with(".toml") ? path.substr(0, path.size() - 5) : path;
+  const std::string builtin = std::string(kScenarioDir) + name + ".toml";
   if (path.find('/') == std::string::npos) {
     for (const auto& f : core::embedded_files())
       if (f.path == builtin) {
-        sim::Scenario sc = parse_scenario(f.content, "built-in:" + path, overrides);
-        sc.name = path;
+        sim::Scenario sc = parse_scenario(f.content, "built-in:" + name, overrides);
+        sc.name = name;
         return sc;
       }
   }

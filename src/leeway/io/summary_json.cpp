@@ -30,18 +30,20 @@ nlohmann::ordered_json observation_json(const boat::Observation& o) {
 }
 
 nlohmann::ordered_json metrics_json(const sim::RunMetrics& m) {
+  // With no row in the window the means are undefined: null, not 0.
+  const auto mean = [&](double v) { return m.samples > 0 ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
   return {{"from_s", m.from_s},
           {"samples", m.samples},
           {"distance_north_m", m.distance_north_m},
           {"distance_east_m", m.distance_east_m},
           {"path_length_m", m.path_length_m},
-          {"mean_speed_over_ground_mps", m.mean_speed_over_ground_mps},
-          {"mean_speed_through_water_mps", m.mean_speed_through_water_mps},
-          {"mean_heel_leeward_deg", m.mean_heel_leeward_deg},
-          {"max_heel_deg", m.max_heel_deg},
-          {"mean_drift_leeward_deg", m.mean_drift_leeward_deg},
-          {"mean_abs_rudder_deg", m.mean_abs_rudder_deg},
-          {"mean_true_wind_angle_deg", m.mean_true_wind_angle_deg}};
+          {"mean_speed_over_ground_mps", mean(m.mean_speed_over_ground_mps)},
+          {"mean_speed_through_water_mps", mean(m.mean_speed_through_water_mps)},
+          {"mean_heel_leeward_deg", mean(m.mean_heel_leeward_deg)},
+          {"max_heel_deg", mean(m.max_heel_deg)},
+          {"mean_drift_leeward_deg", mean(m.mean_drift_leeward_deg)},
+          {"mean_abs_rudder_deg", mean(m.mean_abs_rudder_deg)},
+          {"mean_true_wind_angle_deg", mean(m.mean_true_wind_angle_deg)}};
 }
 
 nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::ScenarioResult& r,

@@ -103,7 +103,8 @@ void write_report(const std::string& path, const std::vector<CourseControlRun>& 
                f.mean_roll_deg);
   }
   const double h = runs[0].figures.drift_error_deg, c = runs[1].figures.drift_error_deg;
-  fmt::print(out, "\nReduction of the error by the course controller: {:.0f} % (paper: 93 %).\n", 100.0 * (1.0 - c / h));
+  if (h > 0.0)
+    fmt::print(out, "\nReduction of the error by the course controller: {:.0f} % (paper: 93 %).\n", 100.0 * (1.0 - c / h));
   for (const auto& r : runs)
     if (r.figures.failed) fmt::print(out, "\nRun {} FAILED: {}\n", r.figures.name, r.figures.failure);
 }
@@ -172,7 +173,7 @@ std::vector<CourseControlRun> reproduce_course_control(const std::string& out_di
     if (f.failed) summary["runs"][f.name]["failure"] = f.failure;
   }
   const double h = runs[0].figures.drift_error_deg, c = runs[1].figures.drift_error_deg;
-  summary["reduction_percent"] = 100.0 * (1.0 - c / h);
+  summary["reduction_percent"] = h > 0.0 ? nlohmann::ordered_json(100.0 * (1.0 - c / h)) : nlohmann::ordered_json();
   io::write_json(out_dir + "/summary.json", summary);
   write_report(out_dir + "/report.md", runs);
   write_fig3(fig_dir, runs.front().scenario);

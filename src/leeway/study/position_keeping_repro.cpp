@@ -21,7 +21,6 @@ namespace leeway::study {
 
 namespace {
 
-constexpr double kTargetArea = 7.0, kPreArrival = 14.0;  // d_T, d_M of section 5.1 (m)
 constexpr double kPaperBound = 6.4;                       // the paper's reported bound (m)
 constexpr double kFigureHalfWidth = 75.0;                 // (m)
 
@@ -78,19 +77,21 @@ void write_figures(const std::string& out_dir, const std::vector<KeepingRun>& ru
         "Case {}: a_{{tw}} = {:g}{} m/s, wind from 270{} deg", c.number, c.speed_mps,
         c.speed_amplitude_mps > 0 ? fmt::format(" + {:g} sin(2{{/Symbol p}}t)", c.speed_amplitude_mps) : "",
         c.direction_amplitude_deg > 0 ? fmt::format(" + {:g} sin(2{{/Symbol p}}t)", c.direction_amplitude_deg) : "");
-    plot_tracks(out_dir, fmt::format("tracks_case{}", c.number), title, subset, kTargetArea, kPreArrival,
-                kFigureHalfWidth);
+    plot_tracks(out_dir, fmt::format("tracks_case{}", c.number), title, subset, subset.front()->d_T_m,
+                subset.front()->d_M_m, kFigureHalfWidth);
   }
   if (!four_dof.empty()) {
     std::vector<const KeepingRun*> subset;
     for (const auto& r : four_dof) subset.push_back(&r);
     plot_tracks(out_dir, "tracks_4dof", "Paper 1 boat (4-DOF), NORSOK gusts, U_{m10} = 5 m/s from 270 deg",
-                subset, 13.0, 26.0, 150.0);
+                subset, subset.front()->d_T_m, subset.front()->d_M_m, 150.0);
   }
   // Distance to the target against time, one panel per case.
+  const double d_T = runs.front().d_T_m;
   std::string script = report::png_preamble(out_dir + "/figures/distance.png", 1400, 900) +
-                       "set multiplot layout 2,3 title 'Distance to the target against time (d_T = 7 m dashed, paper bound 6.4 m dotted)'\n"
-                       "set key top right font ',9'\nset xrange [0:200]\nset yrange [0:70]\n"
+                       fmt::format("set multiplot layout 2,3 title 'Distance to the target against time (d_T = {:g} m dashed, paper bound {:g} m dotted)'\n"
+                                   "set key top right font ',9'\nset xrange [0:{:g}]\nset yrange [0:70]\n",
+                                   d_T, kPaperBound, runs.front().duration_s) +
                        "set xlabel 'time (s)'\nset ylabel 'distance to the target (m)'\n";
   for (const auto& c : kPaper2Cases) {
     std::string plot;
@@ -104,7 +105,7 @@ void write_figures(const std::string& out_dir, const std::vector<KeepingRun>& ru
     }
     script += fmt::format("set title 'case {}'\nplot {}, \\\n     {} with lines dt 2 lc rgb '#2ca02c' notitle, \\\n"
                           "     {} with lines dt 3 lc rgb '#444444' notitle\n",
-                          c.number, plot, kTargetArea, kPaperBound);
+                          c.number, plot, d_T, kPaperBound);
   }
   script += "unset multiplot\n";
   report::run_gnuplot(out_dir + "/figures/distance.gp", script);
@@ -143,17 +144,23 @@ void write_report(const std::string& path, const std::vector<KeepingRun>& runs,
                   const std::vector<KeepingRun>& four_dof) {
   std::ofstream out(path, std::ios::binary);
   if (!out) throw core::OutputError(path + ": cannot be written");
-  out << "# Paper 2, section 5: reaching and keeping the target\n\n"
-         "Paper: in all six cases the boat reaches the target area (d_T = 7 m), stops, comes back "
-         "when pushed out, and after entering stays under 6.4 m from the target. Leeway: the paper's "
-         "3-DOF boat (Table 1) and controllers, 200 s, dt = 0.01 s, starting at rest 60 m from the "
-         "target, facing it. Regenerate with `leeway reproduce position-keeping --out DIR`.\n\n";
-  write_table(out, runs, 7.0);
+  const auto& first = runs.front();
+  fmt::print(out,
+             "# Paper 2, section 5: reaching and keeping the target\n\n"
+             "Paper: in all six cases the boat reaches the target area (d_T = 7 m), stops, comes back "
+             "when pushed out, and after entering stays under {:g} m from the target. Leeway: the paper's "
+             "3-DOF boat (Table 1) and controllers, {:g} s, d_T = {:g} m, d_M = {:g} m, starting at rest "
+             "60 m from the target, facing it. Regenerate with `leeway reproduce position-keeping --out DIR`.\n\n",
+             kPaperBound, first.duration_s, first.d_T_m, first.d_M_m);
+  write_table(out, runs, first.d_T_m);
   if (!four_dof.empty()) {
-    out << "\n## The same strategy on paper 1's 4-DOF boat\n\n"
-           "scenarios/station_keeping_4dof.toml: NORSOK gusts, U_m10 = 5 m/s from 270 deg, 400 s, "
-           "d_T = 13 m and d_M = 26 m from the boat's turning radius r_t = l4 / sin(sigma_sat) = 6.45 m.\n\n";
-    write_table(out, four_dof, 13.0);
+    const auto& f4 = four_dof.front();
+    fmt::print(out,
+               "\n## The same strategy on paper 1's 4-DOF boat\n\n"
+               "scenarios/station_keeping_4dof.toml: NORSOK gusts, U_m10 = 5 m/s from 270 deg, {:g} s, "
+               "d_T = {:g} m and d_M = {:g} m from the boat's turning radius r_t = l4 / sin(sigma_sat) = 6.45 m.\n\n",
+               f4.duration_s, f4.d_T_m, f4.d_M_m);
+    write_table(out, four_dof, four_dof.front().d_T_m);
   }
 }
 
@@ -192,8 +199,8 @@ KeepingRun run_one(const std::string& scenario, int wind_case, const Start& s, s
   const sim::Scenario sc = io::load_scenario(scenario, o);
   const auto& pk = std::get<control::PositionKeepingParams>(sc.controller);
   sim::ScenarioResult result = sim::run_scenario(sc);
-  KeepingRun r{wind_case, s.name, s.north_m, s.east_m, {}, result.failed, result.failure,
-               std::move(result.recording)};
+  KeepingRun r{wind_case,  s.name,          s.north_m, s.east_m, pk.d_T_m, pk.d_M_m,
+               sc.run.duration_s, {}, result.failed, result.failure, std::move(result.recording)};
   sim::Recording shifted = r.recording;  // distances are to the target
   for (auto& row : shifted.rows) {
     row.obs.north_m -= pk.target_north_m;
@@ -219,15 +226,15 @@ std::vector<KeepingRun> run_station_keeping_4dof(const std::vector<std::string>&
   return runs;
 }
 
-std::vector<KeepingRun> reproduce_position_keeping(const std::string& out_dir,
-                                                   const std::vector<std::string>& overrides) {
+PositionKeepingReproduction reproduce_position_keeping(const std::string& out_dir,
+                                                       const std::vector<std::string>& overrides) {
   std::filesystem::create_directories(out_dir + "/figures");
   const auto runs = run_position_keeping("position_keeping", overrides);
-  const auto four_dof = run_station_keeping_4dof();
+  const auto four_dof = run_station_keeping_4dof(overrides);
   nlohmann::ordered_json summary;
   summary["paper"] = "Viel, Vautier, Wan, Jaulin: Position keeping control of an autonomous sailboat, section 5";
-  summary["d_T_m"] = kTargetArea;
-  summary["d_M_m"] = kPreArrival;
+  summary["d_T_m"] = runs.front().d_T_m;
+  summary["d_M_m"] = runs.front().d_M_m;
   summary["runs"] = nlohmann::ordered_json::array();
   summary["four_dof"] = nlohmann::ordered_json::array();
   for (const auto* set : {&runs, &four_dof})
@@ -248,7 +255,7 @@ std::vector<KeepingRun> reproduce_position_keeping(const std::string& out_dir,
   io::write_json(out_dir + "/summary.json", summary);
   write_report(out_dir + "/report.md", runs, four_dof);
   write_figures(out_dir, runs, four_dof);
-  return runs;
+  return {runs, four_dof};
 }
 
 }  // namespace leeway::study

@@ -42,6 +42,8 @@ struct KeepingRun {
   int wind_case;                   // 1-6 for paper 2's cases, 0 for the 4-DOF boat's NORSOK wind
   std::string start;
   double start_north_m, start_east_m;
+  double d_T_m, d_M_m;             // the controller's target and pre-arrival radii (m)
+  double duration_s;
   KeepingFigures figures;
   bool failed = false;
   std::string failure;
@@ -57,9 +59,15 @@ std::vector<KeepingRun> run_position_keeping(const std::string& scenario = "posi
 // four starts, 60 m from the target, at rest, facing it.
 std::vector<KeepingRun> run_station_keeping_4dof(const std::vector<std::string>& overrides = {});
 
-// Runs both and writes under out_dir: case<N>_<start>.csv and 4dof_<start>.csv per run,
-// summary.json, report.md, figures/tracks_case<N>.png, tracks_4dof.png and distance.png.
-std::vector<KeepingRun> reproduce_position_keeping(const std::string& out_dir,
-                                                   const std::vector<std::string>& overrides = {});
+struct PositionKeepingReproduction {
+  std::vector<KeepingRun> paper;     // the 3-DOF boat in the six cases
+  std::vector<KeepingRun> four_dof;  // paper 1's boat
+};
+
+// Runs both (`overrides` on every run) and writes under out_dir: case<N>_<start>.csv and
+// 4dof_<start>.csv per run, summary.json, report.md, figures/tracks_case<N>.png, tracks_4dof.png
+// and distance.png.
+PositionKeepingReproduction reproduce_position_keeping(const std::string& out_dir,
+                                                       const std::vector<std::string>& overrides = {});
 
 }  // namespace leeway::study

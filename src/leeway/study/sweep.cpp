@@ -47,9 +47,9 @@ SweepAxis parse_axis(const std::string& text) {
                  step = parse_number(range[2], text);
     if (!(step > 0.0) || b < a)
       throw core::InputError(fmt::format("--vary {}: needs start <= stop and step > 0", text));
-    const long n = std::lround(std::floor((b - a) / step + 0.5));
+    const long n = std::lround(std::floor((b - a) / step + 1e-9));  // never past stop
     if (n > 100000) throw core::InputError(fmt::format("--vary {}: more than 100000 values", text));
-    for (long i = 0; i <= n; ++i) axis.values.push_back(fmt::format("{}", a + static_cast<double>(i) * step));
+    for (long i = 0; i <= n; ++i) axis.values.push_back(fmt::format("{:.10g}", a + static_cast<double>(i) * step));
   } else if (range.size() == 1) {
     axis.values = split(spec, ',');
     for (const auto& v : axis.values)
@@ -81,8 +81,16 @@ std::vector<SweepRun> run_sweep(const std::string& scenario,
     runs.push_back({c, io::load_scenario(scenario, overrides), {}, {}});
   }
   for (auto& r : runs) {
-    r.result = sim::run_scenario(r.scenario);
+    try {
+      r.result = sim::run_scenario(r.scenario);
+    } catch (const core::InputError& e) {
+      // Checks only the boat can make (actuator limits, mass matrix): this run alone is bad.
+      r.bad_input = e.what();
+      continue;
+    }
     r.metrics = sim::compute_metrics(r.result.recording, r.scenario.metrics_from_s);
+    r.result.recording = {};  // a sweep keeps metrics, not trajectories
+    r.scenario.text.clear();
   }
   return runs;
 }
@@ -94,15 +102,26 @@ void write_sweep_csv(const std::string& path, const std::vector<SweepAxis>& axes
   for (const auto& a : axes) out << a.key << ',';
   out << "status,failure_t_s,distance_north_m,distance_east_m,path_length_m,"
          "mean_speed_over_ground_mps,mean_speed_through_water_mps,mean_heel_leeward_deg,"
-         "max_heel_deg,mean_drift_leeward_deg,mean_abs_rudder_deg,mean_true_wind_angle_deg\n";
+         "max_heel_deg,mean_drift_leeward_deg,mean_abs_rudder_deg,mean_true_wind_angle_deg,message\n";
   for (const auto& r : runs) {
     for (const auto& o : r.overrides) out << o.substr(o.find('=') + 1) << ',';
     const auto& m = r.metrics;
-    fmt::print(out, "{},{:.3f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.4f},{:.5f},{:.4f},{:.4f}\n",
-               r.result.failed ? "failed" : "ok", r.result.failed ? r.result.failure_time_s : 0.0,
+    // The message is quoted CSV: a failure's or a bad input's own words.
+    std::string message = !r.bad_input.empty() ? r.bad_input : r.result.failure;
+    std::string quoted = "\"";
+    for (char c : message) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    quoted += '"';
+    if (!r.bad_input.empty()) {
+      out << "bad_input,,,,,,,,,,,," << quoted << '\n';
+      continue;
+    }
+    fmt::print(out, "{},{},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.4f},{:.5f},{:.4f},{:.4f},{}\n",
+               r.result.failed ? "failed" : "ok",
+               r.result.failed ? fmt::format("{:.3f}", r.result.failure_time_s) : std::string(),
                m.distance_north_m, m.distance_east_m, m.path_length_m, m.mean_speed_over_ground_mps,
                m.mean_speed_through_water_mps, m.mean_heel_leeward_deg, m.max_heel_deg,
-               m.mean_drift_leeward_deg, m.mean_abs_rudder_deg, m.mean_true_wind_angle_deg);
+               m.mean_drift_leeward_deg, m.mean_abs_rudder_deg, m.mean_true_wind_angle_deg,
+               message.empty() ? std::string() : quoted);
   }
   if (!out) throw core::OutputError(path + ": write failed");
 }

@@ -23,18 +23,21 @@ SweepAxis parse_axis(const std::string& text);
 
 struct SweepRun {
   std::vector<std::string> overrides;  // this run's key=value strings, one per axis
-  sim::Scenario scenario;
-  sim::ScenarioResult result;
+  sim::Scenario scenario;              // as loaded (its text dropped after the run)
+  sim::ScenarioResult result;          // status and final state; the recording is dropped
   sim::RunMetrics metrics;
+  std::string bad_input;               // why the boat refused this combination, if it did
 };
 
 // Loads `scenario` with `base_overrides` then each combination's overrides, and runs it. Every
-// combination is validated before the first run, so a bad value fails fast.
+// combination is loaded before the first run, so a value the scenario loader rejects fails the
+// sweep at once; one the boat rejects (actuator limits, mass matrix) marks that run bad_input.
 std::vector<SweepRun> run_sweep(const std::string& scenario,
                                 const std::vector<std::string>& base_overrides,
                                 const std::vector<SweepAxis>& axes);
 
-// sweep.csv: one row per run, the swept values then the metrics and the run's status.
+// sweep.csv: one row per run, the swept values, the run's status (ok, failed, bad_input), the
+// failure time, the metrics and the failure's or bad input's message.
 void write_sweep_csv(const std::string& path, const std::vector<SweepAxis>& axes,
                      const std::vector<SweepRun>& runs);
 
