@@ -73,6 +73,9 @@ void apply_override(toml::table& root, const std::string& text) {
                                          source, e.description()));
     }
   }
+  // Keys and tables the override creates carry its text as their source, for error messages.
+  toml::node& value_node = *parsed.get("v");
+  const toml::source_region region = value_node.source();
   toml::table* t = &root;
   std::size_t start = 0;
   while (true) {
@@ -80,15 +83,15 @@ void apply_override(toml::table& root, const std::string& text) {
     const std::string part = key.substr(start, dot - start);
     if (part.empty()) throw core::InputError(source + ": empty part in key '" + key + "'");
     if (dot == std::string::npos) {
-      // The key gets the override's source too, so an unknown key names the --set text; the
-      // value is moved, as a copy would drop its source region.
-      toml::node& value_node = *parsed.get("v");
-      const toml::source_region region = value_node.source();
+      // The value is moved: a copy would drop its source region.
       t->insert_or_assign(toml::key(part, region), std::move(value_node));
       return;
     }
     toml::node* next = t->get(part);
-    if (!next) next = &t->insert_or_assign(part, toml::table{}).first->second;
+    if (!next) {
+      toml::table created;
+      next = &t->insert_or_assign(toml::key(part, region), std::move(created)).first->second;
+    }
     if (!next->is_table())
       throw core::InputError(fmt::format("{}: '{}' is not a table", source, key.substr(0, dot)));
     t = next->as_table();
