@@ -7,7 +7,7 @@
 namespace leeway::actuator {
 
 struct FirstOrderLag {
-  double time_constant_s;  // T (s); 0 makes the actuator follow its setpoint at once
+  double time_constant_s;  // T (s), > 0 (the boats' parameter ranges ensure it)
   double limit;            // |x| <= limit, in the actuator's unit
 
   // Rate of the actuator position x for setpoint x_d.

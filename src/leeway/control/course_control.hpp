@@ -24,7 +24,7 @@ struct CourseControlParams {
   CourseCorrectionParams correction;  // its `force` follows `mode`
   // beta_b is low-pass filtered with this time constant (s); 0 uses it raw. F_U of eqs 56-57
   // contains the rudder's own side force, so an unfiltered beta_b closes a fast loop through the
-  // rudder (docs/model-notes.md gives its gain, about 9 with Appendix A's K_p).
+  // rudder (docs/model-notes.md gives its gain, about 10 with Appendix A's K_p).
   double correction_filter_s = 5.0;
   SailTrimParams sail;
   boat::wille4dof::Params model;      // the controller's own copy of the boat
