@@ -1,4 +1,3 @@
-#include <numbers>
 #include "leeway/boat/melin3dof.hpp"
 
 #include <algorithm>

@@ -4,7 +4,6 @@
 // (to starboard), theta the heading, omega the yaw rate. In Leeway's NED frame (x north, y east,
 // theta clockwise from north) eqs 1-6 keep their printed form.
 
-#include <numbers>
 #include <span>
 #include <string>
 #include <vector>

@@ -9,6 +9,8 @@ double drift_angle(const Observation& obs) {
   return core::wrap_pi(obs.course_rad - obs.heading_rad);
 }
 
+double leeward_boom_sign(const Observation& obs) { return windward_side(obs); }
+
 double windward_side(const Observation& obs) {
   return obs.apparent_wind_angle_rad < 0.0 ? -1.0 : 1.0;
 }

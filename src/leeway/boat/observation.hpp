@@ -37,4 +37,8 @@ double drift_angle(const Observation& obs);
 // the side the boom goes to is the opposite, and leeward is -windward_side.
 double windward_side(const Observation& obs);
 
+// The sign of a boom angle on the leeward side (boom angles are + to port): +1 with the wind from
+// starboard, -1 from port. Numerically windward_side(), in the boom's convention.
+double leeward_boom_sign(const Observation& obs);
+
 }  // namespace leeway::boat

@@ -2,6 +2,8 @@
 // A PD heading autopilot with the sail held at a fixed angle on the leeward side: the simplest
 // closed loop that sails the boat, model-free, for either boat.
 
+#include <numbers>
+
 #include "leeway/boat/command.hpp"
 #include "leeway/boat/observation.hpp"
 
@@ -11,7 +13,7 @@ struct PdHeadingParams {
   double heading_rad = 0.0;  // desired heading (rad)
   double kp = 1.0;           // rudder per heading error (rad/rad)
   double kd_s = 1.0;         // rudder per yaw rate (rad per rad/s)
-  double sail_rad = 0.5;     // boom angle off the centreline, always set to leeward (rad)
+  double sail_rad = std::numbers::pi / 6;  // boom angle off the centreline, always set to leeward, 30 deg (rad)
 };
 
 class PdHeading {

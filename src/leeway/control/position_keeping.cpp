@@ -1,4 +1,3 @@
-#include <numbers>
 #include "leeway/control/position_keeping.hpp"
 
 #include <cmath>

@@ -22,7 +22,7 @@ double SailTrim::drive_coefficient(double alpha, double awa) const {
 
 double SailTrim::boom_angle(const boat::Observation& obs) const {
   const double awa = obs.apparent_wind_angle_rad;
-  const double side = boat::windward_side(obs);  // the boom goes to the side the wind blows to
+  const double side = boat::leeward_boom_sign(obs);
   // Boom angle lambda and angle of attack alpha are related by lambda = awa - alpha (eq 28 with
   // beta_ws = awa + pi); alpha runs from 0 to |awa| (boom on the centreline) on the wind's side,
   // and the boom may not pass its limit.
