@@ -2,13 +2,13 @@
 // A description of each numeric parameter of a struct: its key in files, unit, allowed range and
 // meaning. One list per Params struct serves loading, validation, overrides and documentation.
 
+#include <span>
+#include <string>
 
 #include <fmt/format.h>
 
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
-#include <span>
-#include <string>
 
 namespace leeway::boat {
 
