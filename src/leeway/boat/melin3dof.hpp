@@ -63,7 +63,7 @@ double sail_angle(const Params& p, double sheet_rad, double psi_aw);
 struct Forces {
   double delta_r;  // rudder and sail angles after saturation (rad)
   double delta_s;
-  ApparentWind aw;
+  ApparentWind aw;   // the apparent wind of section 2.3
   double a_tw, psi_tw;  // true wind speed (m/s) and the direction it blows toward (rad)
   double g_rv, g_ru, g_s;  // eqs 7, 8, 9 (N)
 };

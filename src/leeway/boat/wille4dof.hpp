@@ -52,22 +52,22 @@ struct Params {
   double I_xx;          // roll inertia (kg m^2)
   double I_zz;          // yaw inertia (kg m^2)
   double I_xz;          // product of inertia (kg m^2)
-  double X_udot;        // added mass derivatives (kg, kg m, kg m^2)
-  double Y_vdot;
-  double Y_pdot;
-  double Y_rdot;
-  double K_pdot;
-  double K_rdot;
-  double N_rdot;
+  double X_udot;        // surge added mass derivative (kg)
+  double Y_vdot;        // sway added mass derivative (kg)
+  double Y_pdot;        // sway force per roll acceleration (kg m)
+  double Y_rdot;        // sway force per yaw acceleration (kg m)
+  double K_pdot;        // roll added inertia derivative (kg m^2)
+  double K_rdot;        // roll moment per yaw acceleration (kg m^2)
+  double N_rdot;        // yaw added inertia derivative (kg m^2)
   double sigma_sat;     // rudder limit (rad)
   double lambda_sat;    // sail (boom) limit (rad)
   double T_sigma;       // rudder time constant (s)
   double T_lambda;      // sail time constant (s)
   double capsize_roll;  // |phi| beyond which the run stops as capsized (rad)
-  std::string keel_table;    // embedded foil table paths
-  std::string rudder_table;
-  std::string sail_table;
-  std::string hoerner_table; // C_D against B/(2T)
+  std::string keel_table;    // embedded path of the keel's section polar (CSV)
+  std::string rudder_table;  // embedded path of the rudder's section polar (CSV)
+  std::string sail_table;    // embedded path of the sail's polar (CSV)
+  std::string hoerner_table; // embedded path of the 2-D cross-flow C_D against B/(2T) (CSV)
 };
 
 // Every numeric field of Params with its key, unit and allowed range.

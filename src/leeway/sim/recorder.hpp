@@ -8,11 +8,13 @@
 
 namespace leeway::sim {
 
+// One recorded step.
 struct Record {
-  boat::Observation obs;
-  boat::Command command;
+  boat::Observation obs;  // what the sensors reported then
+  boat::Command command;  // the setpoints in force then
 };
 
+// A run's rows in time order.
 struct Recording {
   std::vector<Record> rows;
 };

@@ -10,11 +10,11 @@
 namespace leeway::sim {
 
 struct ScenarioResult {
-  Recording recording;
-  boat::Observation final_observation;
-  bool failed = false;
-  double failure_time_s = 0.0;
-  std::string failure;
+  Recording recording;                  // every recorded row, the last sound state included
+  boat::Observation final_observation;  // the last sound state as the sensors saw it
+  bool failed = false;                  // the run stopped early (NaN, divergence, capsize)
+  double failure_time_s = 0.0;          // when (s)
+  std::string failure;                  // why
 };
 
 // Throws InputError for parameters the boat rejects; a run that goes bad returns failed = true.
