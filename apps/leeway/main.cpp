@@ -185,6 +185,13 @@ int main(int argc, char** argv) {
       return kExitOk;
     }
     if (*repro) {
+      // Every scenario the reproductions load must take the overrides, checked before any runs.
+      if (what == "course-control" || what == "points-of-sail" || what == "all")
+        leeway::io::load_scenario("course_control", repro_overrides);
+      if (what == "position-keeping" || what == "all") {
+        leeway::io::load_scenario("position_keeping", repro_overrides);
+        leeway::io::load_scenario("station_keeping_4dof", repro_overrides);
+      }
       int rc = kExitOk;
       if (what == "course-control" || what == "all")
         rc = std::max(rc, reproduce_course_control(what == "all" ? repro_out + "/course-control" : repro_out, repro_overrides));

@@ -388,6 +388,17 @@ sim::BoatParams load_boat_preset(const std::string& name, const std::string& mod
   return read_boat(std::move(boat), preset);
 }
 
+void reject_overrides_of(const std::vector<std::string>& overrides,
+                         const std::vector<std::string>& owned, const std::string& what) {
+  for (const auto& o : overrides) {
+    const std::string key = o.substr(0, o.find('='));
+    for (const auto& k : owned)
+      if (k.ends_with('.') ? key.rfind(k, 0) == 0 : key == k)
+        throw core::InputError(fmt::format("--set {}: {} sets {} itself (it sets: {})", o, what, key,
+                                           fmt::join(owned, ", ")));
+  }
+}
+
 std::vector<std::string> builtin_scenarios() {
   std::vector<std::string> names;
   for (const auto& f : core::embedded_files())

@@ -23,6 +23,11 @@ sim::Scenario parse_scenario(std::string_view text, const std::string& source,
 // ("wille4dof" or "melin3dof"), validated.
 sim::BoatParams load_boat_preset(const std::string& name, const std::string& model = "wille4dof");
 
+// Throws InputError if an override sets one of `owned` (a key, or a table prefix ending in '.'),
+// which `what` (a reproduction) sets itself.
+void reject_overrides_of(const std::vector<std::string>& overrides,
+                         const std::vector<std::string>& owned, const std::string& what);
+
 // Names of the built-in scenarios.
 std::vector<std::string> builtin_scenarios();
 

@@ -134,6 +134,7 @@ CourseRunFigures course_run_figures(const std::string& name, const sim::Recordin
 }
 
 std::vector<CourseControlRun> run_course_control(const std::vector<std::string>& overrides) {
+  io::reject_overrides_of(overrides, {"controller.mode"}, "the course-control reproduction");
   std::vector<CourseControlRun> runs;
   for (const char* mode : kModes) {
     auto o = overrides;

@@ -34,6 +34,7 @@ CourseRunFigures run_one(const char* mode, double from_deg, const std::vector<st
 
 std::vector<PointOfSail> run_points_of_sail(double first_deg, double last_deg, double step_deg,
                                             const std::vector<std::string>& overrides) {
+  io::reject_overrides_of(overrides, {"controller.mode", "wind.from_deg"}, "the points-of-sail sweep");
   std::vector<PointOfSail> out;
   const long n = std::lround((last_deg - first_deg) / step_deg);
   for (long i = 0; i <= n; ++i) {

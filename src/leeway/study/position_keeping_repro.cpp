@@ -214,6 +214,8 @@ KeepingRun run_one(const std::string& scenario, int wind_case, const Start& s, s
 
 std::vector<KeepingRun> run_position_keeping(const std::string& scenario,
                                              const std::vector<std::string>& overrides) {
+  io::reject_overrides_of(overrides, {"wind.", "initial.north_m", "initial.east_m", "initial.heading_deg"},
+                          "the position-keeping reproduction");
   std::vector<KeepingRun> runs;
   for (const auto& c : kPaper2Cases)
     for (const auto& s : kPaper2Starts) runs.push_back(run_one(scenario, c.number, s, case_overrides(c), overrides));
@@ -221,6 +223,8 @@ std::vector<KeepingRun> run_position_keeping(const std::string& scenario,
 }
 
 std::vector<KeepingRun> run_station_keeping_4dof(const std::vector<std::string>& overrides) {
+  io::reject_overrides_of(overrides, {"initial.north_m", "initial.east_m", "initial.heading_deg"},
+                          "the position-keeping reproduction");
   std::vector<KeepingRun> runs;
   for (const auto& s : kPaper2Starts) runs.push_back(run_one("station_keeping_4dof", 0, s, {}, overrides));
   return runs;
