@@ -312,3 +312,18 @@ TEST(Wille4Dof, AddedMassCoriolisGivesTheMunkMoment) {
 
 }  // namespace
 }  // namespace leeway
+
+namespace leeway {
+namespace {
+// A state far beyond any capsize or sailing speed is reported as divergence, not as a capsize.
+TEST(Wille4DofCheck, DivergenceIsNamedAsSuch) {
+  const auto& m = testing::paper1_boat();
+  boat::wille4dof::State s = testing::rest_state();
+  s.u = 1e4;
+  EXPECT_NE(boat::wille4dof::check(m, s).find("diverged"), std::string::npos);
+  s = testing::rest_state();
+  s.phi = 4.0;  // more than pi
+  EXPECT_NE(boat::wille4dof::check(m, s).find("diverged"), std::string::npos);
+}
+}  // namespace
+}  // namespace leeway

@@ -222,3 +222,14 @@ TEST(Grid, WeightStaysInUnitIntervalJustBelowABucketEdgeNode) {
 }
 
 }  // namespace
+
+namespace {
+// A NaN (a diverging step's height, say) must not read past the grid.
+TEST(InterpNaN, LocateOfNaNStaysInsideTheGrid) {
+  const std::vector<double> g = {0.0, 1.0, 2.0, 3.0};
+  const auto p = leeway::core::locate(g, std::nan(""));
+  EXPECT_LE(p.index, g.size() - 2);
+  const leeway::core::Grid grid({0.0, 1.0, 2.0, 3.0});
+  EXPECT_LE(grid.locate(std::nan("")).index, 2u);
+}
+}  // namespace

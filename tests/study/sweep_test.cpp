@@ -65,3 +65,26 @@ TEST(Sweep, ABadValueFailsBeforeAnyRun) {
 
 }  // namespace
 }  // namespace leeway
+
+namespace leeway {
+namespace {
+// A combination only the boat can refuse (a rudder start beyond its limit) marks that run
+// bad_input and leaves the others run and tabulated.
+TEST(SweepBadCombination, IsMarkedAndTheOthersRun) {
+  const std::vector<study::SweepAxis> axes = {study::parse_axis("initial.rudder_deg=0,50")};
+  const auto runs = study::run_sweep("course_control", {"run.duration_s=2"}, axes);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_TRUE(runs[0].bad_input.empty());
+  EXPECT_GT(runs[0].metrics.samples, 0);
+  EXPECT_NE(runs[1].bad_input.find("initial.rudder_deg = 50"), std::string::npos) << runs[1].bad_input;
+  const std::string path = ::testing::TempDir() + "/leeway_sweep_bad.csv";
+  study::write_sweep_csv(path, axes, runs);
+  std::ifstream in(path);
+  std::string header, ok, bad;
+  std::getline(in, header);
+  std::getline(in, ok);
+  std::getline(in, bad);
+  EXPECT_EQ(bad.rfind("50,bad_input,", 0), 0u) << bad;
+}
+}  // namespace
+}  // namespace leeway
