@@ -116,10 +116,9 @@ CourseRunFigures course_run_figures(const std::string& name, const sim::Recordin
   CourseRunFigures f;
   f.name = name;
   if (rec.rows.empty()) return f;
-  const auto& a = rec.rows.front().obs;
-  const auto& b = rec.rows.back().obs;
-  f.north_m = b.north_m - a.north_m;
-  f.east_m = b.east_m - a.east_m;
+  const auto m = sim::compute_metrics(rec, 0.0);
+  f.north_m = m.distance_north_m;
+  f.east_m = m.distance_east_m;
   f.along_m = f.north_m * std::cos(course_rad) + f.east_m * std::sin(course_rad);
   f.cross_m = -f.north_m * std::sin(course_rad) + f.east_m * std::cos(course_rad);
   const double angle = core::rad2deg(std::atan2(f.cross_m, f.along_m));
@@ -127,7 +126,6 @@ CourseRunFigures course_run_figures(const std::string& name, const sim::Recordin
   // Wind from port of the desired course pushes to starboard: leeward is + cross.
   const double leeward = core::wrap_pi(wind_from_rad - course_rad) < 0.0 ? 1.0 : -1.0;
   f.signed_drift_deg = leeward * angle;
-  const auto m = sim::compute_metrics(rec, 0.0);
   f.mean_speed_mps = m.mean_speed_over_ground_mps;
   f.mean_roll_deg = m.mean_heel_leeward_deg;
   return f;
