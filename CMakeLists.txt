@@ -16,6 +16,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
 # The simulation checks its state for NaN itself; math functions need not set errno, which lets
@@ -41,7 +42,7 @@ add_library(leeway_lib STATIC ${LEEWAY_SOURCES} ${LEEWAY_EMBEDDED_CPP})
 target_include_directories(leeway_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_definitions(leeway_lib PUBLIC LEEWAY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(leeway_lib PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
-                                        tomlplusplus::tomlplusplus)
+                                        tomlplusplus::tomlplusplus Threads::Threads)
 
 add_executable(leeway apps/leeway/main.cpp)
 target_link_libraries(leeway PRIVATE leeway_lib CLI11::CLI11)

@@ -112,11 +112,11 @@ int reproduce_position_keeping(const std::string& out_dir, const std::vector<std
 }
 
 int sweep_command(const std::string& scenario, const std::vector<std::string>& overrides,
-                  const std::vector<std::string>& vary, const std::string& out_dir) {
+                  const std::vector<std::string>& vary, const std::string& out_dir, unsigned jobs) {
   std::vector<leeway::study::SweepAxis> axes;
   for (const auto& v : vary) axes.push_back(leeway::study::parse_axis(v));
   std::filesystem::create_directories(out_dir);
-  const auto runs = leeway::study::run_sweep(scenario, overrides, axes);
+  const auto runs = leeway::study::run_sweep(scenario, overrides, axes, jobs);
   const std::string csv = out_dir + "/sweep.csv";
   leeway::study::write_sweep_csv(csv, axes, runs);
   int failed = 0, bad = 0;
@@ -173,6 +173,8 @@ int main(int argc, char** argv) {
   sweep->add_option("--set", sweep_overrides, "Override a value in every run: key=value (repeatable)")
       ->allow_extra_args(false);
   sweep->add_option("--out", sweep_out, "Output folder (default: out); writes sweep.csv");
+  unsigned sweep_jobs = 0;
+  sweep->add_option("--jobs", sweep_jobs, "Runs in parallel (default 0: one per core); results do not depend on it");
 
   try {
     app.parse(argc, argv);
@@ -201,7 +203,7 @@ int main(int argc, char** argv) {
         rc = std::max(rc, reproduce_position_keeping(what == "all" ? repro_out + "/position-keeping" : repro_out, repro_overrides));
       return rc;
     }
-    if (*sweep) return sweep_command(sweep_scenario, sweep_overrides, sweep_vary, sweep_out);
+    if (*sweep) return sweep_command(sweep_scenario, sweep_overrides, sweep_vary, sweep_out, sweep_jobs);
     return run_command(scenario, overrides, out_dir);
   } catch (const leeway::core::InputError& e) {
     fmt::print(stderr, "leeway: {}\n", e.what());

@@ -88,3 +88,20 @@ TEST(SweepBadCombination, IsMarkedAndTheOthersRun) {
 }
 }  // namespace
 }  // namespace leeway
+
+namespace leeway {
+namespace {
+// Parallel runs give the same results as serial ones, in the same order.
+TEST(SweepJobs, ResultsDoNotDependOnTheNumberOfJobs) {
+  const std::vector<study::SweepAxis> axes = {study::parse_axis("run.seed=1:6:1")};
+  const auto serial = study::run_sweep("course_control", {"run.duration_s=5"}, axes, 1);
+  const auto parallel = study::run_sweep("course_control", {"run.duration_s=5"}, axes, 3);
+  ASSERT_EQ(serial.size(), parallel.size());
+  for (std::size_t i = 0; i < serial.size(); ++i) {
+    EXPECT_EQ(serial[i].overrides, parallel[i].overrides);
+    EXPECT_EQ(serial[i].metrics.distance_north_m, parallel[i].metrics.distance_north_m);
+    EXPECT_EQ(serial[i].metrics.mean_heel_leeward_deg, parallel[i].metrics.mean_heel_leeward_deg);
+  }
+}
+}  // namespace
+}  // namespace leeway

@@ -1,6 +1,10 @@
 #include "leeway/study/sweep.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <charconv>
+#include <exception>
+#include <thread>
 #include <cmath>
 #include <fstream>
 
@@ -62,7 +66,7 @@ SweepAxis parse_axis(const std::string& text) {
 
 std::vector<SweepRun> run_sweep(const std::string& scenario,
                                 const std::vector<std::string>& base_overrides,
-                                const std::vector<SweepAxis>& axes) {
+                                const std::vector<SweepAxis>& axes, unsigned jobs) {
   std::vector<std::vector<std::string>> combos{{}};
   for (const auto& axis : axes) {
     std::vector<std::vector<std::string>> next;
@@ -80,18 +84,37 @@ std::vector<SweepRun> run_sweep(const std::string& scenario,
     overrides.insert(overrides.end(), c.begin(), c.end());
     runs.push_back({c, io::load_scenario(scenario, overrides), {}, {}});
   }
-  for (auto& r : runs) {
+  const auto run_one = [](SweepRun& r) {
     try {
       r.result = sim::run_scenario(r.scenario);
     } catch (const core::InputError& e) {
       // Checks only the boat can make (actuator limits, mass matrix): this run alone is bad.
       r.bad_input = e.what();
-      continue;
+      return;
     }
     r.metrics = sim::compute_metrics(r.result.recording, r.scenario.metrics_from_s);
     r.result.recording = {};  // a sweep keeps metrics, not trajectories
     r.scenario.text.clear();
-  }
+  };
+  // Runs are independent and deterministic from their own seeds: the threads only share the
+  // index of the next run, so the results do not depend on the number of jobs.
+  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+  jobs = std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(runs.size(), 1)));
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(jobs);
+  std::vector<std::thread> workers;
+  for (unsigned w = 0; w < jobs; ++w)
+    workers.emplace_back([&, w] {
+      try {
+        for (std::size_t i = next++; i < runs.size(); i = next++) run_one(runs[i]);
+      } catch (...) {
+        errors[w] = std::current_exception();
+        next = runs.size();
+      }
+    });
+  for (auto& t : workers) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
   return runs;
 }
 

@@ -32,9 +32,10 @@ struct SweepRun {
 // Loads `scenario` with `base_overrides` then each combination's overrides, and runs it. Every
 // combination is loaded before the first run, so a value the scenario loader rejects fails the
 // sweep at once; one the boat rejects (actuator limits, mass matrix) marks that run bad_input.
+// The runs go to `jobs` threads (0: one per core); the results are the same for any number.
 std::vector<SweepRun> run_sweep(const std::string& scenario,
                                 const std::vector<std::string>& base_overrides,
-                                const std::vector<SweepAxis>& axes);
+                                const std::vector<SweepAxis>& axes, unsigned jobs = 0);
 
 // sweep.csv: one row per run, the swept values, the run's status (ok, failed, bad_input), the
 // failure time, the metrics and the failure's or bad input's message.
