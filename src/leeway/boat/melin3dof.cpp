@@ -8,6 +8,7 @@
 
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
+#include "leeway/core/frames.hpp"
 
 namespace leeway::boat::melin3dof {
 
@@ -42,11 +43,9 @@ ApparentWind apparent_wind(const State& s, const env::EnvSample& e) {
   const double psi_tw = std::atan2(e.wind_n.y(), e.wind_n.x());
   // Section 2.3; the paper has no current: with one, the hull also moves with the water, so its
   // body-frame components come off the wind as well.
-  const double ct = std::cos(s.theta), st = std::sin(s.theta);
-  const double c_x = ct * e.current_n.x() + st * e.current_n.y();
-  const double c_y = -st * e.current_n.x() + ct * e.current_n.y();
-  const double Wx = a_tw * std::cos(psi_tw - s.theta) - std::abs(s.v) - c_x;
-  const double Wy = a_tw * std::sin(psi_tw - s.theta) - c_y;
+  const core::Vec2 current_b = core::earth_to_body(s.theta, 0.0, e.current_n);
+  const double Wx = a_tw * std::cos(psi_tw - s.theta) - std::abs(s.v) - current_b.x();
+  const double Wy = a_tw * std::sin(psi_tw - s.theta) - current_b.y();
   return {std::hypot(Wx, Wy), std::atan2(Wy, Wx)};
 }
 
@@ -106,9 +105,9 @@ Observation observe(const Model& m, double t, const State& s, const Command& c,
   o.speed_over_ground_mps = std::hypot(d.x, d.y);
   o.course_rad = core::wrap_2pi(std::atan2(d.y, d.x));
   // Ground velocity in the body frame: through the water plus the current.
-  const double ct = std::cos(s.theta), st = std::sin(s.theta);
-  o.surge_mps = s.v + ct * e.current_n.x() + st * e.current_n.y();
-  o.sway_mps = s.u - st * e.current_n.x() + ct * e.current_n.y();
+  const core::Vec2 current_b = core::earth_to_body(s.theta, 0.0, e.current_n);
+  o.surge_mps = s.v + current_b.x();
+  o.sway_mps = s.u + current_b.y();
   o.surge_accel_mps2 = d.v;
   o.surge_water_mps = s.v;
   o.sway_water_mps = s.u;

@@ -20,6 +20,17 @@ std::string gp_quote(const std::string& s) {
   return out + "'";
 }
 
+namespace {
+
+// A path for /bin/sh: single-quoted, embedded single quotes closed, escaped and reopened.
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
 std::string png_preamble(const std::string& png_path, int width_px, int height_px) {
   return fmt::format(
       "set terminal pngcairo size {},{} font 'Sans,13' linewidth 1.5\n"
@@ -37,15 +48,9 @@ void run_gnuplot(const std::string& script_path, const std::string& script) {
     if (!out) throw core::OutputError(script_path + ": cannot be written");
     out << script;
   }
-  std::string shell_quoted = "'";
-  for (char c : script_path) shell_quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  shell_quoted += "'";
   // gnuplot's own messages go to a log beside the script, quoted here if it fails.
   const std::string log = script_path + ".log";
-  std::string log_quoted = "'";
-  for (char c : log) log_quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  log_quoted += "'";
-  const std::string cmd = "gnuplot " + shell_quoted + " > " + log_quoted + " 2>&1";
+  const std::string cmd = "gnuplot " + shell_quote(script_path) + " > " + shell_quote(log) + " 2>&1";
   const int status = std::system(cmd.c_str());
   if (status != 0) {
     std::ifstream in(log);

@@ -8,6 +8,7 @@
 #include "leeway/boat/wille4dof.hpp"
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
+#include "leeway/core/frames.hpp"
 #include "leeway/sim/simulation.hpp"
 
 namespace leeway::sim {
@@ -55,13 +56,12 @@ struct Melin3Dof {
   // Paper 2's letters: v forward, u lateral, through the water, so the start's velocities over
   // ground lose the current; roll is ignored (the boat has none).
   static boat::melin3dof::State start(const InitialConditions& ic, const env::Environment& env) {
-    const double ct = std::cos(ic.heading_rad), st = std::sin(ic.heading_rad);
-    const core::Vec2& c = env.current_n();
+    const core::Vec2 current_b = core::earth_to_body(ic.heading_rad, 0.0, env.current_n());
     return {ic.north_m,
             ic.east_m,
             ic.heading_rad,
-            ic.surge_mps - (ct * c.x() + st * c.y()),
-            ic.sway_mps - (-st * c.x() + ct * c.y()),
+            ic.surge_mps - current_b.x(),
+            ic.sway_mps - current_b.y(),
             ic.yaw_rate_rps};
   }
   static std::vector<double> heights(const Model& m) { return boat::melin3dof::wind_heights(m); }
