@@ -139,8 +139,10 @@ std::vector<std::vector<double>> test_grids() {
 }
 
 TEST(Grid, AgreesWithBinarySearchLocate) {
-  // The bucketed lookup must give the same segment and weight as the binary search, at random
-  // points, beyond the ends, and at every node.
+  // The bucketed lookup must give the same segment as the binary search, at random points,
+  // beyond the ends, and at every node; the weight too, up to the rounding of multiplying by the
+  // segment's stored reciprocal width instead of dividing by it (a few ulps of a number in
+  // [0, 1]), and exactly at the nodes.
   auto rng = leeway::core::make_rng(3, 0);
   for (const auto& nodes : test_grids()) {
     const Grid g(nodes);
@@ -150,7 +152,7 @@ TEST(Grid, AgreesWithBinarySearchLocate) {
       const double x = lo + span * leeway::core::uniform01(rng);
       const auto p = g.locate(x), q = locate(nodes, x);
       ASSERT_EQ(p.index, q.index) << x;
-      ASSERT_EQ(p.weight, q.weight) << x;
+      ASSERT_NEAR(p.weight, q.weight, 1e-15) << x;
     }
     for (std::size_t i = 0; i < nodes.size(); ++i) {
       const auto p = g.locate(nodes[i]), q = locate(nodes, nodes[i]);

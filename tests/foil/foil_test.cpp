@@ -6,9 +6,11 @@
 #include <cmath>
 #include <limits>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "leeway/core/angles.hpp"
+#include "leeway/core/error.hpp"
 #include "leeway/foil/friction.hpp"
 
 namespace {
@@ -27,15 +29,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNu = kSeaWaterKinematicViscosity;
 
 // Paper 1's keel: A_k = 0.93 m^2, Asp_k = 1.75, 2-D section data (Asp_0 infinite).
-Foil keel(bool viscous) {
-  Foil f;
-  f.table = FoilTable::from_embedded("data/foils/naca0015_sheldahl_klimas.csv");
-  f.geometry.area = 0.93;
-  f.geometry.aspect_ratio = 1.75;
-  f.geometry.table_aspect_ratio = kInf;
-  f.geometry.thickness_ratio = 0.09;
-  f.geometry.viscous_drag = viscous;
-  return f;
+Foil keel(bool viscous, double table_aspect_ratio = kInf) {
+  FoilGeometry g;
+  g.area = 0.93;
+  g.aspect_ratio = 1.75;
+  g.table_aspect_ratio = table_aspect_ratio;
+  g.thickness_ratio = 0.09;
+  g.viscous_drag = viscous;
+  return {FoilTable::from_embedded("data/foils/naca0015_sheldahl_klimas.csv"), g};
 }
 
 TEST(FoilGeometry, ChordFromAreaAndAspectRatio) {
@@ -59,7 +60,7 @@ TEST(Foil, Eq23WithInfiniteTableAspectRatio) {
   for (double V : {0.05, 0.5, 2.0, 4.0}) {
     const double re = V * c / kNu;
     for (double a = -kPi; a < kPi; a += 0.0371) {
-      const Coefficients tab = f.table.at(a, re);
+      const Coefficients tab = f.table().at(a, re);
       const Coefficients got = f.coefficients(a, V, kNu);
       EXPECT_NEAR(got.cl, tab.cl / (1.0 + 2.0 / 1.75), 1e-14) << a << " " << V;
       EXPECT_EQ(got.cd, tab.cd) << a << " " << V;
@@ -67,30 +68,29 @@ TEST(Foil, Eq23WithInfiniteTableAspectRatio) {
   }
   // Hand value: at 10 deg and V = 2 m/s (Re = 1.225e6), the factor 1 / (1 + 2 / 1.75) = 0.4667
   // cuts the 2-D lift by more than half.
-  const double cl2d = f.table.at(deg2rad(10.0), 2.0 * c / kNu).cl;
+  const double cl2d = f.table().at(deg2rad(10.0), 2.0 * c / kNu).cl;
   EXPECT_GT(cl2d, 0.5);
   EXPECT_NEAR(f.coefficients(deg2rad(10.0), 2.0, kNu).cl, cl2d * 1.75 / 3.75, 1e-14);
 }
 
 TEST(Foil, Eq23FiniteAspectRatios) {
-  Foil f = keel(false);
-  f.geometry.table_aspect_ratio = 6.0;
-  const double V = 1.5, re = V * f.geometry.chord() / kNu;
+  const Foil f = keel(false, 6.0);
+  const double V = 1.5, re = V * f.geometry().chord() / kNu;
   const double a = deg2rad(8.0);
   EXPECT_NEAR(f.coefficients(a, V, kNu).cl,
-              f.table.at(a, re).cl * (1.0 + 2.0 / 6.0) / (1.0 + 2.0 / 1.75), 1e-14);
+              f.table().at(a, re).cl * (1.0 + 2.0 / 6.0) / (1.0 + 2.0 / 1.75), 1e-14);
   // Scaling to the table's own aspect ratio changes nothing.
-  f.geometry.table_aspect_ratio = 1.75;
-  EXPECT_NEAR(f.coefficients(a, V, kNu).cl, f.table.at(a, re).cl, 1e-15);
+  const Foil same = keel(false, 1.75);
+  EXPECT_NEAR(same.coefficients(a, V, kNu).cl, same.table().at(a, re).cl, 1e-15);
 }
 
 TEST(Foil, IdentityWhenBothAspectRatiosInfinite) {
   // The sail: table used as it is. Chord is 0, so Re = 0 (irrelevant for a one-block table).
-  Foil f;
-  f.table = FoilTable::from_embedded("data/foils/sail_xiao_jouffroy.csv");
-  f.geometry.area = 22.8;
+  FoilGeometry g;
+  g.area = 22.8;
+  const Foil f(FoilTable::from_embedded("data/foils/sail_xiao_jouffroy.csv"), g);
   for (double a = -kPi; a < kPi; a += 0.0177) {
-    const Coefficients tab = f.table.at(a, 0.0);
+    const Coefficients tab = f.table().at(a, 0.0);
     const Coefficients got = f.coefficients(a, 5.0, 1.5e-5);
     EXPECT_EQ(got.cl, tab.cl);
     EXPECT_EQ(got.cd, tab.cd);
@@ -123,7 +123,7 @@ TEST(Foil, ReynoldsNumberFromSpeedChordAndViscosity) {
   const Foil f = keel(true);
   const Coefficients a = f.coefficients(0.0, 1.0, kNu), b = f.coefficients(0.0, 2.0, 2.0 * kNu);
   EXPECT_NEAR(a.cd, b.cd, 1e-15);
-  const double c = f.geometry.chord();
+  const double c = f.geometry().chord();
   const Coefficients slow = keel(false).coefficients(0.0, 1e4 * kNu / c, kNu);  // Re = 1e4
   EXPECT_NEAR(slow.cd, 0.0360, 1e-12);
   const Coefficients fast = keel(false).coefficients(0.0, 1e6 * kNu / c, kNu);  // Re = 1e6
@@ -154,3 +154,17 @@ TEST(LiftDrag, DynamicPressureTimesAreaTimesCoefficient) {
 }
 
 }  // namespace
+
+TEST(Foil, RejectsAGeometryItCannotUse) {
+  // A zero aspect ratio would divide eq 23 by zero; the error names the table and the value.
+  FoilGeometry g;
+  g.area = 0.93;
+  g.aspect_ratio = 0.0;
+  try {
+    const Foil f(FoilTable::from_embedded("data/foils/naca0015_sheldahl_klimas.csv"), g);
+    FAIL() << "accepted Asp = 0";
+  } catch (const leeway::core::InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("naca0015_sheldahl_klimas.csv"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("Asp 0"));
+  }
+}

@@ -127,6 +127,8 @@ Model::Model(Params params) : p_(std::move(params)) {
         p_.m, p_.I_xx, p_.I_zz, p_.I_xz, p_.X_udot, p_.Y_vdot, p_.Y_pdot, p_.Y_rdot, p_.K_pdot,
         p_.K_rdot, p_.N_rdot));
   M_inv_ = llt.solve(core::Mat4::Identity());
+  hull_reynolds_per_speed_ = p_.L_WL / p_.nu_w;
+  roll_friction_speed_factor_ = 4.1 / (p_.omega_roll_n * p_.L_WL);
 }
 
 Vec2 relative_velocity(const State& s, const env::EnvSample& e) {
@@ -140,7 +142,9 @@ struct Direction {
   double c, s;
 };
 Direction direction_of(const Vec2& V, double norm) {
-  return norm > 0.0 ? Direction{V.x() / norm, V.y() / norm} : Direction{1.0, 0.0};
+  if (!(norm > 0.0)) return {1.0, 0.0};
+  const double inv = 1.0 / norm;
+  return {V.x() * inv, V.y() * inv};
 }
 
 // Eqs 26-29 with the wind already in the body frame (J_2D^T V_w).
@@ -214,12 +218,12 @@ Vec4 added_mass_coriolis(const Params& P, const Vec2& nu_r, double p, double r) 
 Vec4 hull_damping(const Model& m, const Vec2& nu_r, double p, double r) {
   const Params& P = m.params();
   const double u_r = nu_r.x(), v_r = nu_r.y();
-  const double Rn = std::abs(u_r) * P.L_WL / P.nu_w;
+  const double Rn = std::abs(u_r) * m.hull_reynolds_per_speed();
   const double D_qX = 0.5 * P.rho_w * P.S_H * (1.0 + P.k) * foil::ittc_friction(Rn) *
                       std::abs(u_r) * u_r;  // eqs 15-16
   const CrossFlowForces cf = cross_flow(m.hull(), P.rho_w, v_r, r);  // eqs 17-18
   // Eq 19, read with 1 + 4.1 u_r / (omega L_WL) (the paper prints L_WL + ...).
-  const double D_qK = P.B_F0 * (1.0 + 4.1 * u_r / (P.omega_roll_n * P.L_WL)) * p + P.B_L * p * u_r;
+  const double D_qK = P.B_F0 * (1.0 + m.roll_friction_speed_factor() * u_r) * p + P.B_L * p * u_r;
   const Vec4 D_l_nu{P.d_l11 * u_r, P.d_l22 * v_r, 0.0, P.d_l66 * r};  // eq 13
   return D_l_nu + Vec4{D_qX, cf.Y, D_qK, cf.N};                       // eq 12
 }
@@ -227,8 +231,11 @@ Vec4 hull_damping(const Model& m, const Vec2& nu_r, double p, double r) {
 Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
   const Params& P = m.params();
   Forces f;
-  f.cos_phi = std::cos(s.phi);
-  f.J << std::cos(s.psi), -std::sin(s.psi) * f.cos_phi, std::sin(s.psi), std::cos(s.psi) * f.cos_phi;  // eq 6, trig once for the current, the wind and eq 4
+  // Each angle's trigonometry once, for the current, the wind, eq 4 and eq 20.
+  const double cos_psi = std::cos(s.psi), sin_psi = std::sin(s.psi);
+  const double cos_phi = std::cos(s.phi), sin_phi = std::sin(s.phi);
+  f.cos_phi = cos_phi;
+  f.J << cos_psi, -sin_psi * cos_phi, sin_psi, cos_psi * cos_phi;  // eq 6
   const Eigen::Matrix2d J_T = f.J.transpose();
   f.nu_r = Vec2{s.u, s.v} - J_T * e.current_n;  // eq 5
   f.lambda_dot = actuator::FirstOrderLag{P.T_lambda, P.lambda_sat}.rate(s.lambda, c.sail_rad);
@@ -239,7 +246,7 @@ Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSa
   f.C_A_nu_r = added_mass_coriolis(P, f.nu_r, s.p, s.r);
   f.D = hull_damping(m, f.nu_r, s.p, s.r);
   const double nabla = m.displacement();
-  f.g = {0.0, 0.0, P.rho_w * P.g * nabla * P.GM_t * std::sin(s.phi) * std::cos(s.phi), 0.0};  // eq 20
+  f.g = {0.0, 0.0, P.rho_w * P.g * nabla * P.GM_t * sin_phi * cos_phi, 0.0};  // eq 20
   return f;
 }
 

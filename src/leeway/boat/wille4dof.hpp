@@ -127,12 +127,17 @@ class Model {
   const core::Mat4& mass() const { return M_; }          // M_RB + M_A (eqs 7-8)
   const core::Mat4& mass_inverse() const { return M_inv_; }
   double displacement() const { return p_.m / p_.rho_w; }  // nabla (m^3)
+  double hull_reynolds_per_speed() const { return hull_reynolds_per_speed_; }  // L_WL / nu_w (s/m)
+  // 4.1 / (omega L_WL) of eq 19 (s/m)
+  double roll_friction_speed_factor() const { return roll_friction_speed_factor_; }
 
  private:
   Params p_;
   foil::Foil sail_, keel_, rudder_;
   HullCrossFlow hull_;
   core::Mat4 M_, M_inv_;
+  double hull_reynolds_per_speed_ = 0.0;
+  double roll_friction_speed_factor_ = 0.0;
 };
 
 // Relative velocity (u_r, v_r) of eq 5.

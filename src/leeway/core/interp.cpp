@@ -23,6 +23,8 @@ Grid::Grid(std::vector<double> nodes, const char* what) : x_(std::move(nodes)) {
     if (!(x_[i] > x_[i - 1]))
       throw InputError(fmt::format("{}: nodes must increase strictly, but node {} = {} follows {}",
                                    what, i, x_[i], x_[i - 1]));
+  inv_width_.resize(x_.size() - 1);
+  for (std::size_t i = 0; i + 1 < x_.size(); ++i) inv_width_[i] = 1.0 / (x_[i + 1] - x_[i]);
   const std::size_t buckets = 4 * (x_.size() - 1);
   inv_bucket_width_ = static_cast<double>(buckets) / (x_.back() - x_.front());
   bucket_segment_.resize(buckets + 1);
@@ -32,18 +34,6 @@ Grid::Grid(std::vector<double> nodes, const char* what) : x_(std::move(nodes)) {
     while (i + 2 < x_.size() && x_[i + 1] <= edge) ++i;
     bucket_segment_[k] = i;
   }
-}
-
-GridPosition Grid::locate(double x) const {
-  const std::size_t n = x_.size();
-  if (!(x > x_.front())) return {0, 0.0};
-  if (x >= x_.back()) return {n - 2, 1.0};
-  const auto k = static_cast<std::size_t>((x - x_.front()) * inv_bucket_width_);
-  std::size_t i = bucket_segment_[std::min(k, bucket_segment_.size() - 1)];
-  // Bucket edges and the bucket index round differently: the scan may need to go either way.
-  while (i > 0 && x < x_[i]) --i;
-  while (i + 2 < n && x >= x_[i + 1]) ++i;
-  return {i, (x - x_[i]) / (x_[i + 1] - x_[i])};
 }
 
 Table1D::Table1D(std::vector<double> x, std::vector<double> y, const char* what)

@@ -1,6 +1,7 @@
 #pragma once
 // Piecewise-linear interpolation on a sorted grid: contiguous storage, no allocation per call.
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -28,9 +29,23 @@ class Grid {
 
  private:
   std::vector<double> x_;
+  std::vector<double> inv_width_;  // 1 / (x[i+1] - x[i]): a multiply per lookup, not a divide
   double inv_bucket_width_ = 0.0;
   std::vector<std::size_t> bucket_segment_;  // segment holding each bucket's left edge
 };
+
+// Inline: the integrator calls it several times per stage.
+inline GridPosition Grid::locate(double x) const {
+  const std::size_t n = x_.size();
+  if (!(x > x_.front())) return {0, 0.0};
+  if (x >= x_.back()) return {n - 2, 1.0};
+  const auto k = static_cast<std::size_t>((x - x_.front()) * inv_bucket_width_);
+  std::size_t i = bucket_segment_[std::min(k, bucket_segment_.size() - 1)];
+  // Bucket edges and the bucket index round differently: the scan may need to go either way.
+  while (i > 0 && x < x_[i]) --i;
+  while (i + 2 < n && x >= x_[i + 1]) ++i;
+  return {i, std::min((x - x_[i]) * inv_width_[i], 1.0)};
+}
 
 // y(x) on a strictly increasing grid, held constant beyond the ends.
 class Table1D {

@@ -33,6 +33,7 @@ GustField::GustField(const GustSynthesis& s, core::Rng& rng) : synthesis_(s) {
   for (std::size_t j = 1; j < s.heights_m.size(); ++j)
     if (!(s.heights_m[j] > s.heights_m[j - 1]))
       throw core::InputError("gust synthesis: heights must increase strictly");
+  if (s.heights_m.size() > 1) heights_ = core::Grid(s.heights_m, "gust synthesis heights");
   if (s.U_m10 <= 0.0) {  // no mean wind, no gusts
     n_times_ = 2;
     values_.assign(2 * s.heights_m.size(), 0.0);
@@ -70,7 +71,7 @@ double GustField::operator()(double t_s, double height_m) const {
   const double* r0 = &values_[k * nz];
   const double* r1 = r0 + nz;
   if (nz == 1) return r0[0] + wt * (r1[0] - r0[0]);
-  const auto [j, wz] = core::locate(synthesis_.heights_m, height_m);
+  const auto [j, wz] = heights_.locate(height_m);
   const double a = r0[j] + wz * (r0[j + 1] - r0[j]);
   const double b = r1[j] + wz * (r1[j + 1] - r1[j]);
   return a + wt * (b - a);

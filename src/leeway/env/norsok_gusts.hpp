@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "leeway/core/interp.hpp"
 #include "leeway/core/rng.hpp"
 
 namespace leeway::env {
@@ -40,6 +41,7 @@ class GustField {
 
  private:
   GustSynthesis synthesis_;
+  core::Grid heights_;  // synthesis_.heights_m, for constant-time lookup (when more than one)
   std::size_t n_times_ = 0;
   std::vector<double> values_;  // values_[k * n_heights + j]: time k, height j
 };

@@ -2,9 +2,12 @@
 // A lifting surface (sail, keel, rudder): its table, its geometry and the corrections of paper 1
 // (aspect ratio, eq 23; viscous drag, eq 24), giving lift and drag for a given inflow.
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "leeway/foil/foil_table.hpp"
+#include "leeway/foil/friction.hpp"
 
 namespace leeway::foil {
 
@@ -19,14 +22,28 @@ struct FoilGeometry {
   double chord() const;               // mean chord sqrt(A / Asp) (m); 0 when Asp is infinite
 };
 
-struct Foil {
-  FoilTable table;
-  FoilGeometry geometry;
+class Foil {
+ public:
+  Foil() = default;
+  // Throws InputError unless the geometry is usable (area >= 0, aspect ratios > 0).
+  Foil(FoilTable table, FoilGeometry geometry);
 
   // Lift and drag coefficients at angle of attack alpha (rad) and inflow speed V (m/s) in a fluid
   // of kinematic viscosity nu (m^2/s): table value at Re = V c / nu, lift scaled by eq 23, drag
   // plus eq 24's viscous term.
   Coefficients coefficients(double alpha_rad, double speed_mps, double kinematic_viscosity) const;
+
+  const FoilTable& table() const { return table_; }
+  const FoilGeometry& geometry() const { return geometry_; }
+
+ private:
+  FoilTable table_;
+  FoilGeometry geometry_;
+  // Derived once from the geometry: the integrator asks for coefficients millions of times.
+  double chord_ = 0.0;
+  double lift_scale_ = 1.0;      // eq 23's (1 + 2 / Asp_0) / (1 + 2 / Asp)
+  double friction_scale_ = 0.0;  // eq 24's 2 (1 + 2 t/c), 0 without viscous drag
+  bool needs_reynolds_ = false;  // several Reynolds blocks or viscous drag: log10 Re is needed
 };
 
 // Lift and drag (N) of a foil of area A from its coefficients (paper 1, eqs 21-22).
@@ -37,6 +54,17 @@ struct LiftDrag {
 inline LiftDrag lift_drag(const Coefficients& c, double rho, double area, double speed_mps) {
   const double q = 0.5 * rho * area * speed_mps * speed_mps;
   return {q * c.cl, q * c.cd};
+}
+
+// Inline: called for every foil at every integration stage.
+inline Coefficients Foil::coefficients(double alpha_rad, double speed_mps,
+                                       double kinematic_viscosity) const {
+  const double log10_re =
+      needs_reynolds_ ? std::log10(std::max(speed_mps * chord_ / kinematic_viscosity, 1.0)) : 0.0;
+  Coefficients c = table_.at_log10(alpha_rad, log10_re);
+  c.cl *= lift_scale_;
+  if (geometry_.viscous_drag) c.cd += friction_scale_ * ittc_friction_log10(log10_re);  // eq 24
+  return c;
 }
 
 }  // namespace leeway::foil

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "leeway/core/angles.hpp"
 #include "leeway/core/csv_table.hpp"
 #include "leeway/core/interp.hpp"
 
@@ -50,5 +51,42 @@ class FoilTable {
   std::vector<Section> sections_;     // one per Reynolds number
   bool shared_alpha_ = false;         // every section has the same angles: locate once
 };
+
+// Inline: the integrator calls these for every foil at every stage.
+inline Coefficients FoilTable::section_at(const Section& s, std::size_t i, double w) {
+  return {s.cl[i] + w * (s.cl[i + 1] - s.cl[i]), s.cd[i] + w * (s.cd[i + 1] - s.cd[i])};
+}
+
+inline Coefficients FoilTable::at_log10(double alpha_rad, double log10_reynolds) const {
+  double a = core::wrap_pi(alpha_rad);
+  double lift_sign = 1.0;
+  if (symmetric_ && a < 0.0) {
+    a = -a;
+    lift_sign = -1.0;
+  }
+  const auto at_section = [&](std::size_t b) {
+    const Section& s = sections_[b];
+    const auto [i, w] = s.alpha_rad.locate(a);
+    return section_at(s, i, w);
+  };
+  Coefficients c;
+  if (sections_.size() == 1) {
+    c = at_section(0);
+  } else {
+    const auto [b, w] = log_reynolds_.locate(log10_reynolds);
+    Coefficients c0, c1;
+    if (shared_alpha_) {
+      const auto [i, wa] = sections_[b].alpha_rad.locate(a);
+      c0 = section_at(sections_[b], i, wa);
+      c1 = section_at(sections_[b + 1], i, wa);
+    } else {
+      c0 = at_section(b);
+      c1 = at_section(b + 1);
+    }
+    c = {c0.cl + w * (c1.cl - c0.cl), c0.cd + w * (c1.cd - c0.cd)};
+  }
+  c.cl *= lift_sign;
+  return c;
+}
 
 }  // namespace leeway::foil

@@ -1,6 +1,9 @@
 #pragma once
 // Skin friction: the ITTC 1957 model-ship correlation line (paper 1, eq 16).
 
+#include <algorithm>
+#include <cmath>
+
 namespace leeway::foil {
 
 inline constexpr double kSeaWaterKinematicViscosity = 1.19e-6;  // at 15 deg C (m^2/s)
@@ -12,6 +15,10 @@ inline constexpr double kMinFrictionReynolds = 1.0e5;
 // C_F(Rn) = 0.075 / (log10(Rn) - 2)^2, with Rn clamped below at kMinFrictionReynolds (-).
 double ittc_friction(double reynolds);
 // The same from log10(Rn), for callers that already have it.
-double ittc_friction_log10(double log10_reynolds);
+inline double ittc_friction_log10(double log10_reynolds) {
+  const double d = std::max(log10_reynolds, std::log10(kMinFrictionReynolds)) - 2.0;
+  return 0.075 / (d * d);  // paper 1, eq 16
+}
+
 
 }  // namespace leeway::foil
