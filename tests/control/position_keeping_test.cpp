@@ -226,11 +226,52 @@ TEST(PositionKeeping, Step4UpwindStopWhileMovingAhead) {
     EXPECT_EQ(pk.branch(), PositionBranch::kUpwindStop);
     expect_angle(pk.desired_orientation(), kUpwind);  // eq 19
     const double psi_aw = control::apparent_wind_toward(o);
-    EXPECT_NEAR(cmd.sail_rad, control::boom_side(psi_aw) * std::min(kPi - std::abs(psi_aw), kP.sail.sail_max_rad), 1e-12);  // eq 20
+    const double eq20 = control::boom_side(psi_aw) * std::min(kPi - std::abs(psi_aw), kP.sail.sail_max_rad);
+    // Paper 2's boat takes a sheet: paid out to delta_s,max, which the wind turns into eq 20's
+    // luffing angle in the plant.
+    EXPECT_EQ(cmd.sail_rad, control::boom_side(psi_aw) * kP.sail.sail_max_rad);
+    EXPECT_NEAR(m3::sail_angle(viel_boat().params(), cmd.sail_rad, psi_aw), eq20, 1e-12);
     EXPECT_EQ(pk.desired_acceleration(), 0.0);
-    expect_in_eq12(cmd.sail_rad, o, sp);
     EXPECT_NEAR(cmd.rudder_rad, control::rudder_for_course(o, kUpwind, {}), 1e-15);
+    // A boom servo (paper 1's boat) is sent eq 20's angle itself, within eq 12.
+    PositionKeepingParams boom_params;
+    boom_params.sail_actuator = control::SailActuator::kBoom;
+    PositionKeeping boom(boom_params);
+    const auto boom_cmd = boom.update(o, 0.01);
+    EXPECT_EQ(boom.branch(), PositionBranch::kUpwindStop);
+    EXPECT_NEAR(boom_cmd.sail_rad, eq20, 1e-12);
+    expect_in_eq12(boom_cmd.sail_rad, o, sp);
   }
+}
+
+// Why the sheet is paid out in step 4: case 6's wind swings +-30 deg at 1 Hz, up to 190 deg/s,
+// i.e. 1.9 deg between two 10 ms control updates. Head to wind, a sheet held at the luffing
+// angle of the last reading holds the sail in (at an angle of attack) whenever the apparent wind
+// veers away from the bow before the next reading, and never pushes it back when it veers the
+// other way: a net thrust eq 20 never asked for. Here the wind veers by 1.9 deg after the
+// update: the held luffing sheet drives the boat ahead, the paid-out sheet gives no force.
+TEST(PositionKeeping, Step4SheetPaidOutGivesNoThrustWhenTheWindVeers) {
+  const auto o = seen(2.0, 1.0, kUpwind + 0.05, 0.3, 0.0);
+  PositionKeeping pk({});
+  const auto paid_out = pk.update(o, 0.01);
+  ASSERT_EQ(pk.branch(), PositionBranch::kUpwindStop);
+  const double psi_aw = control::apparent_wind_toward(o);
+  const boat::Command held{paid_out.rudder_rad, control::boom_side(psi_aw) * (kPi - std::abs(psi_aw))};
+  const m3::State s{2.0, 1.0, kUpwind + 0.05, 0.3, 0.0, 0.0};
+  int driving = 0;
+  for (double veer_deg : {-1.9, 1.9}) {
+    env::EnvSample e;
+    e.wind_n = core::polar_toward(10.0, deg2rad(270.0 + veer_deg) + kPi);
+    // zero up to the rounding of sin(delta_s - psi_aw) at the luffing angle (1e-13 N)
+    EXPECT_NEAR(m3::forces(viel_boat(), s, paid_out, e).g_s, 0.0, 1e-9) << veer_deg;
+    const auto f = m3::forces(viel_boat(), s, held, e);
+    const double thrust = f.g_s * std::sin(f.delta_s);  // eq 4's sail term
+    if (std::abs(f.g_s) < 1e-9) continue;               // this way the held sheet luffs too
+    ++driving;
+    EXPECT_GT(std::abs(f.g_s), 30.0) << veer_deg;  // p4 a_aw sin(1.9 deg) ~ 66 N
+    EXPECT_GT(thrust, 0.0) << veer_deg;            // ahead, never astern
+  }
+  EXPECT_EQ(driving, 1);
 }
 
 // Step 4, v <= 0 (eqs 21-22): stopped or going astern, bear away close hauled to regain way,
@@ -303,7 +344,10 @@ struct Checked {
     const boat::Command c = pk.update(o, dt);
     seen_branches.insert(pk.branch());
     const double psi_aw = control::apparent_wind_toward(o);
-    worst_sail_excess = std::max(worst_sail_excess, std::abs(c.sail_rad) - control::sail_limit(psi_aw, {}));
+    // Step 4's luffing sheet is paid out to delta_s,max on purpose; every other command is a
+    // sail angle within eq 12.
+    if (pk.branch() != PositionBranch::kUpwindStop)
+      worst_sail_excess = std::max(worst_sail_excess, std::abs(c.sail_rad) - control::sail_limit(psi_aw, {}));
     if (c.sail_rad != 0.0 && core::sign(c.sail_rad) != control::boom_side(psi_aw)) ++wrong_side;
     return c;
   }

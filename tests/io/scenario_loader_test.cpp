@@ -211,6 +211,23 @@ TEST(ScenarioLoader, ScriptedWindAmplitudeAboveMeanIsRejected) {
   EXPECT_TRUE(Contains(msg, "wind.speed_amplitude_mps"));
 }
 
+// Position keeping's sail actuator: a sheet on paper 2's boat, a boom on paper 1's, unless the
+// scenario says otherwise; anything else is named with its line and the allowed values.
+TEST(ScenarioLoader, PositionKeepingSailActuatorDefaultsFromTheBoat) {
+  const auto actuator = [](const sim::Scenario& sc) {
+    return std::get<control::PositionKeepingParams>(sc.controller).sail_actuator;
+  };
+  EXPECT_EQ(actuator(io::load_scenario("position_keeping")), control::SailActuator::kSheet);
+  EXPECT_EQ(actuator(io::load_scenario("station_keeping_4dof")), control::SailActuator::kBoom);
+  EXPECT_EQ(actuator(io::load_scenario("position_keeping", {"controller.sail_actuator=boom"})),
+            control::SailActuator::kBoom);
+  const std::string msg = input_error(
+      [] { io::load_scenario("position_keeping", {"controller.sail_actuator=winch"}); });
+  EXPECT_TRUE(Contains(msg, "controller.sail_actuator"));
+  EXPECT_TRUE(Contains(msg, "winch"));
+  EXPECT_TRUE(Contains(msg, "sheet"));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Unknown keys.
 

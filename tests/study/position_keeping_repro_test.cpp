@@ -59,6 +59,16 @@ TEST(PositionKeepingRepro, KeepingFiguresOfAHandMadeRecording) {
   EXPECT_DOUBLE_EQ(f.max_distance_after_entry_m, 7.5);
   EXPECT_DOUBLE_EQ(f.mean_distance_after_entry_m, (6.0 + 7.5 + 5.0 + 2.0) / 4.0);
   EXPECT_DOUBLE_EQ(f.final_distance_m, 2.0);
+  EXPECT_EQ(f.max_distance_settled_m, 0.0);  // the recording ends within 10 s of entry
+  // Rows from 10 s after entry on: entry at 2 s, so 12 s (5 m) and 13 s (1 m) count, 11 s does not.
+  sim::Recording longer = rec;
+  for (auto [t, d] : {std::pair{11.0, 6.5}, {12.0, 5.0}, {13.0, 1.0}}) {
+    sim::Record r;
+    r.obs.t_s = t;
+    r.obs.north_m = d;
+    longer.rows.push_back(r);
+  }
+  EXPECT_DOUBLE_EQ(study::keeping_figures(longer, 7.0).max_distance_settled_m, 5.0);
   const auto never = study::keeping_figures(rec, 1.0);
   EXPECT_FALSE(never.reached);
   EXPECT_EQ(never.max_distance_after_entry_m, 0.0);
@@ -91,27 +101,26 @@ TEST(PositionKeepingRepro, EveryRunReachesTheTargetArea) {
   }
 }
 
-// The paper's claim, part 2: once in, the boat stays. The paper reports under 6.4 m; Leeway
-// keeps cases 1-5 within the target area itself, 7.0 m (the bound of the regression; the paper's
-// 6.4 m is not met, see docs/reproductions.md). Case 6 (30 deg direction swings at 1 Hz) is not
-// bounded: its worst distance is recorded and must be a finite number.
-TEST(PositionKeepingRepro, StaysWithinTheTargetAreaAfterEntryInCases1To5) {
-  double worst15 = 0.0, worst6 = 0.0;
+// The paper's claim, part 2: once in, the boat stays. The paper reports under 6.4 m; the
+// issue's bound is the target area itself, 7.0 m, in every case from every start. Case 6 (30 deg
+// direction swings at 1 Hz) is the one that needs eq 20's sheet paid out (see
+// tests/control/position_keeping_test.cpp); the paper's 6.4 m is not met (docs/reproductions.md).
+TEST(PositionKeepingRepro, StaysWithinTheTargetAreaAfterEntryInEveryCase) {
+  double worst_all = 0.0, worst_settled = 0.0;
   for (const auto& run : runs()) {
     const double worst = run.figures.max_distance_after_entry_m;
     RecordProperty("case" + std::to_string(run.wind_case) + "_" + run.start + "_max_after_entry_m", fixed(worst));
     ASSERT_TRUE(std::isfinite(worst));
-    if (run.wind_case <= 5) {
-      EXPECT_LE(worst, 7.0) << "case " << run.wind_case << " " << run.start;
-      worst15 = std::max(worst15, worst);
-    } else {
-      worst6 = std::max(worst6, worst);
-    }
+    EXPECT_GT(worst, 0.0) << "case " << run.wind_case << " " << run.start;  // it entered
+    EXPECT_LE(worst, 7.0) << "case " << run.wind_case << " " << run.start;
+    worst_all = std::max(worst_all, worst);
+    // Once settled (10 s after entry), inside the paper's 6.4 m; measured 6.34 m at worst, so the
+    // bound leaves 0.06 m for a change in the plant or the integration to show itself.
+    EXPECT_LE(run.figures.max_distance_settled_m, 6.4) << "case " << run.wind_case << " " << run.start;
+    worst_settled = std::max(worst_settled, run.figures.max_distance_settled_m);
   }
-  RecordProperty("worst_cases_1_to_5_m", fixed(worst15));
-  RecordProperty("worst_case_6_m", fixed(worst6));
-  EXPECT_GT(worst6, 0.0);  // case 6 was run and entered
-  EXPECT_TRUE(std::isfinite(worst6));
+  RecordProperty("worst_m", fixed(worst_all));
+  RecordProperty("worst_settled_m", fixed(worst_settled));
 }
 
 // With the wind steady in direction (cases 1-3: along the east-west axis), the north and south

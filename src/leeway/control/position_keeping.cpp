@@ -77,9 +77,14 @@ boat::Command PositionKeeping::update(const boat::Observation& obs, double dt_s)
   if (d < p_.d_T_m) {
     // Step 4: inside the target area, face the wind and stay put.
     if (v > 0.0) {
-      theta_bar_ = upwind;                                                  // eq 19
-      sail = boom_side(psi_aw) * std::abs(kPi - std::abs(psi_aw));          // eq 20
-      sail = boom_side(psi_aw) * std::min(std::abs(sail), sail_limit(psi_aw, p_.sail));
+      theta_bar_ = upwind;  // eq 19
+      // Eq 20, the sail luffing at -sign(psi_aw) |pi - |psi_aw||, within eq 12. On a sheet it is
+      // the sheet paid out to delta_s,max: the wind then holds the sail at eq 20's angle at every
+      // instant. A sheet held at the angle of the last reading would instead hold the sail in
+      // whenever the wind veers off the bow before the next one, and drive the boat ahead.
+      sail = boom_side(psi_aw) * (p_.sail_actuator == SailActuator::kSheet
+                                      ? p_.sail.sail_max_rad
+                                      : sail_limit(psi_aw, p_.sail));
       branch_ = PositionBranch::kUpwindStop;
     } else {
       theta_bar_ = upwind - p_.delta_rad * core::sign(u);                  // eq 21

@@ -12,6 +12,11 @@
 
 namespace leeway::control {
 
+enum class SailActuator {
+  kSheet,  // the command is the sheet's limit |delta_s|; the wind sets the sail within it
+  kBoom,   // the command is the boom angle itself
+};
+
 struct PositionKeepingParams {
   double target_north_m = 0.0;  // p_T (m)
   double target_east_m = 0.0;
@@ -23,6 +28,10 @@ struct PositionKeepingParams {
   // The strategy steers by the true wind direction low-pass filtered with this time constant (s);
   // 0 uses each reading as it comes (docs/model-notes.md).
   double wind_filter_s = 0.0;
+  // How the boat takes the sail command: as a sheet that only limits how far the wind may push
+  // the sail out (paper 2's boat), or as a boom angle that a servo holds (paper 1's). It decides
+  // how eq 20's luffing sail is realised between control updates (docs/model-notes.md).
+  SailActuator sail_actuator = SailActuator::kSheet;
   RudderCourseParams rudder;
   SailAdaptiveParams sail;
 };

@@ -267,6 +267,11 @@ control::PositionKeepingParams read_position_keeping(TomlReader& r, const sim::B
   c.k_p = r.number("k_p", 1e-6, 1e3, "1/s^2", 1.0);
   c.k_v = r.number("k_v", 1e-6, 1e3, "1/s", 8.0);
   c.wind_filter_s = r.number("wind_filter_s", 0, 1000, "s", 0.0);
+  // Paper 2's boat sets its sail by a sheet, paper 1's by a boom servo.
+  const bool sheeted = std::holds_alternative<boat::melin3dof::Params>(plant);
+  c.sail_actuator = r.string("sail_actuator", {"sheet", "boom"}, sheeted ? "sheet" : "boom") == "sheet"
+                        ? control::SailActuator::kSheet
+                        : control::SailActuator::kBoom;
   c.rudder.rudder_max_rad = r.degrees("rudder_max_deg", 1, 90, 45.0);
   c.rudder.eps_theta_rad = r.degrees("eps_theta_deg", 0, 90, 22.5);
   c.sail.k_s = r.number("k_s", 0, 1e3, "rad s/m", 5.0);

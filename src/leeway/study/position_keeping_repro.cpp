@@ -112,15 +112,16 @@ void write_figures(const std::string& out_dir, const std::vector<KeepingRun>& ru
 }
 
 void write_table(std::ostream& out, const std::vector<KeepingRun>& runs, double bound) {
-  out << "| case | start | reached | time to reach (s) | max distance after entry (m) | mean distance after entry (m) | final distance (m) |\n"
-         "|---|---|---|---|---|---|---|\n";
+  out << fmt::format("| case | start | reached | time to reach (s) | max distance after entry (m) | max distance from {:g} s after entry (m) | mean distance after entry (m) | final distance (m) |\n"
+                     "|---|---|---|---|---|---|---|---|\n", kSettleAfterEntry_s);
   const KeepingRun* worst = nullptr;
   int reached = 0;
   for (const auto& r : runs) {
     const auto& f = r.figures;
-    fmt::print(out, "| {} | {} | {} | {} | {} | {} | {:.2f} |{}\n", r.wind_case == 0 ? std::string("4-DOF") : std::to_string(r.wind_case),
+    fmt::print(out, "| {} | {} | {} | {} | {} | {} | {} | {:.2f} |{}\n", r.wind_case == 0 ? std::string("4-DOF") : std::to_string(r.wind_case),
                r.start, f.reached ? "yes" : "no", f.reached ? fmt::format("{:.1f}", f.time_to_reach_s) : "-",
                f.reached ? fmt::format("{:.2f}", f.max_distance_after_entry_m) : "-",
+               f.reached ? fmt::format("{:.2f}", f.max_distance_settled_m) : "-",
                f.reached ? fmt::format("{:.2f}", f.mean_distance_after_entry_m) : "-", f.final_distance_m,
                r.failed ? " FAILED: " + r.failure : "");
     if (f.reached) {
@@ -137,6 +138,13 @@ void write_table(std::ostream& out, const std::vector<KeepingRun>& runs, double 
                  return r.figures.reached && r.figures.max_distance_after_entry_m <= bound;
                }),
                bound);
+  const auto settled = std::max_element(runs.begin(), runs.end(), [](const KeepingRun& a, const KeepingRun& b) {
+    return a.figures.max_distance_settled_m < b.figures.max_distance_settled_m;
+  });
+  if (worst)
+    fmt::print(out, "From {:g} s after entry on, the worst distance is {:.2f} m, from the {} start{}.\n",
+               kSettleAfterEntry_s, settled->figures.max_distance_settled_m, settled->start,
+               settled->wind_case ? fmt::format(" in case {}", settled->wind_case) : std::string());
   out << "\n";
 }
 
@@ -178,6 +186,8 @@ KeepingFigures keeping_figures(const sim::Recording& rec, double d_T_m) {
     }
     if (f.reached) {
       f.max_distance_after_entry_m = std::max(f.max_distance_after_entry_m, d);
+      if (row.obs.t_s >= f.time_to_reach_s + kSettleAfterEntry_s)
+        f.max_distance_settled_m = std::max(f.max_distance_settled_m, d);
       sum += d;
       ++n;
     }
@@ -252,6 +262,7 @@ PositionKeepingReproduction reproduce_position_keeping(const std::string& out_di
                                {"reached", f.reached},
                                {"time_to_reach_s", f.reached ? nlohmann::ordered_json(f.time_to_reach_s) : nlohmann::ordered_json()},
                                {"max_distance_after_entry_m", f.reached ? nlohmann::ordered_json(f.max_distance_after_entry_m) : nlohmann::ordered_json()},
+                               {"max_distance_settled_m", f.reached ? nlohmann::ordered_json(f.max_distance_settled_m) : nlohmann::ordered_json()},
                                {"mean_distance_after_entry_m", f.reached ? nlohmann::ordered_json(f.mean_distance_after_entry_m) : nlohmann::ordered_json()},
                                {"final_distance_m", f.final_distance_m},
                                {"status", r.failed ? "failed" : "ok"}});

@@ -31,9 +31,15 @@ struct KeepingFigures {
   bool reached = false;            // came within d_T of the target
   double time_to_reach_s = 0;      // first time within d_T (s)
   double max_distance_after_entry_m = 0;
+  // From kSettleAfterEntry_s after entry on: the boat crosses d_T at entry, so the maximum from
+  // entry is the entry distance itself (just under d_T) and cannot be set against the paper's
+  // 6.4 m; this one can (0 when the run ends first).
+  double max_distance_settled_m = 0;
   double mean_distance_after_entry_m = 0;
   double final_distance_m = 0;
 };
+
+inline constexpr double kSettleAfterEntry_s = 10.0;
 
 // Distance statistics of a recording against target (0, 0) and radius d_T.
 KeepingFigures keeping_figures(const sim::Recording& rec, double d_T_m);
