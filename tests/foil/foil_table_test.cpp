@@ -279,13 +279,13 @@ TEST(FoilTable, RejectsAsymmetricTableWhoseEndsDisagree) {
   error_of("alpha_deg,cl,cd\n-180,0.3,0.1\n0,0.3,0.02\n180,-0.3,0.1\n", "ends.csv");
 }
 
-TEST(FoilTable, Log10EntryPointAgrees) {
-  // at_log10(a, log10 Re) is at(a, Re) without the logarithm: identical up to the rounding of
-  // log10 (1e-15 relative in the weight, times O(1) coefficient steps).
+TEST(FoilTable, LnEntryPointAgrees) {
+  // at_ln(a, ln Re) is at(a, Re) without the logarithm: identical up to the rounding of ln
+  // (1e-15 relative in the weight, times O(1) coefficient steps).
   const FoilTable t = FoilTable::from_embedded(kNaca);
   for (double re : {1e3, 1e4, 3.3e4, 2.5e5, 8e5, 3e6, 1e7, 4e7}) {
     for (double a = -kPi; a < kPi; a += 0.0511) {
-      const Coefficients x = t.at(a, re), y = t.at_log10(a, std::log10(re));
+      const Coefficients x = t.at(a, re), y = t.at_ln(a, std::log(re));
       EXPECT_NEAR(x.cl, y.cl, 1e-13);
       EXPECT_NEAR(x.cd, y.cd, 1e-13);
     }

@@ -9,7 +9,7 @@
 namespace {
 
 using leeway::foil::ittc_friction;
-using leeway::foil::ittc_friction_log10;
+using leeway::foil::ittc_friction_ln;
 using leeway::foil::kMinFrictionReynolds;
 
 TEST(IttcFriction, HandValues) {
@@ -47,13 +47,17 @@ TEST(IttcFriction, DecreasingAndContinuous) {
   EXPECT_LT(ittc_friction(1.0001e5), ittc_friction(1e5));
 }
 
-TEST(IttcFriction, Log10FormAgrees) {
-  // The log10 entry point is the same line: equal to rounding of one log10 (1e-17 absolute on
-  // C_F ~ 5e-3), and clamped at log10 Rn = 5 the same way.
-  for (double rn = 1e5; rn < 1e10; rn *= 1.7)
-    EXPECT_NEAR(ittc_friction_log10(std::log10(rn)), ittc_friction(rn), 1e-17) << rn;
-  EXPECT_NEAR(ittc_friction_log10(6.0), 0.0046875, 1e-15);
-  for (double l : {-3.0, 0.0, 2.0, 4.999}) EXPECT_EQ(ittc_friction_log10(l), ittc_friction(1e5)) << l;
+TEST(IttcFriction, LnFormAgrees) {
+  // The ln entry point is the same line: equal to the rounding of one log and one division
+  // (1e-17 absolute on C_F ~ 5e-3), and clamped at Rn = 1e5 the same way. Against the printed
+  // log10 form, 0.075 / (log10 Rn - 2)^2, to the same rounding.
+  for (double rn = 1e5; rn < 1e10; rn *= 1.7) {
+    EXPECT_NEAR(ittc_friction_ln(std::log(rn)), ittc_friction(rn), 1e-17) << rn;
+    const double d = std::log10(rn) - 2.0;
+    EXPECT_NEAR(ittc_friction(rn), 0.075 / (d * d), 1e-17) << rn;
+  }
+  EXPECT_NEAR(ittc_friction_ln(std::log(1e6)), 0.0046875, 1e-15);
+  for (double l : {-3.0, 0.0, 2.0, 11.5}) EXPECT_EQ(ittc_friction_ln(l), ittc_friction(1e5)) << l;
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 namespace leeway::env {
 
 DirectionFlux::DirectionFlux(const DirectionFluxSynthesis& s, core::Rng& rng)
-    : grid_dt_s_(s.grid_dt_s) {
+    : inv_grid_dt_(1.0 / s.grid_dt_s) {
   if (!(s.grid_dt_s > 0) || !(s.duration_s >= 0) || s.noise_intensity < 0 || s.limit_rad < 0)
     throw core::InputError("direction flux: needs grid_dt_s > 0, duration_s >= 0, "
                            "noise_intensity >= 0 and limit >= 0");
@@ -23,7 +23,7 @@ DirectionFlux::DirectionFlux(const DirectionFluxSynthesis& s, core::Rng& rng)
 
 double DirectionFlux::operator()(double t_s) const {
   const double n1 = static_cast<double>(values_.size() - 1);
-  const double kt = std::clamp(t_s / grid_dt_s_, 0.0, n1);
+  const double kt = std::clamp(t_s * inv_grid_dt_, 0.0, n1);
   const std::size_t k = std::min(static_cast<std::size_t>(kt), values_.size() - 2);
   const double w = kt - static_cast<double>(k);
   return values_[k] + w * (values_[k + 1] - values_[k]);

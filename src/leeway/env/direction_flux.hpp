@@ -25,7 +25,7 @@ class DirectionFlux {
   bool empty() const { return values_.empty(); }
 
  private:
-  double grid_dt_s_ = 1.0;
+  double inv_grid_dt_ = 1.0;  // 1 / grid step: the lookup multiplies
   std::vector<double> values_;
 };
 

@@ -34,6 +34,7 @@ GustField::GustField(const GustSynthesis& s, core::Rng& rng) : synthesis_(s) {
     if (!(s.heights_m[j] > s.heights_m[j - 1]))
       throw core::InputError("gust synthesis: heights must increase strictly");
   if (s.heights_m.size() > 1) heights_ = core::Grid(s.heights_m, "gust synthesis heights");
+  inv_grid_dt_ = 1.0 / s.grid_dt_s;
   if (s.U_m10 <= 0.0) {  // no mean wind, no gusts
     n_times_ = 2;
     values_.assign(2 * s.heights_m.size(), 0.0);
@@ -65,7 +66,7 @@ GustField::GustField(const GustSynthesis& s, core::Rng& rng) : synthesis_(s) {
 
 double GustField::operator()(double t_s, double height_m) const {
   const std::size_t nz = synthesis_.heights_m.size();
-  double kt = std::clamp(t_s / synthesis_.grid_dt_s, 0.0, static_cast<double>(n_times_ - 1));
+  const double kt = std::clamp(t_s * inv_grid_dt_, 0.0, static_cast<double>(n_times_ - 1));
   const std::size_t k = std::min(static_cast<std::size_t>(kt), n_times_ - 2);
   const double wt = kt - static_cast<double>(k);
   const double* r0 = &values_[k * nz];

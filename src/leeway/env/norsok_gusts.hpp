@@ -42,6 +42,7 @@ class GustField {
  private:
   GustSynthesis synthesis_;
   core::Grid heights_;  // synthesis_.heights_m, for constant-time lookup (when more than one)
+  double inv_grid_dt_ = 0.0;  // 1 / grid_dt_s: the lookup multiplies
   std::size_t n_times_ = 0;
   std::vector<double> values_;  // values_[k * n_heights + j]: time k, height j
 };

@@ -43,7 +43,7 @@ class Foil {
   double chord_ = 0.0;
   double lift_scale_ = 1.0;      // eq 23's (1 + 2 / Asp_0) / (1 + 2 / Asp)
   double friction_scale_ = 0.0;  // eq 24's 2 (1 + 2 t/c), 0 without viscous drag
-  bool needs_reynolds_ = false;  // several Reynolds blocks or viscous drag: log10 Re is needed
+  bool needs_reynolds_ = false;  // several Reynolds blocks or viscous drag: ln Re is needed
 };
 
 // Lift and drag (N) of a foil of area A from its coefficients (paper 1, eqs 21-22).
@@ -59,11 +59,13 @@ inline LiftDrag lift_drag(const Coefficients& c, double rho, double area, double
 // Inline: called for every foil at every integration stage.
 inline Coefficients Foil::coefficients(double alpha_rad, double speed_mps,
                                        double kinematic_viscosity) const {
-  const double log10_re =
-      needs_reynolds_ ? std::log10(std::max(speed_mps * chord_ / kinematic_viscosity, 1.0)) : 0.0;
-  Coefficients c = table_.at_log10(alpha_rad, log10_re);
+  // The natural log: glibc's log10 is its log plus a rescaling, and the interpolation weights in
+  // ln Re and log10 Re are the same.
+  const double ln_re =
+      needs_reynolds_ ? std::log(std::max(speed_mps * chord_ / kinematic_viscosity, 1.0)) : 0.0;
+  Coefficients c = table_.at_ln(alpha_rad, ln_re);
   c.cl *= lift_scale_;
-  if (geometry_.viscous_drag) c.cd += friction_scale_ * ittc_friction_log10(log10_re);  // eq 24
+  if (geometry_.viscous_drag) c.cd += friction_scale_ * ittc_friction_ln(ln_re);  // eq 24
   return c;
 }
 

@@ -70,9 +70,9 @@ FoilTable FoilTable::from_csv(const core::CsvTable& csv) {
           t.reynolds_[b], s.cl.front(), s.cl.back()));
   }
   if (t.reynolds_.size() > 1) {
-    std::vector<double> log_re;
-    for (double r : t.reynolds_) log_re.push_back(std::log10(std::max(r, 1.0)));
-    t.log_reynolds_ = core::Grid(log_re, "foil table Re");
+    std::vector<double> ln_re;
+    for (double r : t.reynolds_) ln_re.push_back(std::log(std::max(r, 1.0)));
+    t.ln_reynolds_ = core::Grid(ln_re, "foil table Re");
   }
   t.shared_alpha_ = std::all_of(t.sections_.begin(), t.sections_.end(), [&](const Section& s) {
     return s.alpha_rad == t.sections_.front().alpha_rad;
@@ -85,7 +85,7 @@ FoilTable FoilTable::from_embedded(std::string_view path) {
 }
 
 Coefficients FoilTable::at(double alpha_rad, double reynolds) const {
-  return at_log10(alpha_rad, std::log10(std::max(reynolds, 1.0)));
+  return at_ln(alpha_rad, std::log(std::max(reynolds, 1.0)));
 }
 
 }  // namespace leeway::foil

@@ -30,8 +30,8 @@ class FoilTable {
   // Coefficients at angle of attack alpha (rad, any value: wrapped to [-pi, pi)) and Reynolds
   // number Re (clamped to the tabulated range, interpolated linearly in log10 Re).
   Coefficients at(double alpha_rad, double reynolds) const;
-  // The same from log10(Re), for callers that already have it.
-  Coefficients at_log10(double alpha_rad, double log10_reynolds) const;
+  // The same from ln(Re), for callers that already have it.
+  Coefficients at_ln(double alpha_rad, double ln_reynolds) const;
 
   bool symmetric() const { return symmetric_; }
   const std::vector<double>& reynolds_numbers() const { return reynolds_; }
@@ -47,7 +47,7 @@ class FoilTable {
   std::string source_;
   bool symmetric_ = true;
   std::vector<double> reynolds_;      // increasing; a single entry for Re-independent tables
-  core::Grid log_reynolds_;           // log10 of the above (when more than one)
+  core::Grid ln_reynolds_;            // ln of the above (when more than one)
   std::vector<Section> sections_;     // one per Reynolds number
   bool shared_alpha_ = false;         // every section has the same angles: locate once
 };
@@ -57,7 +57,7 @@ inline Coefficients FoilTable::section_at(const Section& s, std::size_t i, doubl
   return {s.cl[i] + w * (s.cl[i + 1] - s.cl[i]), s.cd[i] + w * (s.cd[i + 1] - s.cd[i])};
 }
 
-inline Coefficients FoilTable::at_log10(double alpha_rad, double log10_reynolds) const {
+inline Coefficients FoilTable::at_ln(double alpha_rad, double ln_reynolds) const {
   double a = core::wrap_pi(alpha_rad);
   double lift_sign = 1.0;
   if (symmetric_ && a < 0.0) {
@@ -73,7 +73,7 @@ inline Coefficients FoilTable::at_log10(double alpha_rad, double log10_reynolds)
   if (sections_.size() == 1) {
     c = at_section(0);
   } else {
-    const auto [b, w] = log_reynolds_.locate(log10_reynolds);
+    const auto [b, w] = ln_reynolds_.locate(ln_reynolds);
     Coefficients c0, c1;
     if (shared_alpha_) {
       const auto [i, wa] = sections_[b].alpha_rad.locate(a);

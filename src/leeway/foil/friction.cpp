@@ -6,7 +6,7 @@
 namespace leeway::foil {
 
 double ittc_friction(double reynolds) {
-  return ittc_friction_log10(std::log10(std::max(reynolds, kMinFrictionReynolds)));
+  return ittc_friction_ln(std::log(std::max(reynolds, kMinFrictionReynolds)));
 }
 
 }  // namespace leeway::foil

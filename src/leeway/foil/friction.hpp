@@ -14,9 +14,10 @@ inline constexpr double kMinFrictionReynolds = 1.0e5;
 
 // C_F(Rn) = 0.075 / (log10(Rn) - 2)^2, with Rn clamped below at kMinFrictionReynolds (-).
 double ittc_friction(double reynolds);
-// The same from log10(Rn), for callers that already have it.
-inline double ittc_friction_log10(double log10_reynolds) {
-  const double d = std::max(log10_reynolds, std::log10(kMinFrictionReynolds)) - 2.0;
+// The same from ln(Rn), for callers that already have it.
+inline double ittc_friction_ln(double ln_reynolds) {
+  constexpr double kLn10 = 2.302585092994045684;
+  const double d = std::max(ln_reynolds, std::log(kMinFrictionReynolds)) / kLn10 - 2.0;
   return 0.075 / (d * d);  // paper 1, eq 16
 }
 
