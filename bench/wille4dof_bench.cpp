@@ -51,7 +51,7 @@ void BM_Rk4StepWithGusts(benchmark::State& state) {
   const auto env = gusty_wind(200.0, state.range(0) != 0);
   const boat::Command c{0.02, -0.2};
   const auto rhs = [&](double t, const boat::wille4dof::State& x) {
-    return boat::wille4dof::deriv(m, x, c, env.sample(t, boat::wille4dof::wind_height(m, x)));
+    return boat::wille4dof::deriv(m, x, c, env, t);  // as the simulation integrates
   };
   boat::wille4dof::State s = kSailing;
   long k = 0;

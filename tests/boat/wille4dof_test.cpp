@@ -327,3 +327,30 @@ TEST(Wille4DofCheck, DivergenceIsNamedAsSuch) {
 }
 }  // namespace
 }  // namespace leeway
+
+namespace leeway {
+namespace {
+
+// The derivative the simulation integrates samples the environment itself, at h1 cos(phi)
+// (eq 42): it is the derivative at that sample, bit for bit, in gusts, a wandering direction
+// and a current, heeled to either side.
+TEST(Wille4dof, DerivInTheEnvironmentSamplesAtTheSailHeight) {
+  const auto& m = paper1_boat();
+  env::NorsokWindParams w;
+  w.U_m10 = 8.0;
+  w.from_rad = deg2rad(300.0);
+  w.direction_noise = deg2rad(1.0);
+  const env::Environment env(w, {0.4, deg2rad(70.0)}, 50.0, boat::wille4dof::wind_heights(m), 3);
+  for (double phi : {-0.4, 0.0, 0.25}) {
+    const State s{1.0, -2.0, phi, 0.7, 2.4, -0.1, 0.05, 0.02, 0.03, -0.3};
+    for (double t : {0.0, 3.217, 41.5}) {
+      const auto want = boat::wille4dof::deriv(m, s, {0.03, -0.3},
+                                               env.sample(t, boat::wille4dof::wind_height(m, s)));
+      const auto got = boat::wille4dof::deriv(m, s, {0.03, -0.3}, env, t);
+      EXPECT_EQ(core::to_array(got), core::to_array(want)) << phi << " " << t;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace leeway

@@ -21,7 +21,7 @@ struct Model {
 struct State {
   double x, v;
 };
-State deriv(const Model& m, const State& s, const boat::Command& c, const env::EnvSample&) {
+State deriv(const Model& m, const State& s, const boat::Command& c, const env::Environment&, double) {
   if (s.x > m.nan_beyond) return {std::nan(""), 0.0};
   return {s.v, m.a + c.rudder_rad};
 }

@@ -89,6 +89,10 @@ StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvS
   return d;
 }
 
+StateDot deriv(const Model& m, const State& s, const Command& c, const env::Environment& env, double t) {
+  return deriv(m, s, c, env.sample(t, wind_height(m, s)));
+}
+
 double wind_height(const Model& m, const State&) { return m.params().wind_height_m; }
 
 std::vector<double> wind_heights(const Model& m) { return {m.params().wind_height_m}; }

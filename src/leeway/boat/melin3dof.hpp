@@ -80,6 +80,8 @@ class Model {
 Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSample& e);
 // Eqs 1-6; a current (not in the paper) carries the boat: position rates add it.
 StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvSample& e);
+// The same in the environment at time t, sampled at wind_height (what the simulation integrates).
+StateDot deriv(const Model& m, const State& s, const Command& c, const env::Environment& env, double t);
 double wind_height(const Model& m, const State& s);
 std::vector<double> wind_heights(const Model& m);
 // What the sensors report, with command c in force: the rudder where c puts it, the sail where

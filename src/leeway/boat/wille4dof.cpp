@@ -228,12 +228,22 @@ Vec4 hull_damping(const Model& m, const Vec2& nu_r, double p, double r) {
   return D_l_nu + Vec4{D_qX, cf.Y, D_qK, cf.N};                       // eq 12
 }
 
-Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
+namespace {
+
+// Each attitude angle's trigonometry once, for the wind's height, the current, the wind, eq 4
+// and eq 20.
+struct Attitude {
+  double cos_psi, sin_psi, cos_phi, sin_phi;
+};
+Attitude attitude(const State& s) {
+  return {std::cos(s.psi), std::sin(s.psi), std::cos(s.phi), std::sin(s.phi)};
+}
+
+Forces forces_at(const Model& m, const State& s, const Command& c, const env::EnvSample& e,
+                 const Attitude& a) {
   const Params& P = m.params();
   Forces f;
-  // Each angle's trigonometry once, for the current, the wind, eq 4 and eq 20.
-  const double cos_psi = std::cos(s.psi), sin_psi = std::sin(s.psi);
-  const double cos_phi = std::cos(s.phi), sin_phi = std::sin(s.phi);
+  const double cos_psi = a.cos_psi, sin_psi = a.sin_psi, cos_phi = a.cos_phi, sin_phi = a.sin_phi;
   f.cos_phi = cos_phi;
   f.J << cos_psi, -sin_psi * cos_phi, sin_psi, cos_psi * cos_phi;  // eq 6
   const Eigen::Matrix2d J_T = f.J.transpose();
@@ -250,9 +260,8 @@ Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSa
   return f;
 }
 
-StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
+StateDot deriv_from(const Model& m, const State& s, const Command& c, const Forces& f) {
   const Params& P = m.params();
-  const Forces f = forces(m, s, c, e);
   // Eq 3 with nu_r_dot = nu_dot (constant current): (M_RB + M_A) nu_dot = total.
   const Vec4 nu_dot = m.mass_inverse() * f.total();
   const Vec2 eta_dot = f.J * Vec2{s.u, s.v};  // eq 4
@@ -268,6 +277,22 @@ StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvS
   d.sigma = actuator::FirstOrderLag{P.T_sigma, P.sigma_sat}.rate(s.sigma, c.rudder_rad);
   d.lambda = f.lambda_dot;
   return d;
+}
+
+}  // namespace
+
+Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
+  return forces_at(m, s, c, e, attitude(s));
+}
+
+StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
+  return deriv_from(m, s, c, forces(m, s, c, e));
+}
+
+StateDot deriv(const Model& m, const State& s, const Command& c, const env::Environment& env, double t) {
+  const Attitude a = attitude(s);
+  const env::EnvSample e = env.sample(t, m.params().h1 * a.cos_phi);  // eq 42, as wind_height
+  return deriv_from(m, s, c, forces_at(m, s, c, e, a));
 }
 
 double wind_height(const Model& m, const State& s) { return m.params().h1 * std::cos(s.phi); }

@@ -157,6 +157,10 @@ Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSa
 
 // The state's time derivative: eq 3 solved for nu_dot, eq 4, and the actuator lags.
 StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvSample& e);
+// The same in the environment at time t, sampled where the sail takes its wind (eq 42): what
+// the simulation integrates. The trigonometry of the attitude serves both the sampling height
+// and the forces.
+StateDot deriv(const Model& m, const State& s, const Command& c, const env::Environment& env, double t);
 
 // Height above the sea at which the sail takes its wind: h1 cos(phi) (eq 42).
 double wind_height(const Model& m, const State& s);

@@ -39,7 +39,9 @@ inline GridPosition Grid::locate(double x) const {
   const std::size_t n = x_.size();
   if (!(x > x_.front())) return {0, 0.0};
   if (x >= x_.back()) return {n - 2, 1.0};
-  const auto k = static_cast<std::size_t>((x - x_.front()) * inv_bucket_width_);
+  // x is inside the grid here, so the bucket index is non-negative; a signed conversion is one
+  // instruction, an unsigned one a branch.
+  const auto k = static_cast<std::size_t>(static_cast<std::ptrdiff_t>((x - x_.front()) * inv_bucket_width_));
   std::size_t i = bucket_segment_[std::min(k, bucket_segment_.size() - 1)];
   // Bucket edges and the bucket index round differently: the scan may need to go either way.
   while (i > 0 && x < x_[i]) --i;

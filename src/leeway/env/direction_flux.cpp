@@ -24,7 +24,8 @@ DirectionFlux::DirectionFlux(const DirectionFluxSynthesis& s, core::Rng& rng)
 double DirectionFlux::operator()(double t_s) const {
   const double n1 = static_cast<double>(values_.size() - 1);
   const double kt = std::clamp(t_s * inv_grid_dt_, 0.0, n1);
-  const std::size_t k = std::min(static_cast<std::size_t>(kt), values_.size() - 2);
+  // kt >= 0 after the clamp: the signed conversion is one instruction
+  const std::size_t k = std::min(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(kt)), values_.size() - 2);
   const double w = kt - static_cast<double>(k);
   return values_[k] + w * (values_[k + 1] - values_[k]);
 }

@@ -1,7 +1,8 @@
 #pragma once
 // The simulation loop: fixed-step RK4 on the boat's state, the controller at its own rate with a
 // zero-order hold, the environment sampled at every integration stage, and a guard on every step.
-// Works for any boat whose namespace provides deriv, observe, wind_height and check. The
+// Works for any boat whose namespace provides deriv (in an environment at a time), observe,
+// wind_height and check. The
 // controller sees the observation taken with the command in force until then.
 
 #include <cmath>
@@ -49,7 +50,7 @@ RunResult<State> simulate(const Model& model, const State& x0, Ctl& controller,
   State x = x0;
   boat::Command command;
   const auto rhs = [&](double t, const State& s) {
-    return deriv(model, s, command, env.sample(t, wind_height(model, s)));
+    return deriv(model, s, command, env, t);
   };
   auto fail = [&](double t, std::string why) {
     result.failed = true;
