@@ -42,7 +42,8 @@ inline GridPosition Grid::locate(double x) const {
   // x is inside the grid here, so the bucket index is non-negative; a signed conversion is one
   // instruction, an unsigned one a branch.
   const auto k = static_cast<std::size_t>(static_cast<std::ptrdiff_t>((x - x_.front()) * inv_bucket_width_));
-  std::size_t i = bucket_segment_[std::min(k, bucket_segment_.size() - 1)];
+  // x < x_.back(), so k <= the bucket count, the last entry of bucket_segment_.
+  std::size_t i = bucket_segment_[k];
   // Bucket edges and the bucket index round differently: the scan may need to go either way.
   while (i > 0 && x < x_[i]) --i;
   while (i + 2 < n && x >= x_[i + 1]) ++i;
