@@ -82,7 +82,7 @@ std::vector<SweepRun> run_sweep(const std::string& scenario,
   for (const auto& c : combos) {
     auto overrides = base_overrides;
     overrides.insert(overrides.end(), c.begin(), c.end());
-    runs.push_back({c, io::load_scenario(scenario, overrides), {}, {}});
+    runs.push_back({c, io::load_scenario(scenario, overrides), {}, {}, {}});
   }
   const auto run_one = [](SweepRun& r) {
     try {
