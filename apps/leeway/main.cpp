@@ -1,6 +1,5 @@
 // The leeway command line. No physics here: it loads, runs and writes through the library.
 
-#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -107,10 +106,7 @@ int reproduce_position_keeping(const std::string& out_dir, const std::vector<std
       fmt::print("  worst distance after entry {:.2f} m ({}start {}){}\n", worst->figures.max_distance_after_entry_m,
                  worst->wind_case ? fmt::format("case {}, ", worst->wind_case) : std::string(), worst->start,
                  set == &repro.paper ? "; paper: under 6.4 m" : "");
-    const auto settled = std::max_element(set->begin(), set->end(), [](const auto& a, const auto& b) {
-      return a.figures.max_distance_settled_m < b.figures.max_distance_settled_m;
-    });
-    if (worst)
+    if (const auto* settled = leeway::study::worst_settled(*set))
       fmt::print("  from {:g} s after entry on: {:.2f} m ({}start {})\n", leeway::study::kSettleAfterEntry_s,
                  settled->figures.max_distance_settled_m,
                  settled->wind_case ? fmt::format("case {}, ", settled->wind_case) : std::string(), settled->start);

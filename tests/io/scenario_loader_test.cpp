@@ -212,20 +212,35 @@ TEST(ScenarioLoader, ScriptedWindAmplitudeAboveMeanIsRejected) {
 }
 
 // Position keeping's sail actuator: a sheet on paper 2's boat, a boom on paper 1's, unless the
-// scenario says otherwise; anything else is named with its line and the allowed values.
+// scenario says otherwise; a value outside the two, or a sheet on paper 1's boat (which has
+// none), is named with its file, line and the allowed values.
+const char* kKeeping3dof =
+    "[boat]\nmodel = \"melin3dof\"\npreset = \"viel2018\"\n"
+    "[wind]\nmodel = \"scripted\"\nspeed_mps = 10\nfrom_deg = 270\n"
+    "[controller]\ntype = \"position_keeping\"\n";
+const char* kKeeping4dof =
+    "[wind]\nspeed_10m_mps = 5\nfrom_deg = 270\n"
+    "[controller]\ntype = \"position_keeping\"\nturning_radius_m = 6.45\nd_T_m = 13\nd_M_m = 26\n";
+
 TEST(ScenarioLoader, PositionKeepingSailActuatorDefaultsFromTheBoat) {
   const auto actuator = [](const sim::Scenario& sc) {
     return std::get<control::PositionKeepingParams>(sc.controller).sail_actuator;
   };
-  EXPECT_EQ(actuator(io::load_scenario("position_keeping")), control::SailActuator::kSheet);
-  EXPECT_EQ(actuator(io::load_scenario("station_keeping_4dof")), control::SailActuator::kBoom);
-  EXPECT_EQ(actuator(io::load_scenario("position_keeping", {"controller.sail_actuator=boom"})),
+  EXPECT_EQ(actuator(parse_scenario(kKeeping3dof, "test.toml")), control::SailActuator::kSheet);
+  EXPECT_EQ(actuator(parse_scenario(kKeeping4dof, "test.toml")), control::SailActuator::kBoom);
+  EXPECT_EQ(actuator(parse_scenario(kKeeping3dof, "test.toml", {"controller.sail_actuator=boom"})),
             control::SailActuator::kBoom);
-  const std::string msg = input_error(
-      [] { io::load_scenario("position_keeping", {"controller.sail_actuator=winch"}); });
-  EXPECT_TRUE(Contains(msg, "controller.sail_actuator"));
-  EXPECT_TRUE(Contains(msg, "winch"));
-  EXPECT_TRUE(Contains(msg, "sheet"));
+  const std::string bad =
+      parse_error(std::string(kKeeping3dof) + "sail_actuator = \"winch\"\n");
+  EXPECT_TRUE(Contains(bad, "test.toml:10:"));
+  EXPECT_TRUE(Contains(bad, "controller.sail_actuator"));
+  EXPECT_TRUE(Contains(bad, "winch"));
+  EXPECT_TRUE(Contains(bad, "\"sheet\", \"boom\""));
+  const std::string no_sheet =
+      parse_error(std::string(kKeeping4dof) + "sail_actuator = \"sheet\"\n");
+  EXPECT_TRUE(Contains(no_sheet, "test.toml:9:"));
+  EXPECT_TRUE(Contains(no_sheet, "wille4dof"));
+  EXPECT_TRUE(Contains(no_sheet, "boom"));
 }
 
 // ---------------------------------------------------------------------------------------------

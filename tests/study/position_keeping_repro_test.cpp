@@ -59,7 +59,7 @@ TEST(PositionKeepingRepro, KeepingFiguresOfAHandMadeRecording) {
   EXPECT_DOUBLE_EQ(f.max_distance_after_entry_m, 7.5);
   EXPECT_DOUBLE_EQ(f.mean_distance_after_entry_m, (6.0 + 7.5 + 5.0 + 2.0) / 4.0);
   EXPECT_DOUBLE_EQ(f.final_distance_m, 2.0);
-  EXPECT_EQ(f.max_distance_settled_m, 0.0);  // the recording ends within 10 s of entry
+  EXPECT_FALSE(f.settled);  // the recording ends within 10 s of entry: nothing measured
   // Rows from 10 s after entry on: entry at 2 s, so 12 s (5 m) and 13 s (1 m) count, 11 s does not.
   sim::Recording longer = rec;
   for (auto [t, d] : {std::pair{11.0, 6.5}, {12.0, 5.0}, {13.0, 1.0}}) {
@@ -68,7 +68,9 @@ TEST(PositionKeepingRepro, KeepingFiguresOfAHandMadeRecording) {
     r.obs.north_m = d;
     longer.rows.push_back(r);
   }
-  EXPECT_DOUBLE_EQ(study::keeping_figures(longer, 7.0).max_distance_settled_m, 5.0);
+  const auto g = study::keeping_figures(longer, 7.0);
+  EXPECT_TRUE(g.settled);
+  EXPECT_DOUBLE_EQ(g.max_distance_settled_m, 5.0);
   const auto never = study::keeping_figures(rec, 1.0);
   EXPECT_FALSE(never.reached);
   EXPECT_EQ(never.max_distance_after_entry_m, 0.0);
@@ -116,6 +118,7 @@ TEST(PositionKeepingRepro, StaysWithinTheTargetAreaAfterEntryInEveryCase) {
     worst_all = std::max(worst_all, worst);
     // Once settled (10 s after entry), inside the paper's 6.4 m; measured 6.34 m at worst, so the
     // bound leaves 0.06 m for a change in the plant or the integration to show itself.
+    ASSERT_TRUE(run.figures.settled) << "case " << run.wind_case << " " << run.start;
     EXPECT_LE(run.figures.max_distance_settled_m, 6.4) << "case " << run.wind_case << " " << run.start;
     worst_settled = std::max(worst_settled, run.figures.max_distance_settled_m);
   }

@@ -30,7 +30,8 @@ struct PositionKeepingParams {
   double wind_filter_s = 0.0;
   // How the boat takes the sail command: as a sheet that only limits how far the wind may push
   // the sail out (paper 2's boat), or as a boom angle that a servo holds (paper 1's). It decides
-  // how eq 20's luffing sail is realised between control updates (docs/model-notes.md).
+  // how eq 20's luffing sail is realised between control updates (docs/model-notes.md). The
+  // default is paper 2's; the scenario loader sets it from the boat.
   SailActuator sail_actuator = SailActuator::kSheet;
   RudderCourseParams rudder;
   SailAdaptiveParams sail;

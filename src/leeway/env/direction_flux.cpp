@@ -23,8 +23,8 @@ DirectionFlux::DirectionFlux(const DirectionFluxSynthesis& s, core::Rng& rng)
 
 double DirectionFlux::operator()(double t_s) const {
   const double n1 = static_cast<double>(values_.size() - 1);
-  const double kt = std::clamp(t_s * inv_grid_dt_, 0.0, n1);
-  // kt >= 0 after the clamp: the signed conversion is one instruction
+  // NaN fails the first test and lands at 0, so the conversion below only sees [0, n - 1].
+  const double kt = !(t_s > 0.0) ? 0.0 : std::min(t_s * inv_grid_dt_, n1);
   const std::size_t k = std::min(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(kt)), values_.size() - 2);
   const double w = kt - static_cast<double>(k);
   return values_[k] + w * (values_[k + 1] - values_[k]);

@@ -66,8 +66,8 @@ GustField::GustField(const GustSynthesis& s, core::Rng& rng) : synthesis_(s) {
 
 double GustField::operator()(double t_s, double height_m) const {
   const std::size_t nz = synthesis_.heights_m.size();
-  const double kt = std::clamp(t_s * inv_grid_dt_, 0.0, static_cast<double>(n_times_ - 1));
-  // kt >= 0 after the clamp: the signed conversion is one instruction
+  // NaN fails the first test and lands at 0, so the conversion below only sees [0, n - 1].
+  const double kt = !(t_s > 0.0) ? 0.0 : std::min(t_s * inv_grid_dt_, static_cast<double>(n_times_ - 1));
   const std::size_t k = std::min(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(kt)), n_times_ - 2);
   const double wt = kt - static_cast<double>(k);
   const double* r0 = &values_[k * nz];

@@ -21,5 +21,4 @@ inline double ittc_friction_ln(double ln_reynolds) {
   return 0.075 / (d * d);  // paper 1, eq 16
 }
 
-
 }  // namespace leeway::foil

@@ -267,11 +267,18 @@ control::PositionKeepingParams read_position_keeping(TomlReader& r, const sim::B
   c.k_p = r.number("k_p", 1e-6, 1e3, "1/s^2", 1.0);
   c.k_v = r.number("k_v", 1e-6, 1e3, "1/s", 8.0);
   c.wind_filter_s = r.number("wind_filter_s", 0, 1000, "s", 0.0);
-  // Paper 2's boat sets its sail by a sheet, paper 1's by a boom servo.
+  // Paper 2's boat sets its sail by a sheet, paper 1's by a boom servo. On paper 2's boat "boom"
+  // sends eq 20's angle itself as the sheet (the held sheet of docs/model-notes.md, kept for
+  // comparison); paper 1's boat has no sheet to pay out.
   const bool sheeted = std::holds_alternative<boat::melin3dof::Params>(plant);
   c.sail_actuator = r.string("sail_actuator", {"sheet", "boom"}, sheeted ? "sheet" : "boom") == "sheet"
                         ? control::SailActuator::kSheet
                         : control::SailActuator::kBoom;
+  if (!sheeted && c.sail_actuator == control::SailActuator::kSheet)
+    throw core::InputError(fmt::format(
+        "{}: controller.sail_actuator = \"sheet\" is not allowed for boat.model = \"wille4dof\": "
+        "paper 1's boom is set by a servo (give \"boom\")",
+        where(r.node("sail_actuator")->source())));
   c.rudder.rudder_max_rad = r.degrees("rudder_max_deg", 1, 90, 45.0);
   c.rudder.eps_theta_rad = r.degrees("eps_theta_deg", 0, 90, 22.5);
   c.sail.k_s = r.number("k_s", 0, 1e3, "rad s/m", 5.0);

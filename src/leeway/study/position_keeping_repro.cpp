@@ -121,7 +121,7 @@ void write_table(std::ostream& out, const std::vector<KeepingRun>& runs, double 
     fmt::print(out, "| {} | {} | {} | {} | {} | {} | {} | {:.2f} |{}\n", r.wind_case == 0 ? std::string("4-DOF") : std::to_string(r.wind_case),
                r.start, f.reached ? "yes" : "no", f.reached ? fmt::format("{:.1f}", f.time_to_reach_s) : "-",
                f.reached ? fmt::format("{:.2f}", f.max_distance_after_entry_m) : "-",
-               f.reached ? fmt::format("{:.2f}", f.max_distance_settled_m) : "-",
+               f.settled ? fmt::format("{:.2f}", f.max_distance_settled_m) : "-",
                f.reached ? fmt::format("{:.2f}", f.mean_distance_after_entry_m) : "-", f.final_distance_m,
                r.failed ? " FAILED: " + r.failure : "");
     if (f.reached) {
@@ -138,13 +138,13 @@ void write_table(std::ostream& out, const std::vector<KeepingRun>& runs, double 
                  return r.figures.reached && r.figures.max_distance_after_entry_m <= bound;
                }),
                bound);
-  const auto settled = std::max_element(runs.begin(), runs.end(), [](const KeepingRun& a, const KeepingRun& b) {
-    return a.figures.max_distance_settled_m < b.figures.max_distance_settled_m;
-  });
-  if (worst)
-    fmt::print(out, "From {:g} s after entry on, the worst distance is {:.2f} m, from the {} start{}.\n",
+  if (const KeepingRun* settled = worst_settled(runs))
+    fmt::print(out, "From {:g} s after entry on, the worst distance is {:.2f} m, from the {} start{}{}.\n",
                kSettleAfterEntry_s, settled->figures.max_distance_settled_m, settled->start,
-               settled->wind_case ? fmt::format(" in case {}", settled->wind_case) : std::string());
+               settled->wind_case ? fmt::format(" in case {}", settled->wind_case) : std::string(),
+               std::all_of(runs.begin(), runs.end(), [](const KeepingRun& r) { return r.figures.settled; })
+                   ? ""
+                   : " (runs that entered too late to settle are left out)");
   out << "\n";
 }
 
@@ -174,6 +174,14 @@ void write_report(const std::string& path, const std::vector<KeepingRun>& runs,
 
 }  // namespace
 
+const KeepingRun* worst_settled(const std::vector<KeepingRun>& runs) {
+  const KeepingRun* worst = nullptr;
+  for (const auto& r : runs)
+    if (r.figures.settled && (!worst || r.figures.max_distance_settled_m > worst->figures.max_distance_settled_m))
+      worst = &r;
+  return worst;
+}
+
 KeepingFigures keeping_figures(const sim::Recording& rec, double d_T_m) {
   KeepingFigures f;
   double sum = 0.0;
@@ -186,8 +194,11 @@ KeepingFigures keeping_figures(const sim::Recording& rec, double d_T_m) {
     }
     if (f.reached) {
       f.max_distance_after_entry_m = std::max(f.max_distance_after_entry_m, d);
-      if (row.obs.t_s >= f.time_to_reach_s + kSettleAfterEntry_s)
+      // Times are t0 + k dt: a hair of tolerance so the row 10 s after entry always counts.
+      if (row.obs.t_s >= f.time_to_reach_s + kSettleAfterEntry_s - 1e-9) {
+        f.settled = true;
         f.max_distance_settled_m = std::max(f.max_distance_settled_m, d);
+      }
       sum += d;
       ++n;
     }
@@ -262,7 +273,7 @@ PositionKeepingReproduction reproduce_position_keeping(const std::string& out_di
                                {"reached", f.reached},
                                {"time_to_reach_s", f.reached ? nlohmann::ordered_json(f.time_to_reach_s) : nlohmann::ordered_json()},
                                {"max_distance_after_entry_m", f.reached ? nlohmann::ordered_json(f.max_distance_after_entry_m) : nlohmann::ordered_json()},
-                               {"max_distance_settled_m", f.reached ? nlohmann::ordered_json(f.max_distance_settled_m) : nlohmann::ordered_json()},
+                               {"max_distance_settled_m", f.settled ? nlohmann::ordered_json(f.max_distance_settled_m) : nlohmann::ordered_json()},
                                {"mean_distance_after_entry_m", f.reached ? nlohmann::ordered_json(f.mean_distance_after_entry_m) : nlohmann::ordered_json()},
                                {"final_distance_m", f.final_distance_m},
                                {"status", r.failed ? "failed" : "ok"}});

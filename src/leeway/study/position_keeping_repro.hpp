@@ -33,7 +33,8 @@ struct KeepingFigures {
   double max_distance_after_entry_m = 0;
   // From kSettleAfterEntry_s after entry on: the boat crosses d_T at entry, so the maximum from
   // entry is the entry distance itself (just under d_T) and cannot be set against the paper's
-  // 6.4 m; this one can (0 when the run ends first).
+  // 6.4 m; this one can. `settled` is false when the run ends first (nothing measured).
+  bool settled = false;
   double max_distance_settled_m = 0;
   double mean_distance_after_entry_m = 0;
   double final_distance_m = 0;
@@ -55,6 +56,9 @@ struct KeepingRun {
   std::string failure;
   sim::Recording recording;
 };
+
+// The run with the largest distance once settled, among those that settled; null if none did.
+const KeepingRun* worst_settled(const std::vector<KeepingRun>& runs);
 
 // The built-in scenario `scenario` (position_keeping or a variant) for every case and start;
 // `overrides` apply to all runs.
