@@ -243,6 +243,27 @@ TEST(ScenarioLoader, PositionKeepingSailActuatorDefaultsFromTheBoat) {
   EXPECT_TRUE(Contains(no_sheet, "boom"));
 }
 
+// 1000 midpoint gust lines over (0, 0.4] Hz change sign after 2500 s: a longer run gets more
+// lines by default (ceil(duration x f_max)), and too few given explicitly is an error that says
+// how many are needed.
+TEST(ScenarioLoader, GustLinesCoverTheRun) {
+  EXPECT_EQ(norsok(parse_scenario(kMinimal, "test.toml")).gust_frequencies, 1000);
+  EXPECT_EQ(norsok(parse_scenario(kMinimal, "test.toml", {"run.duration_s=3600"})).gust_frequencies, 1440);
+  EXPECT_EQ(norsok(parse_scenario(kMinimal, "test.toml", {"run.duration_s=3600", "wind.gust_f_max_hz=0.2"}))
+                .gust_frequencies,
+            1000);
+  const std::string msg = parse_error(
+      "[run]\nduration_s = 3600\n[wind]\nspeed_10m_mps = 6\nfrom_deg = 90\ngust_frequencies = 1200\n"
+      "[controller]\ntype = \"open_loop\"\n");
+  EXPECT_TRUE(Contains(msg, "test.toml:6:"));
+  EXPECT_TRUE(Contains(msg, "wind.gust_frequencies = 1200"));
+  EXPECT_TRUE(Contains(msg, "3000 s"));
+  EXPECT_TRUE(Contains(msg, "at least 1440"));
+  // Without gusts the number of lines does not matter.
+  EXPECT_NO_THROW(parse_scenario(kMinimal, "test.toml",
+                                 {"run.duration_s=3600", "wind.gusts=false", "wind.gust_frequencies=10"}));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Unknown keys.
 

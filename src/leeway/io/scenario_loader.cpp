@@ -1,5 +1,7 @@
 #include "leeway/io/scenario_loader.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 #include <fstream>
@@ -177,7 +179,23 @@ sim::InitialConditions read_initial(TomlReader r) {
   return ic;
 }
 
-env::WindParams read_wind(TomlReader r) {
+// Gusts from N midpoint lines in (0, f_max] change sign after N / f_max seconds
+// (U(t + N/f_max) = -U(t)): a run must end before that. Absent, N grows to fit the run.
+int gust_lines(TomlReader& r, double f_max_hz, double duration_s) {
+  constexpr long long kDefault = 1000, kMax = 100000;
+  const long long needed = static_cast<long long>(std::ceil(duration_s * f_max_hz));
+  if (!r.node("gust_frequencies")) return static_cast<int>(std::min(std::max(kDefault, needed), kMax));
+  const long long n = r.integer("gust_frequencies", 1, kMax);
+  if (n < needed)
+    throw core::InputError(fmt::format(
+        "{}: wind.gust_frequencies = {} is too few for run.duration_s = {} s: with gust_f_max_hz = {} "
+        "the gust record changes sign after {} / {} = {:g} s; give at least {} (up to {})",
+        where(r.node("gust_frequencies")->source()), n, duration_s, f_max_hz, n, f_max_hz,
+        static_cast<double>(n) / f_max_hz, needed, kMax));
+  return static_cast<int>(n);
+}
+
+env::WindParams read_wind(TomlReader r, double duration_s) {
   const std::string model = r.string("model", {"norsok", "scripted"}, "norsok");
   env::WindParams out;
   if (model == "norsok") {
@@ -185,8 +203,9 @@ env::WindParams read_wind(TomlReader r) {
     w.U_m10 = r.number("speed_10m_mps", 0, 40, "m/s");
     w.from_rad = r.degrees("from_deg", -360, 360);
     w.gusts = r.boolean("gusts", true);
-    w.gust_frequencies = static_cast<int>(r.integer("gust_frequencies", 1, 100000, 1000));
     w.gust_f_max_hz = r.number("gust_f_max_hz", 0.01, 5, "Hz", 0.4);
+    w.gust_frequencies = w.gusts ? gust_lines(r, w.gust_f_max_hz, duration_s)
+                                 : static_cast<int>(r.integer("gust_frequencies", 1, 100000, 1000));
     w.direction_noise = r.degrees("direction_noise_deg_per_sqrt_s", 0, 10, 0.0);
     w.direction_limit_rad = r.degrees("direction_limit_deg", 0, 45, 5.0);
     out = w;
@@ -385,7 +404,7 @@ sim::Scenario parse_scenario(std::string_view text, const std::string& source,
     sc.boat = read_boat(std::move(boat_table), sc.boat_preset);
   }
   sc.initial = read_initial(r.table("initial"));
-  sc.wind = read_wind(r.table("wind", true));
+  sc.wind = read_wind(r.table("wind", true), sc.run.duration_s);
   sc.current = read_current(r.table("current"));
   sc.controller = read_controller(r.table("controller", true), sc.boat);
   r.reject_unknown();
