@@ -7,6 +7,7 @@
 
 #include "leeway/actuator/first_order_lag.hpp"
 #include "leeway/core/angles.hpp"
+#include "leeway/core/atan2.hpp"
 #include "leeway/core/csv_table.hpp"
 #include "leeway/core/embedded_files.hpp"
 #include "leeway/core/error.hpp"
@@ -156,7 +157,7 @@ FoilLoad sail_load_body(const Model& m, const State& s, double lambda_dot, const
                     Vec2{lambda_dot * P.l2 * sl, -lambda_dot * P.l2 * cl};  // eq 26
   FoilLoad L;
   L.V = V_ws.norm();
-  L.beta = std::atan2(V_ws.y(), V_ws.x());               // eq 27
+  L.beta = core::fast_atan2(V_ws.y(), V_ws.x());         // eq 27
   L.alpha = core::wrap_pi(L.beta - s.lambda + core::kPi);  // eq 28
   const auto c = m.sail().coefficients(L.alpha, L.V, P.nu_a);
   const auto ld = foil::lift_drag(c, P.rho_a, P.A_s, L.V);  // eqs 21-22
@@ -179,7 +180,7 @@ FoilLoad underwater_load(const Model& m, const foil::Foil& foil, double area, co
   const Vec2 V = -nu_r - Vec2{0.0, -s.r * l - s.p * h};  // eqs 30, 34
   FoilLoad L;
   L.V = V.norm();
-  L.beta = std::atan2(V.y(), V.x());                                 // eq 31
+  L.beta = core::fast_atan2(V.y(), V.x());                           // eq 31
   L.alpha = core::wrap_pi(-L.beta + deflection + core::kPi);         // eqs 32, 35
   const auto c = foil.coefficients(L.alpha, L.V, P.nu_w);
   const auto ld = foil::lift_drag(c, P.rho_w, area, L.V);
