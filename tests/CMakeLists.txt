@@ -10,6 +10,8 @@ foreach(dir ${LEEWAY_TEST_DIRS})
     if(sources)
       add_executable(${module}_tests ${sources})
       target_link_libraries(${module}_tests PRIVATE leeway_lib GTest::gtest_main)
+      # tests/support/: helpers shared by the test folders (temporary folders, error messages)
+      target_include_directories(${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
       target_compile_definitions(${module}_tests PRIVATE
         LEEWAY_BINARY="$<TARGET_FILE:leeway>" LEEWAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
       add_dependencies(${module}_tests leeway)

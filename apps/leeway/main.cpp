@@ -91,14 +91,13 @@ int reproduce_position_keeping(const std::string& out_dir, const std::vector<std
   const auto repro = leeway::study::reproduce_position_keeping(out_dir, overrides);
   bool failed = false;
   for (const auto* set : {&repro.paper, &repro.four_dof}) {
+    using leeway::study::KeepingFigures;
     int reached = 0;
-    const leeway::study::KeepingRun* worst = nullptr;
     for (const auto& r : *set) {
       failed = failed || r.failed;
-      if (!r.figures.reached) continue;
-      ++reached;
-      if (!worst || r.figures.max_distance_after_entry_m > worst->figures.max_distance_after_entry_m) worst = &r;
+      if (r.figures.reached) ++reached;
     }
+    const auto* worst = leeway::study::worst_run(*set, &KeepingFigures::max_distance_after_entry_m, &KeepingFigures::reached);
     fmt::print("{}: {} of {} runs reached the target area (d_T = {:g} m)\n",
                set == &repro.paper ? "paper 2, position keeping" : "  the same on paper 1's 4-DOF boat",
                reached, set->size(), set->front().d_T_m);
@@ -106,7 +105,7 @@ int reproduce_position_keeping(const std::string& out_dir, const std::vector<std
       fmt::print("  worst distance after entry {:.2f} m ({}start {}){}\n", worst->figures.max_distance_after_entry_m,
                  worst->wind_case ? fmt::format("case {}, ", worst->wind_case) : std::string(), worst->start,
                  set == &repro.paper ? "; paper: under 6.4 m" : "");
-    if (const auto* settled = leeway::study::worst_settled(*set))
+    if (const auto* settled = leeway::study::worst_run(*set, &KeepingFigures::max_distance_settled_m, &KeepingFigures::settled))
       fmt::print("  from {:g} s after entry on: {:.2f} m ({}start {})\n", leeway::study::kSettleAfterEntry_s,
                  settled->figures.max_distance_settled_m,
                  settled->wind_case ? fmt::format("case {}, ", settled->wind_case) : std::string(), settled->start);

@@ -18,6 +18,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/input_error.hpp"
+#include "support/temp_dir.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -25,10 +28,7 @@ namespace fs = std::filesystem;
 // Short runs: the built-in scenario's metrics start at 100 s, so move them with the duration.
 const std::string kShort = "--set run.duration_s=20 --set run.metrics_from_s=10";
 
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "\"" << part << "\" not found in: " << text;
-}
+using leeway::testing::Contains;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -59,16 +59,6 @@ struct Result {
 
 class LeewayCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string tmpl = (fs::temp_directory_path() / "leeway_cli_XXXXXX").string();
-    ASSERT_NE(mkdtemp(tmpl.data()), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-
   // Runs `leeway ARGS` from inside the temporary folder, stdout and stderr to files there.
   Result leeway(const std::string& args) {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
@@ -82,13 +72,10 @@ class LeewayCli : public ::testing::Test {
     return r;
   }
 
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
+  std::string write(const std::string& name, const std::string& text) { return tmp_.write(name, text); }
 
-  fs::path dir_;
+  leeway::testing::TempDir tmp_;
+  const fs::path& dir_ = tmp_.path();
 };
 
 // A valid short scenario file, for the error cases to spoil one line of. Lines:

@@ -225,6 +225,16 @@ TEST(Wille4Dof, ABoatAtRestInTheWaterDriftsExactlyWithTheCurrent) {
   EXPECT_NEAR(r.final_state.psi, heading, 1e-12);
 }
 
+// Slow drifts in a current: 0.05 s steps and control, a row a second.
+sim::RunSettings drift_settings(double duration_s) {
+  sim::RunSettings rs;
+  rs.duration_s = duration_s;
+  rs.dt_s = 0.05;
+  rs.control_dt_s = 0.05;
+  rs.record_dt_s = 1.0;
+  return rs;
+}
+
 // Released at rest over the ground, the boat is carried up to the current's velocity. Surge is
 // the slowest mode: (m - X_udot) / d_l11 = 176 s at low speed, so 1500 s leaves under 0.1 %.
 TEST(Wille4Dof, ABoatAtRestOverGroundIsCarriedToTheCurrentsVelocity) {
@@ -232,11 +242,7 @@ TEST(Wille4Dof, ABoatAtRestOverGroundIsCarriedToTheCurrentsVelocity) {
   const double speed = 0.5, toward = deg2rad(70.0);
   const auto env = calm(1500.0, speed, toward);
   control::OpenLoop ctl({0.0, 0.0});
-  sim::RunSettings rs;
-  rs.duration_s = 1500.0;
-  rs.dt_s = 0.05;
-  rs.control_dt_s = 0.05;
-  rs.record_dt_s = 1.0;
+  const sim::RunSettings rs = drift_settings(1500.0);
   const auto r = sim::simulate(m, testing::rest_state(), ctl, env, rs);
   ASSERT_FALSE(r.failed);
   EXPECT_NEAR(r.final_observation.speed_over_ground_mps, speed, 0.01 * speed);
@@ -251,11 +257,7 @@ TEST(Wille4Dof, WindageMakesADriftingBoatLagTheCurrent) {
   const auto env = calm(600.0, speed, toward);
   const Vec2 nu = core::earth_to_body(0.0, 0.0, env.current_n());
   control::OpenLoop ctl({0.0, 0.0});
-  sim::RunSettings rs;
-  rs.duration_s = 600.0;
-  rs.dt_s = 0.05;
-  rs.control_dt_s = 0.05;
-  rs.record_dt_s = 1.0;
+  const sim::RunSettings rs = drift_settings(600.0);
   const auto r = sim::simulate(m, State{0, 0, 0, 0, nu.x(), nu.y(), 0, 0, 0, 0}, ctl, env, rs);
   ASSERT_FALSE(r.failed);
   EXPECT_LT(r.final_observation.speed_over_ground_mps, speed);

@@ -9,24 +9,14 @@
 
 #include "leeway/core/embedded_files.hpp"
 #include "leeway/core/error.hpp"
+#include "support/input_error.hpp"
 
 namespace {
 
 using leeway::core::CsvTable;
 using leeway::core::InputError;
 using leeway::core::parse_csv;
-
-// Runs f, expects an InputError, and returns its message (empty when none was thrown).
-template <class F>
-std::string input_error_message(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return {};
-}
+using leeway::testing::input_error;
 
 TEST(ParseCsv, CommentsHeaderAndRows) {
   const std::string text =
@@ -64,7 +54,7 @@ TEST(ParseCsv, HeaderOnlyGivesEmptyColumns) {
 
 TEST(ParseCsv, BadNumberNamesSourceLineAndColumn) {
   // Line numbers count every line of the file, comments and blank lines included.
-  const std::string msg = input_error_message(
+  const std::string msg = input_error(
       [] { parse_csv("# c\nalpha,cl\n0,0\n\n5,abc\n", "foils/x.csv"); });
   EXPECT_NE(msg.find("foils/x.csv:5"), std::string::npos) << msg;
   EXPECT_NE(msg.find("cl"), std::string::npos) << msg;
@@ -72,21 +62,21 @@ TEST(ParseCsv, BadNumberNamesSourceLineAndColumn) {
 }
 
 TEST(ParseCsv, RejectsTrailingGarbageAndEmptyCells) {
-  EXPECT_NE(input_error_message([] { parse_csv("a,b\n1,2x\n", "g.csv"); }).find("g.csv:2"),
+  EXPECT_NE(input_error([] { parse_csv("a,b\n1,2x\n", "g.csv"); }).find("g.csv:2"),
             std::string::npos);
-  EXPECT_NE(input_error_message([] { parse_csv("a,b\n1,\n", "e.csv"); }).find("e.csv:2"),
+  EXPECT_NE(input_error([] { parse_csv("a,b\n1,\n", "e.csv"); }).find("e.csv:2"),
             std::string::npos);
 }
 
 TEST(ParseCsv, WrongCellCountNamesSourceAndLine) {
-  const std::string few = input_error_message([] { parse_csv("a,b,c\n1,2\n", "few.csv"); });
+  const std::string few = input_error([] { parse_csv("a,b,c\n1,2\n", "few.csv"); });
   EXPECT_NE(few.find("few.csv:2"), std::string::npos) << few;
-  const std::string many = input_error_message([] { parse_csv("a,b\n1,2,3\n", "many.csv"); });
+  const std::string many = input_error([] { parse_csv("a,b\n1,2,3\n", "many.csv"); });
   EXPECT_NE(many.find("many.csv:2"), std::string::npos) << many;
 }
 
 TEST(ParseCsv, NoHeaderThrows) {
-  const std::string msg = input_error_message([] { parse_csv("# only comments\n\n", "n.csv"); });
+  const std::string msg = input_error([] { parse_csv("# only comments\n\n", "n.csv"); });
   EXPECT_NE(msg.find("n.csv"), std::string::npos) << msg;
 }
 
@@ -107,7 +97,7 @@ TEST(ParseCsv, RowsCountsRowsWhenFirstColumnIsText) {
 
 TEST(CsvTable, MissingColumnNamesSourceAndColumns) {
   const CsvTable t = parse_csv("alpha,cl\n0,0\n", "m.csv");
-  const std::string msg = input_error_message([&] { (void)t.column("cd"); });
+  const std::string msg = input_error([&] { (void)t.column("cd"); });
   EXPECT_NE(msg.find("m.csv"), std::string::npos) << msg;
   EXPECT_NE(msg.find("cd"), std::string::npos) << msg;
   EXPECT_NE(msg.find("alpha, cl"), std::string::npos) << msg;

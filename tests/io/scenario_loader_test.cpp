@@ -3,8 +3,6 @@
 
 #include "leeway/io/scenario_loader.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -18,9 +16,15 @@
 
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
+#include "support/input_error.hpp"
+#include "support/temp_dir.hpp"
 
 namespace leeway::io {
 namespace {
+
+using leeway::testing::Contains;
+using leeway::testing::input_error;
+using leeway::testing::TempDir;
 
 using core::deg2rad;
 
@@ -35,29 +39,8 @@ constexpr const char* kMinimal =
     "type = \"open_loop\"\n"
     "sail_deg = 30.0\n";
 
-// The message of the core::InputError that `f` throws; a test failure if it throws nothing or
-// something else.
-std::string input_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const core::InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected core::InputError, got another exception: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "expected core::InputError, nothing was thrown";
-  return {};
-}
-
 std::string parse_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
   return input_error([&] { parse_scenario(text, "test.toml", overrides); });
-}
-
-// Whether `text` holds `part`, showing the text when not.
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "\"" << part << "\" not found in: " << text;
 }
 
 const env::NorsokWindParams& norsok(const sim::Scenario& sc) {
@@ -66,29 +49,6 @@ const env::NorsokWindParams& norsok(const sim::Scenario& sc) {
 const boat::wille4dof::Params& wille(const sim::Scenario& sc) {
   return std::get<boat::wille4dof::Params>(sc.boat);
 }
-
-// A fresh folder under the system temporary folder, removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "leeway_loader_XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  std::string write(const std::string& name, const std::string& text) const {
-    const auto p = path_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -2,8 +2,6 @@
 
 #include "leeway/io/summary_json.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,9 +16,12 @@
 #include "leeway/io/scenario_loader.hpp"
 #include "leeway/sim/metrics.hpp"
 #include "leeway/sim/run_scenario.hpp"
+#include "support/temp_dir.hpp"
 
 namespace leeway::io {
 namespace {
+
+using leeway::testing::TempDir;
 
 using core::rad2deg;
 using nlohmann::ordered_json;
@@ -39,23 +40,6 @@ constexpr const char* kScenario =
     "type = \"pd_heading\"\n"
     "heading_deg = 0.0\n"
     "sail_deg = 20.0\n";
-
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "leeway_json_XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 struct SummaryCase {
   sim::Scenario scenario;

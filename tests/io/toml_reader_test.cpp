@@ -12,9 +12,13 @@
 
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
+#include "support/input_error.hpp"
 
 namespace leeway::io {
 namespace {
+
+using leeway::testing::Contains;
+using leeway::testing::input_error;
 
 // Lines: 1 a, 2 b, 3 c, 4 d, 5 e, 6 f, 7 (blank), 8 [sub], 9 g
 constexpr const char* kText =
@@ -27,24 +31,6 @@ constexpr const char* kText =
     "\n"
     "[sub]\n"
     "g = 42\n";
-
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "\"" << part << "\" not found in: " << text;
-}
-
-std::string input_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const core::InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected core::InputError, got: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "expected core::InputError, nothing was thrown";
-  return {};
-}
 
 class TomlReaderTest : public ::testing::Test {
  protected:

@@ -2,8 +2,6 @@
 
 #include "leeway/io/trajectory_csv.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -20,9 +18,12 @@
 #include "leeway/core/error.hpp"
 #include "leeway/io/scenario_loader.hpp"
 #include "leeway/sim/run_scenario.hpp"
+#include "support/temp_dir.hpp"
 
 namespace leeway::io {
 namespace {
+
+using leeway::testing::TempDir;
 
 using core::deg2rad;
 using core::rad2deg;
@@ -104,23 +105,6 @@ sim::Recording two_rows() {
   rec.rows.push_back({o, boat::Command{-0.2, 0.4}});
   return rec;
 }
-
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "leeway_csv_XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 // ---------------------------------------------------------------------------------------------
 

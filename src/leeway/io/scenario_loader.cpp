@@ -204,8 +204,7 @@ env::WindParams read_wind(TomlReader r, double duration_s) {
     w.from_rad = r.degrees("from_deg", -360, 360);
     w.gusts = r.boolean("gusts", true);
     w.gust_f_max_hz = r.number("gust_f_max_hz", 0.01, 5, "Hz", 0.4);
-    w.gust_frequencies = w.gusts ? gust_lines(r, w.gust_f_max_hz, duration_s)
-                                 : static_cast<int>(r.integer("gust_frequencies", 1, 100000, 1000));
+    w.gust_frequencies = gust_lines(r, w.gust_f_max_hz, w.gusts ? duration_s : 0.0);  // no gusts, no limit
     w.direction_noise = r.degrees("direction_noise_deg_per_sqrt_s", 0, 10, 0.0);
     w.direction_limit_rad = r.degrees("direction_limit_deg", 0, 45, 5.0);
     out = w;

@@ -114,7 +114,6 @@ void write_figures(const std::string& out_dir, const std::vector<KeepingRun>& ru
 void write_table(std::ostream& out, const std::vector<KeepingRun>& runs, double bound) {
   out << fmt::format("| case | start | reached | time to reach (s) | max distance after entry (m) | max distance from {:g} s after entry (m) | mean distance after entry (m) | final distance (m) |\n"
                      "|---|---|---|---|---|---|---|---|\n", kSettleAfterEntry_s);
-  const KeepingRun* worst = nullptr;
   int reached = 0;
   for (const auto& r : runs) {
     const auto& f = r.figures;
@@ -124,11 +123,9 @@ void write_table(std::ostream& out, const std::vector<KeepingRun>& runs, double 
                f.settled ? fmt::format("{:.2f}", f.max_distance_settled_m) : "-",
                f.reached ? fmt::format("{:.2f}", f.mean_distance_after_entry_m) : "-", f.final_distance_m,
                r.failed ? " FAILED: " + r.failure : "");
-    if (f.reached) {
-      ++reached;
-      if (!worst || f.max_distance_after_entry_m > worst->figures.max_distance_after_entry_m) worst = &r;
-    }
+    if (f.reached) ++reached;
   }
+  const KeepingRun* worst = worst_run(runs, &KeepingFigures::max_distance_after_entry_m, &KeepingFigures::reached);
   fmt::print(out, "\n{} of {} runs reached the target area.", reached, runs.size());
   if (worst)
     fmt::print(out, " The worst distance after entry is {:.2f} m, from the {} start{}; {} runs stayed within {:g} m after entry.\n",
@@ -138,7 +135,7 @@ void write_table(std::ostream& out, const std::vector<KeepingRun>& runs, double 
                  return r.figures.reached && r.figures.max_distance_after_entry_m <= bound;
                }),
                bound);
-  if (const KeepingRun* settled = worst_settled(runs))
+  if (const KeepingRun* settled = worst_run(runs, &KeepingFigures::max_distance_settled_m, &KeepingFigures::settled))
     fmt::print(out, "From {:g} s after entry on, the worst distance is {:.2f} m, from the {} start{}{}.\n",
                kSettleAfterEntry_s, settled->figures.max_distance_settled_m, settled->start,
                settled->wind_case ? fmt::format(" in case {}", settled->wind_case) : std::string(),
@@ -174,11 +171,11 @@ void write_report(const std::string& path, const std::vector<KeepingRun>& runs,
 
 }  // namespace
 
-const KeepingRun* worst_settled(const std::vector<KeepingRun>& runs) {
+const KeepingRun* worst_run(const std::vector<KeepingRun>& runs, double KeepingFigures::*figure,
+                            bool KeepingFigures::*measured) {
   const KeepingRun* worst = nullptr;
   for (const auto& r : runs)
-    if (r.figures.settled && (!worst || r.figures.max_distance_settled_m > worst->figures.max_distance_settled_m))
-      worst = &r;
+    if (r.figures.*measured && (!worst || r.figures.*figure > worst->figures.*figure)) worst = &r;
   return worst;
 }
 

@@ -57,8 +57,10 @@ struct KeepingRun {
   sim::Recording recording;
 };
 
-// The run with the largest distance once settled, among those that settled; null if none did.
-const KeepingRun* worst_settled(const std::vector<KeepingRun>& runs);
+// The run with the largest `figure` among those where `measured` holds (the first on a tie);
+// null if none. E.g. worst_run(runs, &KeepingFigures::max_distance_settled_m, &KeepingFigures::settled).
+const KeepingRun* worst_run(const std::vector<KeepingRun>& runs, double KeepingFigures::*figure,
+                            bool KeepingFigures::*measured);
 
 // The built-in scenario `scenario` (position_keeping or a variant) for every case and start;
 // `overrides` apply to all runs.
