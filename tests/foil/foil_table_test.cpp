@@ -312,4 +312,59 @@ TEST(FoilTable, BlocksWithDifferentAngleGrids) {
   EXPECT_NEAR(t.at(deg2rad(-120.0), std::sqrt(10.0) * 1e5).cl, -0.5 * (2.0 / 3.0 + 0.4), 1e-12);
 }
 
+// The embedded tables sit on lattices (whole degrees, 5 deg); a lookup there must give the
+// piecewise-linear function of the rows themselves, here interpolated independently: the
+// segment in degrees, then log10 Re.
+TEST(FoilTable, LatticeLookupIsTheTabulatedPiecewiseLinearFunction) {
+  for (const auto& path : kTables) {
+    const FoilTable t = FoilTable::from_embedded(path);
+    EXPECT_TRUE(t.on_lattice()) << path;
+    const auto rows = read_rows(path);
+    const auto block = [&](double re) {
+      std::vector<Row> b;
+      for (const Row& r : rows)
+        if (r.re == re) b.push_back(r);
+      return b;
+    };
+    const auto in_block = [](const std::vector<Row>& b, double deg) {
+      std::size_t i = 0;
+      while (i + 2 < b.size() && deg >= b[i + 1].alpha_deg) ++i;
+      const double w = (deg - b[i].alpha_deg) / (b[i + 1].alpha_deg - b[i].alpha_deg);
+      return Coefficients{b[i].cl + w * (b[i + 1].cl - b[i].cl), b[i].cd + w * (b[i + 1].cd - b[i].cd)};
+    };
+    const auto& re = t.reynolds_numbers();
+    for (std::size_t k = 0; k < re.size(); ++k) {
+      const auto lo = block(re[k]), hi = block(re[std::min(k + 1, re.size() - 1)]);
+      for (double deg = 0.0; deg <= 180.0; deg += 0.37) {
+        for (double frac : {0.0, 0.3}) {
+          const double r = k + 1 < re.size() ? re[k] * std::pow(re[k + 1] / re[k], frac) : re[k];
+          const Coefficients a = in_block(lo, deg), b = in_block(hi, deg);
+          const double f = k + 1 < re.size() ? frac : 0.0;
+          const Coefficients got = t.at(deg2rad(deg), r);
+          EXPECT_NEAR(got.cl, a.cl + f * (b.cl - a.cl), 1e-12) << path << " " << deg << " " << r;
+          EXPECT_NEAR(got.cd, a.cd + f * (b.cd - a.cd), 1e-12) << path << " " << deg << " " << r;
+        }
+      }
+    }
+  }
+}
+
+// Angles on no lattice (here 7.3 deg among whole tens) are searched for instead, with the same
+// result: the line through the neighbouring rows.
+TEST(FoilTable, AnglesOffAnyLatticeAreSearched) {
+  const FoilTable t = FoilTable::from_csv(leeway::core::parse_csv(
+      "alpha_deg,cl,cd\n0,0,0.1\n7.3,0.73,0.2\n90,1,1.2\n180,0,0.1\n", "irregular.csv"));
+  EXPECT_FALSE(t.on_lattice());
+  EXPECT_NEAR(t.at(deg2rad(3.65), 0.0).cl, 0.365, 1e-12);
+  EXPECT_NEAR(t.at(deg2rad(-7.3), 0.0).cl, -0.73, 1e-12);
+  EXPECT_NEAR(t.at(deg2rad(48.65), 0.0).cd, 0.7, 1e-12);
+  EXPECT_NEAR(t.at(deg2rad(135.0), 0.0).cl, 0.5, 1e-12);
+  // Blocks on different angles are never on one lattice.
+  EXPECT_FALSE(FoilTable::from_csv(leeway::core::parse_csv(
+                   "Re,alpha_deg,cl,cd\n1e5,0,0,0.1\n1e5,90,1,1.0\n1e5,180,0,0.1\n"
+                   "1e6,0,0,0.02\n1e6,30,0.6,0.3\n1e6,180,0,0.04\n",
+                   "two_grids.csv"))
+                   .on_lattice());
+}
+
 }  // namespace

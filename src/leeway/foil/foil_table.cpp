@@ -14,6 +14,40 @@ namespace leeway::foil {
 
 namespace {
 constexpr double kAngleTolerance = 1e-9;  // (rad)
+constexpr double kLatticeTolerance = 1e-9;  // how far an angle may sit off the lattice (in steps)
+constexpr std::size_t kMaxLatticePoints = 3601;  // 0.1 deg over the full circle
+}  // namespace
+
+FoilTable::Lattice FoilTable::make_lattice(const std::vector<double>& alpha_deg,
+                                           const std::vector<Section>& sections) {
+  // The lattice step is the smallest spacing; every angle must be a whole number of steps from
+  // the first.
+  double step = alpha_deg[1] - alpha_deg[0];
+  for (std::size_t i = 1; i < alpha_deg.size(); ++i) step = std::min(step, alpha_deg[i] - alpha_deg[i - 1]);
+  std::vector<std::size_t> node_point;
+  for (double a : alpha_deg) {
+    const double k = (a - alpha_deg.front()) / step;
+    if (std::abs(k - std::round(k)) > kLatticeTolerance || k > static_cast<double>(kMaxLatticePoints))
+      return {};
+    node_point.push_back(static_cast<std::size_t>(std::round(k)));
+  }
+  Lattice l;
+  l.start_rad = core::deg2rad(alpha_deg.front());
+  l.inv_step = 1.0 / core::deg2rad(step);
+  l.points = node_point.back() + 1;
+  l.values.reserve(sections.size() * l.points);
+  for (const Section& s : sections) {
+    for (std::size_t i = 0; i + 1 < node_point.size(); ++i) {
+      // Exactly the node's value at the node, the segment's line between.
+      const std::size_t k0 = node_point[i], k1 = node_point[i + 1];
+      for (std::size_t k = k0; k < k1; ++k) {
+        const double w = static_cast<double>(k - k0) / static_cast<double>(k1 - k0);
+        l.values.push_back({s.cl[i] + w * (s.cl[i + 1] - s.cl[i]), s.cd[i] + w * (s.cd[i + 1] - s.cd[i])});
+      }
+    }
+    l.values.push_back({s.cl.back(), s.cd.back()});
+  }
+  return l;
 }
 
 FoilTable FoilTable::from_csv(const core::CsvTable& csv) {
@@ -27,6 +61,7 @@ FoilTable FoilTable::from_csv(const core::CsvTable& csv) {
   const auto& re = has_re ? csv.column("Re") : no_re;
 
   std::vector<std::vector<double>> block_alpha;
+  std::vector<double> first_block_deg;
   for (std::size_t i = 0; i < alpha.size(); ++i) {
     if (t.reynolds_.empty() || re[i] != t.reynolds_.back()) {
       if (!t.reynolds_.empty() && !(re[i] > t.reynolds_.back()))
@@ -43,6 +78,7 @@ FoilTable FoilTable::from_csv(const core::CsvTable& csv) {
       throw core::InputError(fmt::format("{}: alpha_deg must increase within a block ({} at Re {})",
                                          csv.source, alpha[i], re[i]));
     a_block.push_back(a);
+    if (t.sections_.size() == 1) first_block_deg.push_back(alpha[i]);
     s.cl.push_back(cl[i]);
     s.cd.push_back(cd[i]);
   }
@@ -77,6 +113,7 @@ FoilTable FoilTable::from_csv(const core::CsvTable& csv) {
   t.shared_alpha_ = std::all_of(t.sections_.begin(), t.sections_.end(), [&](const Section& s) {
     return s.alpha_rad == t.sections_.front().alpha_rad;
   });
+  if (t.shared_alpha_) t.lattice_ = make_lattice(first_block_deg, t.sections_);
   return t;
 }
 

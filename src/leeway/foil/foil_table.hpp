@@ -2,7 +2,14 @@
 // Section lift and drag coefficients against angle of attack, at one or more Reynolds numbers.
 // Symmetric foils are tabulated on [0, 180] deg and extended by cl(-a) = -cl(a), cd(-a) = cd(a);
 // other tables must cover [-180, 180] deg.
+//
+// When every Reynolds block has the same angles and they all lie on one uniform lattice (whole
+// degrees, say), the table is re-sampled at every lattice point: the piecewise-linear function
+// is the same (to rounding), and a lookup finds its segment with one multiply, without a search
+// and without waiting for the Reynolds one.
 
+#include <algorithm>
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,6 +41,8 @@ class FoilTable {
   Coefficients at_ln(double alpha_rad, double ln_reynolds) const;
 
   bool symmetric() const { return symmetric_; }
+  // Looked up on the lattice of its angles (see above) rather than by a search.
+  bool on_lattice() const { return !lattice_.values.empty(); }
   const std::vector<double>& reynolds_numbers() const { return reynolds_; }
   const std::string& source() const { return source_; }
 
@@ -43,6 +52,15 @@ class FoilTable {
     std::vector<double> cl, cd;
   };
   static Coefficients section_at(const Section& s, std::size_t i, double w);
+  // The shared angles re-sampled on their lattice; empty when they are not on one.
+  struct Lattice {
+    double start_rad = 0.0;     // first angle: 0 (symmetric) or -pi
+    double inv_step = 0.0;      // 1 / lattice step (1/rad)
+    std::size_t points = 0;     // lattice points per block
+    std::vector<Coefficients> values;  // values[block * points + m]
+  };
+  static Lattice make_lattice(const std::vector<double>& alpha_deg, const std::vector<Section>& s);
+  static Coefficients lerp(const Coefficients* v, double w);
 
   std::string source_;
   bool symmetric_ = true;
@@ -50,11 +68,16 @@ class FoilTable {
   core::Grid ln_reynolds_;            // ln of the above (when more than one)
   std::vector<Section> sections_;     // one per Reynolds number
   bool shared_alpha_ = false;         // every section has the same angles: locate once
+  Lattice lattice_;
 };
 
 // Inline: the integrator calls these for every foil at every stage.
 inline Coefficients FoilTable::section_at(const Section& s, std::size_t i, double w) {
   return {s.cl[i] + w * (s.cl[i + 1] - s.cl[i]), s.cd[i] + w * (s.cd[i + 1] - s.cd[i])};
+}
+
+inline Coefficients FoilTable::lerp(const Coefficients* v, double w) {
+  return {v[0].cl + w * (v[1].cl - v[0].cl), v[0].cd + w * (v[1].cd - v[0].cd)};
 }
 
 inline Coefficients FoilTable::at_ln(double alpha_rad, double ln_reynolds) const {
@@ -63,6 +86,25 @@ inline Coefficients FoilTable::at_ln(double alpha_rad, double ln_reynolds) const
   if (symmetric_ && a < 0.0) {
     a = -a;
     lift_sign = -1.0;
+  }
+  if (!lattice_.values.empty()) {
+    const std::size_t n = lattice_.points;
+    // NaN fails the first test and lands at 0, so the conversion below only sees [0, n - 1].
+    const double t = (a - lattice_.start_rad) * lattice_.inv_step;
+    const double tc = t > 0.0 ? std::min(t, static_cast<double>(n - 1)) : 0.0;
+    const auto m = std::min(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(tc)), n - 2);
+    const double w = tc - static_cast<double>(m);
+    const Coefficients* v = &lattice_.values[m];
+    Coefficients c;
+    if (sections_.size() == 1) {
+      c = lerp(v, w);
+    } else {
+      const auto [b, wr] = ln_reynolds_.locate(ln_reynolds);
+      const Coefficients c0 = lerp(v + b * n, w), c1 = lerp(v + (b + 1) * n, w);
+      c = {c0.cl + wr * (c1.cl - c0.cl), c0.cd + wr * (c1.cd - c0.cd)};
+    }
+    c.cl *= lift_sign;
+    return c;
   }
   const auto at_section = [&](std::size_t b) {
     const Section& s = sections_[b];
