@@ -43,6 +43,11 @@ TEST(FastAtan2, WithinTwoUlpEverywhere) {
   EXPECT_LE(worst, 2.0);
 }
 
+// The table of atan(j / 16) the reduction adds back is the library's, to the last bit.
+TEST(FastAtan2, SixteenthsTableIsCorrectlyRounded) {
+  for (int j = 0; j <= 16; ++j) EXPECT_EQ(core::detail::kAtanSixteenths[j], std::atan(j / 16.0)) << j;
+}
+
 // The library's conventions where the reduction does not apply: signed zeros, infinities, NaN.
 TEST(FastAtan2, SpecialValuesAsTheLibrary) {
   const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");

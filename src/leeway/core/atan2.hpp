@@ -13,15 +13,14 @@
 namespace leeway::core {
 
 namespace detail {
-// atan(j / 16) for j = 0..16, correctly rounded by the library.
-inline const std::array<double, 17>& atan_sixteenths() {
-  static const std::array<double, 17> table = [] {
-    std::array<double, 17> t{};
-    for (int j = 0; j <= 16; ++j) t[j] = std::atan(j / 16.0);
-    return t;
-  }();
-  return table;
-}
+// atan(j / 16) for j = 0..16, correctly rounded (tests/core/atan2_test.cpp checks each against
+// the library). Literal, so a lookup is one load with no initialisation guard.
+constexpr std::array<double, 17> kAtanSixteenths = {
+    0x0p+0,                0x1.ff55bb72cfdeap-5, 0x1.fd5ba9aac2f6ep-4, 0x1.7b97b4bce5b02p-3,
+    0x1.f5b75f92c80ddp-3, 0x1.362773707ebccp-2, 0x1.6f61941e4def1p-2, 0x1.a64eec3cc23fdp-2,
+    0x1.dac670561bb4fp-2, 0x1.0657e94db30dp-1,  0x1.1e00babdefeb4p-1, 0x1.345f01cce37bbp-1,
+    0x1.4978fa3269ee1p-1, 0x1.5d58987169b18p-1, 0x1.700a7c5784634p-1, 0x1.819d0b7158a4dp-1,
+    0x1.921fb54442d18p-1};
 }  // namespace detail
 
 inline double fast_atan2(double y, double x) {
@@ -34,9 +33,10 @@ inline double fast_atan2(double y, double x) {
   const int j = static_cast<int>(n / d * 16.0 + 0.5);
   const double c = j * (1.0 / 16.0);
   const double u = (n - c * d) / (d + c * n);
-  const double u2 = u * u;
-  const double series = u + u * u2 * (-1.0 / 3 + u2 * (1.0 / 5 + u2 * (-1.0 / 7 + u2 * (1.0 / 9))));
-  double r = detail::atan_sixteenths()[j] + series;  // atan(n / d), in [0, pi/4]
+  // Estrin's scheme: the two pairs of terms evaluate side by side.
+  const double u2 = u * u, u4 = u2 * u2;
+  const double series = u + (u * u2) * ((-1.0 / 3 + u2 * (1.0 / 5)) + u4 * (-1.0 / 7 + u2 * (1.0 / 9)));
+  double r = detail::kAtanSixteenths[j] + series;  // atan(n / d), in [0, pi/4]
   if (steep) r = (kHalfPiHi - r) + kHalfPiLo;
   if (x < 0.0) r = (kPiHi - r) + kPiLo;
   return std::copysign(r, y);
