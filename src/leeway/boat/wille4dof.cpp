@@ -161,8 +161,10 @@ std::array<FoilLoad, N> foil_loads(const std::array<FoilInflow, N>& in) {
   for (std::size_t i = 0; i < N; ++i) out[i].beta = core::fast_atan2(in[i].V.y(), in[i].V.x());  // eqs 27, 31
   for (std::size_t i = 0; i < N; ++i)
     out[i].alpha = core::wrap_pi(in[i].side * (out[i].beta - in[i].chord) + core::kPi);  // eqs 28, 32, 35
+  std::array<double, N> ln_re;
+  for (std::size_t i = 0; i < N; ++i) ln_re[i] = in[i].foil->ln_reynolds(out[i].V, in[i].nu);
   std::array<foil::Coefficients, N> c;
-  for (std::size_t i = 0; i < N; ++i) c[i] = in[i].foil->coefficients(out[i].alpha, out[i].V, in[i].nu);
+  for (std::size_t i = 0; i < N; ++i) c[i] = in[i].foil->coefficients_ln(out[i].alpha, ln_re[i]);
   for (std::size_t i = 0; i < N; ++i) {
     const FoilInflow& f = in[i];
     const auto ld = foil::lift_drag(c[i], f.rho, f.area, out[i].V);  // eqs 21-22

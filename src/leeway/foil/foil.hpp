@@ -32,6 +32,10 @@ class Foil {
   // of kinematic viscosity nu (m^2/s): table value at Re = V c / nu, lift scaled by eq 23, drag
   // plus eq 24's viscous term.
   Coefficients coefficients(double alpha_rad, double speed_mps, double kinematic_viscosity) const;
+  // The same in two steps, so several foils can take each step side by side: ln Re (0 when
+  // neither the table nor eq 24 needs it), then the coefficients at that ln Re.
+  double ln_reynolds(double speed_mps, double kinematic_viscosity) const;
+  Coefficients coefficients_ln(double alpha_rad, double ln_reynolds) const;
 
   const FoilTable& table() const { return table_; }
   const FoilGeometry& geometry() const { return geometry_; }
@@ -57,16 +61,22 @@ inline LiftDrag lift_drag(const Coefficients& c, double rho, double area, double
 }
 
 // Inline: called for every foil at every integration stage.
-inline Coefficients Foil::coefficients(double alpha_rad, double speed_mps,
-                                       double kinematic_viscosity) const {
+inline double Foil::ln_reynolds(double speed_mps, double kinematic_viscosity) const {
   // The natural log: glibc's log10 is its log plus a rescaling, and the interpolation weights in
   // ln Re and log10 Re are the same.
-  const double ln_re =
-      needs_reynolds_ ? std::log(std::max(speed_mps * chord_ / kinematic_viscosity, 1.0)) : 0.0;
+  return needs_reynolds_ ? std::log(std::max(speed_mps * chord_ / kinematic_viscosity, 1.0)) : 0.0;
+}
+
+inline Coefficients Foil::coefficients_ln(double alpha_rad, double ln_re) const {
   Coefficients c = table_.at_ln(alpha_rad, ln_re);
   c.cl *= lift_scale_;
   if (geometry_.viscous_drag) c.cd += friction_scale_ * ittc_friction_ln(ln_re);  // eq 24
   return c;
+}
+
+inline Coefficients Foil::coefficients(double alpha_rad, double speed_mps,
+                                       double kinematic_viscosity) const {
+  return coefficients_ln(alpha_rad, ln_reynolds(speed_mps, kinematic_viscosity));
 }
 
 }  // namespace leeway::foil

@@ -121,6 +121,30 @@ FoilTable FoilTable::from_embedded(std::string_view path) {
   return from_csv(core::parse_csv(core::embedded_file(path), std::string(path)));
 }
 
+Coefficients FoilTable::section_at(const Section& s, std::size_t i, double w) {
+  return {s.cl[i] + w * (s.cl[i + 1] - s.cl[i]), s.cd[i] + w * (s.cd[i + 1] - s.cd[i])};
+}
+
+Coefficients FoilTable::searched_at(double a, double ln_reynolds) const {
+  const auto at_section = [&](std::size_t b) {
+    const Section& s = sections_[b];
+    const auto [i, w] = s.alpha_rad.locate(a);
+    return section_at(s, i, w);
+  };
+  if (sections_.size() == 1) return at_section(0);
+  const auto [b, w] = ln_reynolds_.locate(ln_reynolds);
+  Coefficients c0, c1;
+  if (shared_alpha_) {
+    const auto [i, wa] = sections_[b].alpha_rad.locate(a);
+    c0 = section_at(sections_[b], i, wa);
+    c1 = section_at(sections_[b + 1], i, wa);
+  } else {
+    c0 = at_section(b);
+    c1 = at_section(b + 1);
+  }
+  return {c0.cl + w * (c1.cl - c0.cl), c0.cd + w * (c1.cd - c0.cd)};
+}
+
 Coefficients FoilTable::at(double alpha_rad, double reynolds) const {
   return at_ln(alpha_rad, std::log(std::max(reynolds, 1.0)));
 }

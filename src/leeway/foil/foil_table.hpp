@@ -52,6 +52,9 @@ class FoilTable {
     std::vector<double> cl, cd;
   };
   static Coefficients section_at(const Section& s, std::size_t i, double w);
+  // The lookups of at_ln once the angle is wrapped (and folded to [0, pi] when symmetric).
+  Coefficients on_lattice_at(double a, double ln_reynolds) const;
+  Coefficients searched_at(double a, double ln_reynolds) const;
   // The shared angles re-sampled on their lattice; empty when they are not on one.
   struct Lattice {
     double start_rad = 0.0;     // first angle: 0 (symmetric) or -pi
@@ -72,12 +75,22 @@ class FoilTable {
 };
 
 // Inline: the integrator calls these for every foil at every stage.
-inline Coefficients FoilTable::section_at(const Section& s, std::size_t i, double w) {
-  return {s.cl[i] + w * (s.cl[i + 1] - s.cl[i]), s.cd[i] + w * (s.cd[i + 1] - s.cd[i])};
-}
-
 inline Coefficients FoilTable::lerp(const Coefficients* v, double w) {
   return {v[0].cl + w * (v[1].cl - v[0].cl), v[0].cd + w * (v[1].cd - v[0].cd)};
+}
+
+inline Coefficients FoilTable::on_lattice_at(double a, double ln_reynolds) const {
+  const std::size_t n = lattice_.points;
+  // NaN fails the first test and lands at 0, so the conversion below only sees [0, n - 1].
+  const double t = (a - lattice_.start_rad) * lattice_.inv_step;
+  const double tc = t > 0.0 ? std::min(t, static_cast<double>(n - 1)) : 0.0;
+  const auto m = std::min(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(tc)), n - 2);
+  const double w = tc - static_cast<double>(m);
+  const Coefficients* v = &lattice_.values[m];
+  if (sections_.size() == 1) return lerp(v, w);
+  const auto [b, wr] = ln_reynolds_.locate(ln_reynolds);
+  const Coefficients c0 = lerp(v + b * n, w), c1 = lerp(v + (b + 1) * n, w);
+  return {c0.cl + wr * (c1.cl - c0.cl), c0.cd + wr * (c1.cd - c0.cd)};
 }
 
 inline Coefficients FoilTable::at_ln(double alpha_rad, double ln_reynolds) const {
@@ -87,46 +100,7 @@ inline Coefficients FoilTable::at_ln(double alpha_rad, double ln_reynolds) const
     a = -a;
     lift_sign = -1.0;
   }
-  if (!lattice_.values.empty()) {
-    const std::size_t n = lattice_.points;
-    // NaN fails the first test and lands at 0, so the conversion below only sees [0, n - 1].
-    const double t = (a - lattice_.start_rad) * lattice_.inv_step;
-    const double tc = t > 0.0 ? std::min(t, static_cast<double>(n - 1)) : 0.0;
-    const auto m = std::min(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(tc)), n - 2);
-    const double w = tc - static_cast<double>(m);
-    const Coefficients* v = &lattice_.values[m];
-    Coefficients c;
-    if (sections_.size() == 1) {
-      c = lerp(v, w);
-    } else {
-      const auto [b, wr] = ln_reynolds_.locate(ln_reynolds);
-      const Coefficients c0 = lerp(v + b * n, w), c1 = lerp(v + (b + 1) * n, w);
-      c = {c0.cl + wr * (c1.cl - c0.cl), c0.cd + wr * (c1.cd - c0.cd)};
-    }
-    c.cl *= lift_sign;
-    return c;
-  }
-  const auto at_section = [&](std::size_t b) {
-    const Section& s = sections_[b];
-    const auto [i, w] = s.alpha_rad.locate(a);
-    return section_at(s, i, w);
-  };
-  Coefficients c;
-  if (sections_.size() == 1) {
-    c = at_section(0);
-  } else {
-    const auto [b, w] = ln_reynolds_.locate(ln_reynolds);
-    Coefficients c0, c1;
-    if (shared_alpha_) {
-      const auto [i, wa] = sections_[b].alpha_rad.locate(a);
-      c0 = section_at(sections_[b], i, wa);
-      c1 = section_at(sections_[b + 1], i, wa);
-    } else {
-      c0 = at_section(b);
-      c1 = at_section(b + 1);
-    }
-    c = {c0.cl + w * (c1.cl - c0.cl), c0.cd + w * (c1.cd - c0.cd)};
-  }
+  Coefficients c = on_lattice() ? on_lattice_at(a, ln_reynolds) : searched_at(a, ln_reynolds);
   c.cl *= lift_sign;
   return c;
 }
