@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "leeway/core/angles.hpp"
@@ -365,6 +366,55 @@ TEST(FoilTable, AnglesOffAnyLatticeAreSearched) {
                    "1e6,0,0,0.02\n1e6,30,0.6,0.3\n1e6,180,0,0.04\n",
                    "two_grids.csv"))
                    .on_lattice());
+}
+
+// Angles shared by several Reynolds blocks but on no lattice: searched once, then blended in
+// log10 Re.
+TEST(FoilTable, SharedAnglesOffAnyLatticeAreSearchedAcrossBlocks) {
+  const FoilTable t = FoilTable::from_csv(leeway::core::parse_csv(
+      "Re,alpha_deg,cl,cd\n"
+      "1e5,0,0,0.1\n1e5,7.3,0.73,0.2\n1e5,90,1,1.2\n1e5,180,0,0.1\n"
+      "1e6,0,0,0.02\n1e6,7.3,0.93,0.04\n1e6,90,1.2,1.0\n1e6,180,0,0.06\n",
+      "shared_irregular.csv"));
+  EXPECT_FALSE(t.on_lattice());
+  const double mid = std::sqrt(10.0) * 1e5;  // halfway in log10 Re
+  EXPECT_NEAR(t.at(deg2rad(3.65), mid).cl, 0.5 * (0.365 + 0.465), 1e-12);
+  EXPECT_NEAR(t.at(deg2rad(48.65), mid).cd, 0.5 * (0.7 + 0.52), 1e-12);
+  EXPECT_NEAR(t.at(deg2rad(-135.0), 1e6).cl, -0.6, 1e-12);
+}
+
+// Lattices whose step is not a whole degree (2.5 deg) or that cover the full circle (an
+// asymmetric table, -180..180 deg every degree): the same lines through the rows.
+TEST(FoilTable, LatticeOfNonIntegerStepAndFullCircle) {
+  std::string sym = "alpha_deg,cl,cd\n", asym = "alpha_deg,cl,cd\n";
+  const auto cl = [](double d) { return std::sin(deg2rad(2.0 * d)); };
+  const auto cd = [](double d) { return 1.05 - std::cos(deg2rad(2.0 * d)); };
+  for (int i = 0; i <= 72; ++i) sym += fmt::format("{},{},{}\n", 2.5 * i, i == 72 ? 0.0 : cl(2.5 * i), cd(2.5 * i));
+  for (int i = -180; i <= 180; ++i) asym += fmt::format("{},{},{}\n", i, cl(i) + 0.1, cd(i));
+  const FoilTable s = FoilTable::from_csv(leeway::core::parse_csv(sym, "2.5deg.csv"));
+  const FoilTable a = FoilTable::from_csv(leeway::core::parse_csv(asym, "full.csv"));
+  ASSERT_TRUE(s.on_lattice());
+  ASSERT_TRUE(a.on_lattice());
+  for (double d = -180.0; d < 180.0; d += 0.37) {
+    const double fs = std::abs(d) / 2.5, ws = fs - std::floor(fs);
+    const double lo = 2.5 * std::floor(fs), hi = lo + 2.5;
+    const double want = (1 - ws) * cl(lo) + ws * (hi >= 180.0 ? 0.0 : cl(hi));
+    EXPECT_NEAR(s.at(deg2rad(d), 0.0).cl, d < 0 ? -want : want, 1e-12) << d;
+    const double fa = d - std::floor(d);
+    EXPECT_NEAR(a.at(deg2rad(d), 0.0).cl, (1 - fa) * cl(std::floor(d)) + fa * cl(std::floor(d) + 1) + 0.1, 1e-12) << d;
+  }
+}
+
+// A NaN angle gives the first node's values (as the search always did), without converting NaN
+// to an integer.
+TEST(FoilTable, NanAngleGivesTheFirstNode) {
+  for (const auto& path : kTables) {
+    const FoilTable t = FoilTable::from_embedded(path);
+    for (double re : {1e4, 4.2e5, 1e7}) {
+      EXPECT_EQ(t.at(std::nan(""), re).cl, t.at(0.0, re).cl) << path;
+      EXPECT_EQ(t.at(std::nan(""), re).cd, t.at(0.0, re).cd) << path;
+    }
+  }
 }
 
 }  // namespace

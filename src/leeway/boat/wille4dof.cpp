@@ -85,8 +85,8 @@ foil::Foil make_foil(const std::string& table, double area, double aspect, doubl
   return {foil::FoilTable::from_embedded(table), g};
 }
 
-// The force [X, Y, K, N] of a foil at body position (x', y', z') from its lift and drag, given
-// the unit vectors of drag (along the inflow) and lift in the body plane.
+// The generalised force [X, Y, K, N] of a horizontal force (Fx, Fy) acting at body position
+// (x', y', z').
 Vec4 foil_wrench(double Fx, double Fy, double x, double y, double z) {
   // r x F with F = (Fx, Fy, 0): roll moment y*0 - z*Fy, yaw moment x*Fy - y*Fx.
   return {Fx, Fy, -z * Fy, x * Fy - y * Fx};
@@ -146,21 +146,22 @@ struct FoilInflow {
   double rho, nu;      // fluid density (kg/m^3) and kinematic viscosity (m^2/s)
   double area;         // planform area (m^2)
   Vec2 V;              // inflow in the body frame (m/s): eq 26, 30 or 34
-  double side;         // +1: alpha = beta - chord + pi (eq 28); -1: alpha = chord - beta + pi (eqs 32, 35)
-  double chord;        // lambda (sail), 0 (keel), sigma (rudder) (rad)
+  double side;         // +1: alpha = beta - chord_angle + pi (eq 28); -1: chord_angle - beta + pi (eqs 32, 35)
+  double chord_angle;  // the chord's angle to the hull: lambda (sail), 0 (keel), sigma (rudder) (rad)
   double x, y, z;      // centre of effort in the body frame (m)
 };
 
 // Eqs 21-36 for several foils side by side: every foil takes each step before any takes the
 // next, so the processor overlaps their independent chains (norm, atan2, log of Re, table
-// lookup). The same foils one after the other make an RK4 step about 20 % slower.
+// lookup). The same foils one after the other made an RK4 step take about a third longer
+// (docs/performance.md).
 template <std::size_t N>
 std::array<FoilLoad, N> foil_loads(const std::array<FoilInflow, N>& in) {
   std::array<FoilLoad, N> out;
   for (std::size_t i = 0; i < N; ++i) out[i].V = in[i].V.norm();
   for (std::size_t i = 0; i < N; ++i) out[i].beta = core::fast_atan2(in[i].V.y(), in[i].V.x());  // eqs 27, 31
   for (std::size_t i = 0; i < N; ++i)
-    out[i].alpha = core::wrap_pi(in[i].side * (out[i].beta - in[i].chord) + core::kPi);  // eqs 28, 32, 35
+    out[i].alpha = core::wrap_pi(in[i].side * (out[i].beta - in[i].chord_angle) + core::kPi);  // eqs 28, 32, 35
   std::array<double, N> ln_re;
   for (std::size_t i = 0; i < N; ++i) ln_re[i] = in[i].foil->ln_reynolds(out[i].V, in[i].nu);
   std::array<foil::Coefficients, N> c;
@@ -198,10 +199,10 @@ FoilInflow sail_inflow(const Model& m, const State& s, double lambda_dot, const 
 // Eqs 30 and 34: the keel and the rudder at x' = -l, z' = h, the rudder's chord at sigma (roll
 // moment h (L cos - D sin), yaw l (L cos - D sin)).
 FoilInflow underwater_inflow(const Model& m, const foil::Foil& foil, double area, const State& s,
-                             const Vec2& nu_r, double l, double h, double chord) {
+                             const Vec2& nu_r, double l, double h, double chord_angle) {
   const Params& P = m.params();
   const Vec2 V = -nu_r - Vec2{0.0, -s.r * l - s.p * h};  // eqs 30, 34
-  return {&foil, P.rho_w, P.nu_w, area, V, -1.0, chord, -l, 0.0, h};
+  return {&foil, P.rho_w, P.nu_w, area, V, -1.0, chord_angle, -l, 0.0, h};
 }
 
 FoilInflow keel_inflow(const Model& m, const State& s, const Vec2& nu_r) {

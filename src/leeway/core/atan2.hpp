@@ -15,7 +15,7 @@ namespace leeway::core {
 namespace detail {
 // atan(j / 16) for j = 0..16, correctly rounded (tests/core/atan2_test.cpp checks each against
 // the library). Literal, so a lookup is one load with no initialisation guard.
-constexpr std::array<double, 17> kAtanSixteenths = {
+inline constexpr std::array<double, 17> kAtanSixteenths = {
     0x0p+0,                0x1.ff55bb72cfdeap-5, 0x1.fd5ba9aac2f6ep-4, 0x1.7b97b4bce5b02p-3,
     0x1.f5b75f92c80ddp-3, 0x1.362773707ebccp-2, 0x1.6f61941e4def1p-2, 0x1.a64eec3cc23fdp-2,
     0x1.dac670561bb4fp-2, 0x1.0657e94db30dp-1,  0x1.1e00babdefeb4p-1, 0x1.345f01cce37bbp-1,

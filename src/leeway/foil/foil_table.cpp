@@ -14,21 +14,27 @@ namespace leeway::foil {
 
 namespace {
 constexpr double kAngleTolerance = 1e-9;  // (rad)
-constexpr double kLatticeTolerance = 1e-9;  // how far an angle may sit off the lattice (in steps)
+constexpr double kLatticeTolerance = 1e-12;  // how far an angle may sit off the lattice (in steps)
 constexpr std::size_t kMaxLatticePoints = 3601;  // 0.1 deg over the full circle
 }  // namespace
 
 FoilTable::Lattice FoilTable::make_lattice(const std::vector<double>& alpha_deg,
                                            const std::vector<Section>& sections) {
-  // The lattice step is the smallest spacing; every angle must be a whole number of steps from
-  // the first.
-  double step = alpha_deg[1] - alpha_deg[0];
-  for (std::size_t i = 1; i < alpha_deg.size(); ++i) step = std::min(step, alpha_deg[i] - alpha_deg[i - 1]);
+  // The lattice step is the smallest spacing (taken from the whole span, below); every angle
+  // must be a whole number of steps from the first.
+  double min_spacing = alpha_deg[1] - alpha_deg[0];
+  for (std::size_t i = 2; i < alpha_deg.size(); ++i)
+    min_spacing = std::min(min_spacing, alpha_deg[i] - alpha_deg[i - 1]);
+  // The step from the whole span, so that rounding in one spacing does not drift the lattice
+  // away from the nodes across the table.
+  const double span = alpha_deg.back() - alpha_deg.front();
+  const double intervals = std::round(span / min_spacing);
+  if (!(intervals >= 1.0 && intervals < static_cast<double>(kMaxLatticePoints))) return {};
+  const double step = span / intervals;
   std::vector<std::size_t> node_point;
   for (double a : alpha_deg) {
     const double k = (a - alpha_deg.front()) / step;
-    if (std::abs(k - std::round(k)) > kLatticeTolerance || k > static_cast<double>(kMaxLatticePoints))
-      return {};
+    if (!(std::abs(k - std::round(k)) <= kLatticeTolerance)) return {};  // NaN fails too
     node_point.push_back(static_cast<std::size_t>(std::round(k)));
   }
   Lattice l;
