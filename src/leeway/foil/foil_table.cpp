@@ -47,8 +47,7 @@ FoilTable::Lattice FoilTable::make_lattice(const std::vector<double>& alpha_deg,
       // Exactly the node's value at the node, the segment's line between.
       const std::size_t k0 = node_point[i], k1 = node_point[i + 1];
       for (std::size_t k = k0; k < k1; ++k) {
-        const double w = static_cast<double>(k - k0) / static_cast<double>(k1 - k0);
-        l.values.push_back({s.cl[i] + w * (s.cl[i + 1] - s.cl[i]), s.cd[i] + w * (s.cd[i + 1] - s.cd[i])});
+        l.values.push_back(section_at(s, i, static_cast<double>(k - k0) / static_cast<double>(k1 - k0)));
       }
     }
     l.values.push_back({s.cl.back(), s.cd.back()});
@@ -128,7 +127,7 @@ FoilTable FoilTable::from_embedded(std::string_view path) {
 }
 
 Coefficients FoilTable::section_at(const Section& s, std::size_t i, double w) {
-  return {s.cl[i] + w * (s.cl[i + 1] - s.cl[i]), s.cd[i] + w * (s.cd[i + 1] - s.cd[i])};
+  return blend({s.cl[i], s.cd[i]}, {s.cl[i + 1], s.cd[i + 1]}, w);
 }
 
 Coefficients FoilTable::searched_at(double a, double ln_reynolds) const {
@@ -148,7 +147,7 @@ Coefficients FoilTable::searched_at(double a, double ln_reynolds) const {
     c0 = at_section(b);
     c1 = at_section(b + 1);
   }
-  return {c0.cl + w * (c1.cl - c0.cl), c0.cd + w * (c1.cd - c0.cd)};
+  return blend(c0, c1, w);
 }
 
 Coefficients FoilTable::at(double alpha_rad, double reynolds) const {

@@ -63,7 +63,8 @@ class FoilTable {
     std::vector<Coefficients> values;  // values[block * points + m]
   };
   static Lattice make_lattice(const std::vector<double>& alpha_deg, const std::vector<Section>& s);
-  static Coefficients lerp(const Coefficients* v, double w);
+  // a + w (b - a): every interpolation of the table, in angle and in Reynolds number.
+  static Coefficients blend(const Coefficients& a, const Coefficients& b, double w);
 
   std::string source_;
   bool symmetric_ = true;
@@ -75,8 +76,8 @@ class FoilTable {
 };
 
 // Inline: the integrator calls these for every foil at every stage.
-inline Coefficients FoilTable::lerp(const Coefficients* v, double w) {
-  return {v[0].cl + w * (v[1].cl - v[0].cl), v[0].cd + w * (v[1].cd - v[0].cd)};
+inline Coefficients FoilTable::blend(const Coefficients& a, const Coefficients& b, double w) {
+  return {a.cl + w * (b.cl - a.cl), a.cd + w * (b.cd - a.cd)};
 }
 
 inline Coefficients FoilTable::on_lattice_at(double a, double ln_reynolds) const {
@@ -87,10 +88,11 @@ inline Coefficients FoilTable::on_lattice_at(double a, double ln_reynolds) const
   const auto m = std::min(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(tc)), n - 2);
   const double w = tc - static_cast<double>(m);
   const Coefficients* v = &lattice_.values[m];
-  if (sections_.size() == 1) return lerp(v, w);
+  if (sections_.size() == 1) return blend(v[0], v[1], w);
   const auto [b, wr] = ln_reynolds_.locate(ln_reynolds);
-  const Coefficients c0 = lerp(v + b * n, w), c1 = lerp(v + (b + 1) * n, w);
-  return {c0.cl + wr * (c1.cl - c0.cl), c0.cd + wr * (c1.cd - c0.cd)};
+  const Coefficients* v0 = v + b * n;
+  const Coefficients* v1 = v0 + n;
+  return blend(blend(v0[0], v0[1], w), blend(v1[0], v1[1], w), wr);
 }
 
 inline Coefficients FoilTable::at_ln(double alpha_rad, double ln_reynolds) const {
