@@ -23,6 +23,24 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
 # the compiler merge sin/cos pairs and reuse repeated calls.
 add_compile_options(-fno-math-errno)
 
+# --- Private, header-only dependencies ----------------------------------------------------------
+# fmt, toml++ and nlohmann-json are used inside the libraries only. They are linked PRIVATE and
+# wrapped in $<BUILD_INTERFACE:...>, so the installed targets carry none of them: a program that
+# links leeway::core or leeway::leeway needs neither their packages nor their libraries.
+# fmt: header-only (Debian's libfmt-dev provides fmt::fmt-header-only), everywhere in the project.
+# toml++: Debian ships it as a shared library; leeway_io compiles its implementation in instead
+# (cmake/toml_implementation.cpp), and every other file sees it with TOML_HEADER_ONLY=0.
+get_target_property(LEEWAY_TOML_INCLUDE_DIRS tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+add_library(leeway_toml INTERFACE)
+target_include_directories(leeway_toml INTERFACE ${LEEWAY_TOML_INCLUDE_DIRS})
+target_compile_definitions(leeway_toml INTERFACE TOML_HEADER_ONLY=0)
+
+# --- Version: a generated header, <leeway/version.hpp> -------------------------------------------
+set(LEEWAY_GENERATED_INCLUDE_DIR ${CMAKE_BINARY_DIR}/generated/include)
+configure_file(${CMAKE_SOURCE_DIR}/src/leeway/version.hpp.in
+               ${LEEWAY_GENERATED_INCLUDE_DIR}/leeway/version.hpp @ONLY)
+
+# --- Embedded data -------------------------------------------------------------------------------
 # Data files (foil tables, hull data, boat presets, built-in scenarios) are compiled into the
 # library so the binary runs from any folder.
 file(GLOB_RECURSE LEEWAY_DATA_FILES CONFIGURE_DEPENDS
@@ -37,15 +55,49 @@ add_custom_command(
   COMMENT "Embedding data/ and scenarios/"
   VERBATIM)
 
-file(GLOB_RECURSE LEEWAY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/leeway/*.cpp)
-add_library(leeway_lib STATIC ${LEEWAY_SOURCES} ${LEEWAY_EMBEDDED_CPP})
-target_include_directories(leeway_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_compile_definitions(leeway_lib PUBLIC LEEWAY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(leeway_lib PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
-                                        tomlplusplus::tomlplusplus Threads::Threads)
+# --- Libraries, split by folder ------------------------------------------------------------------
+# leeway_core (leeway::core): the physics, and the folders left of io in the house plan. It
+# knows no file format. leeway_io (leeway::leeway): every other folder under src/leeway (io,
+# report, study, and any new one until it is listed here), on top of leeway_core.
+set(LEEWAY_CORE_DIRS core env foil boat actuator control sim builtin)
+set(LEEWAY_CORE_SOURCES "")
+foreach(dir IN LISTS LEEWAY_CORE_DIRS)
+  file(GLOB_RECURSE dir_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/leeway/${dir}/*.cpp)
+  list(APPEND LEEWAY_CORE_SOURCES ${dir_sources})
+endforeach()
+file(GLOB_RECURSE LEEWAY_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/leeway/*.cpp)
+if(LEEWAY_CORE_SOURCES)
+  list(REMOVE_ITEM LEEWAY_IO_SOURCES ${LEEWAY_CORE_SOURCES})
+endif()
 
+# Both libraries find their headers as "leeway/<module>/<name>.hpp": from src/ and the generated
+# include folder.
+function(leeway_library target export_name)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
+    $<BUILD_INTERFACE:${LEEWAY_GENERATED_INCLUDE_DIR}>)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+  add_library(leeway::${export_name} ALIAS ${target})
+endfunction()
+
+add_library(leeway_core STATIC ${LEEWAY_CORE_SOURCES} ${LEEWAY_EMBEDDED_CPP})
+leeway_library(leeway_core core)
+target_link_libraries(leeway_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only>)
+
+add_library(leeway_io STATIC ${LEEWAY_IO_SOURCES} ${CMAKE_SOURCE_DIR}/cmake/toml_implementation.cpp)
+leeway_library(leeway_io leeway)
+target_link_libraries(leeway_io
+  PUBLIC leeway_core Threads::Threads
+  PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> $<BUILD_INTERFACE:leeway_toml>
+          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+
+# --- The command line ----------------------------------------------------------------------------
 add_executable(leeway apps/leeway/main.cpp)
-target_link_libraries(leeway PRIVATE leeway_lib CLI11::CLI11)
+target_link_libraries(leeway PRIVATE leeway::leeway CLI11::CLI11 fmt::fmt-header-only
+                                     nlohmann_json::nlohmann_json)
 
 if(LEEWAY_BUILD_TESTS)
   enable_testing()

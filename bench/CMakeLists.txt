@@ -3,5 +3,5 @@ file(GLOB LEEWAY_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_b
 foreach(src ${LEEWAY_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE leeway_lib benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE leeway::leeway benchmark::benchmark_main fmt::fmt-header-only)
 endforeach()

@@ -17,6 +17,7 @@
 #include "leeway/study/points_of_sail.hpp"
 #include "leeway/study/position_keeping_repro.hpp"
 #include "leeway/study/sweep.hpp"
+#include "leeway/version.hpp"
 
 namespace {
 
@@ -136,7 +137,7 @@ int sweep_command(const std::string& scenario, const std::vector<std::string>& o
 
 int main(int argc, char** argv) {
   CLI::App app{"Leeway: simulation and control of autonomous sailboats"};
-  app.set_version_flag("--version", std::string("leeway ") + LEEWAY_VERSION);
+  app.set_version_flag("--version", std::string("leeway ") + leeway::kVersionString);
   app.require_subcommand(1);
 
   std::string scenario = leeway::io::kDefaultScenario;

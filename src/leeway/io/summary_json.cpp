@@ -4,6 +4,7 @@
 
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
+#include "leeway/version.hpp"
 
 namespace leeway::io {
 
@@ -49,7 +50,7 @@ nlohmann::ordered_json metrics_json(const sim::RunMetrics& m) {
 nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::ScenarioResult& r,
                                     const sim::RunMetrics& metrics) {
   nlohmann::ordered_json j;
-  j["leeway_version"] = LEEWAY_VERSION;
+  j["leeway_version"] = kVersionString;
   j["scenario"] = {{"name", sc.name},
                    {"source", sc.source},
                    {"boat_preset", sc.boat_preset},
