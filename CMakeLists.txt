@@ -11,6 +11,9 @@ endif()
 option(LEEWAY_BUILD_TESTS "Build the unit tests" ON)
 option(LEEWAY_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -71,11 +74,12 @@ if(LEEWAY_CORE_SOURCES)
 endif()
 
 # Both libraries find their headers as "leeway/<module>/<name>.hpp": from src/ and the generated
-# include folder.
+# include folder while building, from <prefix>/include once installed.
 function(leeway_library target export_name)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
-    $<BUILD_INTERFACE:${LEEWAY_GENERATED_INCLUDE_DIR}>)
+    $<BUILD_INTERFACE:${LEEWAY_GENERATED_INCLUDE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(${target} PUBLIC cxx_std_20)
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
   add_library(leeway::${export_name} ALIAS ${target})
@@ -98,6 +102,33 @@ target_link_libraries(leeway_io
 add_executable(leeway apps/leeway/main.cpp)
 target_link_libraries(leeway PRIVATE leeway::leeway CLI11::CLI11 fmt::fmt-header-only
                                      nlohmann_json::nlohmann_json)
+
+# --- Install: libraries, headers, CLI, data, CMake package ---------------------------------------
+set(LEEWAY_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/leeway)
+set(LEEWAY_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/leeway)
+
+install(TARGETS leeway_core leeway_io EXPORT leewayTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS leeway RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Every header under src/leeway, internal ones included (the API headers include some of them).
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/src/leeway DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${LEEWAY_GENERATED_INCLUDE_DIR}/leeway/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/leeway)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/data ${CMAKE_SOURCE_DIR}/scenarios
+  DESTINATION ${LEEWAY_INSTALL_DATADIR})
+
+install(EXPORT leewayTargets NAMESPACE leeway:: DESTINATION ${LEEWAY_INSTALL_CMAKEDIR})
+configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/leewayConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/generated/leewayConfig.cmake
+  INSTALL_DESTINATION ${LEEWAY_INSTALL_CMAKEDIR}
+  PATH_VARS LEEWAY_INSTALL_DATADIR)
+# 0.x: a minor version may break the API, so only the same major.minor is compatible.
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/generated/leewayConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/generated/leewayConfig.cmake
+              ${CMAKE_BINARY_DIR}/generated/leewayConfigVersion.cmake
+  DESTINATION ${LEEWAY_INSTALL_CMAKEDIR})
 
 if(LEEWAY_BUILD_TESTS)
   enable_testing()
