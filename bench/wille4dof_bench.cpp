@@ -10,7 +10,7 @@
 #include "leeway/io/scenario_loader.hpp"
 #include "leeway/sim/rk4.hpp"
 #include "leeway/sim/run_scenario.hpp"
-#include "leeway/sim/simulation.hpp"
+#include "leeway/sim/simulator.hpp"
 
 namespace {
 
@@ -18,7 +18,7 @@ using namespace leeway;
 
 const boat::wille4dof::Model& model() {
   static const boat::wille4dof::Model m(
-      std::get<boat::wille4dof::Params>(io::load_boat_preset("wille2017")));
+      io::load_boat_preset("wille2017").get<boat::wille4dof::Params>());
   return m;
 }
 

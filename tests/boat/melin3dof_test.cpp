@@ -16,7 +16,7 @@
 #include "leeway/core/error.hpp"
 #include "leeway/core/frames.hpp"
 #include "leeway/io/scenario_loader.hpp"
-#include "leeway/sim/simulation.hpp"
+#include "leeway/sim/simulate.hpp"
 
 namespace leeway {
 namespace {
@@ -26,7 +26,7 @@ using core::deg2rad;
 using core::kPi;
 
 const m3::Model& viel_boat() {
-  static const m3::Model model(std::get<m3::Params>(io::load_boat_preset("viel2018", "melin3dof")));
+  static const m3::Model model(io::load_boat_preset("viel2018", "melin3dof").get<m3::Params>());
   return model;
 }
 

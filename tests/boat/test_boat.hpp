@@ -8,7 +8,7 @@ namespace leeway::testing {
 
 inline const boat::wille4dof::Model& paper1_boat() {
   static const boat::wille4dof::Model model(
-      std::get<boat::wille4dof::Params>(io::load_boat_preset("wille2017")));
+      io::load_boat_preset("wille2017").get<boat::wille4dof::Params>());
   return model;
 }
 

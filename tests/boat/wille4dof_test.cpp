@@ -10,7 +10,7 @@
 #include "leeway/core/error.hpp"
 #include "leeway/core/frames.hpp"
 #include "leeway/core/state_vector.hpp"
-#include "leeway/sim/simulation.hpp"
+#include "leeway/sim/simulate.hpp"
 #include "test_boat.hpp"
 
 namespace leeway {

@@ -156,8 +156,8 @@ TEST(CourseControl, SameInputsGiveTheSameCommand) {
   const auto run = sim::run_scenario(sc);
   ASSERT_FALSE(run.failed) << run.failure;
   ASSERT_EQ(run.recording.rows.size(), 3001u);  // t = 0, 0.01, ..., 30 s
-  CourseControl a(std::get<CourseControlParams>(sc.controller));
-  CourseControl b(std::get<CourseControlParams>(sc.controller));
+  CourseControl a(sc.controller.get<CourseControlParams>());
+  CourseControl b(sc.controller.get<CourseControlParams>());
   std::size_t differ = 0;
   for (std::size_t i = 0; i < run.recording.rows.size(); ++i) {
     const auto& row = run.recording.rows[i];

@@ -13,7 +13,7 @@
 #include "leeway/control/course_control.hpp"
 #include "leeway/core/angles.hpp"
 #include "leeway/core/frames.hpp"
-#include "leeway/sim/simulation.hpp"
+#include "leeway/sim/simulate.hpp"
 
 namespace leeway {
 namespace {

@@ -14,7 +14,7 @@
 #include "leeway/core/error.hpp"
 #include "leeway/core/frames.hpp"
 #include "leeway/io/scenario_loader.hpp"
-#include "leeway/sim/simulation.hpp"
+#include "leeway/sim/simulate.hpp"
 
 namespace leeway {
 namespace {
@@ -27,7 +27,7 @@ using core::kPi;
 namespace m3 = boat::melin3dof;
 
 const m3::Model& viel_boat() {
-  static const m3::Model model(std::get<m3::Params>(io::load_boat_preset("viel2018", "melin3dof")));
+  static const m3::Model model(io::load_boat_preset("viel2018", "melin3dof").get<m3::Params>());
   return model;
 }
 
@@ -368,8 +368,8 @@ ClosedLoop run_case(double north, double east, const std::vector<std::string>& w
                                 fmt_initial("heading_deg", core::rad2deg(std::atan2(-east, -north)))};
   o.insert(o.end(), wind.begin(), wind.end());
   const auto sc = io::load_scenario("position_keeping", o);
-  const auto& P = std::get<m3::Params>(sc.boat);
-  Checked ctl{PositionKeeping(std::get<PositionKeepingParams>(sc.controller)), {}};
+  const auto& P = sc.boat.get<m3::Params>();
+  Checked ctl{PositionKeeping(sc.controller.get<PositionKeepingParams>()), {}};
   const m3::Model m(P);
   const env::Environment env(sc.wind, sc.current, sc.run.duration_s, m3::wind_heights(m), sc.seed);
   const auto r = sim::simulate(m, m3::State{north, east, std::atan2(-east, -north), 0, 0, 0}, ctl, env, sc.run);

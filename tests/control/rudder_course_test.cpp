@@ -8,7 +8,7 @@
 #include "leeway/boat/melin3dof.hpp"
 #include "leeway/core/angles.hpp"
 #include "leeway/io/scenario_loader.hpp"
-#include "leeway/sim/simulation.hpp"
+#include "leeway/sim/simulate.hpp"
 
 namespace leeway {
 namespace {
@@ -141,7 +141,7 @@ struct Steer {
 };
 
 double settled_course_error(double eps_theta, double* drift_deg, double from_deg = 330.0) {
-  const m3::Model m(std::get<m3::Params>(io::load_boat_preset("viel2018", "melin3dof")));
+  const m3::Model m(io::load_boat_preset("viel2018", "melin3dof").get<m3::Params>());
   env::ScriptedWindParams w;
   w.speed_mean = 10.0;
   w.from_mean_rad = deg2rad(from_deg);  // 90 deg off theta_bar: a beam reach on starboard tack

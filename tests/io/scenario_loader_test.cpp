@@ -14,6 +14,12 @@
 
 #include <gtest/gtest.h>
 
+#include "leeway/boat/melin3dof.hpp"
+#include "leeway/boat/wille4dof.hpp"
+#include "leeway/control/course_control.hpp"
+#include "leeway/control/open_loop.hpp"
+#include "leeway/control/pd_heading.hpp"
+#include "leeway/control/position_keeping.hpp"
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
 #include "support/input_error.hpp"
@@ -47,7 +53,7 @@ const env::NorsokWindParams& norsok(const sim::Scenario& sc) {
   return std::get<env::NorsokWindParams>(sc.wind);
 }
 const boat::wille4dof::Params& wille(const sim::Scenario& sc) {
-  return std::get<boat::wille4dof::Params>(sc.boat);
+  return sc.boat.get<boat::wille4dof::Params>();
 }
 
 std::string read_file(const std::string& path) {
@@ -71,8 +77,8 @@ TEST(ScenarioLoader, MinimalScenarioLoadsGivenValuesInRadians) {
   EXPECT_DOUBLE_EQ(norsok(sc).U_m10, 6.0);
   EXPECT_DOUBLE_EQ(norsok(sc).from_rad, core::kPi / 2);
 
-  ASSERT_TRUE(std::holds_alternative<control::OpenLoopParams>(sc.controller));
-  const auto& ctl = std::get<control::OpenLoopParams>(sc.controller);
+  ASSERT_TRUE(sc.controller.holds<control::OpenLoopParams>());
+  const auto& ctl = sc.controller.get<control::OpenLoopParams>();
   EXPECT_DOUBLE_EQ(ctl.sail_rad, deg2rad(30.0));
   EXPECT_DOUBLE_EQ(ctl.rudder_rad, 0.0);  // default
 }
@@ -139,8 +145,8 @@ TEST(ScenarioLoader, AllTablesReadWithDegreesConverted) {
   EXPECT_EQ(norsok(sc).gust_frequencies, 50);
   EXPECT_DOUBLE_EQ(norsok(sc).direction_noise, deg2rad(1.0));
   EXPECT_DOUBLE_EQ(norsok(sc).direction_limit_rad, deg2rad(10.0));
-  ASSERT_TRUE(std::holds_alternative<control::PdHeadingParams>(sc.controller));
-  const auto& pd = std::get<control::PdHeadingParams>(sc.controller);
+  ASSERT_TRUE(sc.controller.holds<control::PdHeadingParams>());
+  const auto& pd = sc.controller.get<control::PdHeadingParams>();
   EXPECT_DOUBLE_EQ(pd.heading_rad, core::kPi / 4);
   EXPECT_DOUBLE_EQ(pd.kp, 2.0);
   EXPECT_DOUBLE_EQ(pd.kd_s, 4.0);
@@ -184,7 +190,7 @@ const char* kKeeping4dof =
 
 TEST(ScenarioLoader, PositionKeepingSailActuatorDefaultsFromTheBoat) {
   const auto actuator = [](const sim::Scenario& sc) {
-    return std::get<control::PositionKeepingParams>(sc.controller).sail_actuator;
+    return sc.controller.get<control::PositionKeepingParams>().sail_actuator;
   };
   EXPECT_EQ(actuator(parse_scenario(kKeeping3dof, "test.toml")), control::SailActuator::kSheet);
   EXPECT_EQ(actuator(parse_scenario(kKeeping4dof, "test.toml")), control::SailActuator::kBoom);
@@ -449,15 +455,15 @@ TEST(ScenarioLoader, OverrideAcceptsBareWordsAsStrings) {
   EXPECT_TRUE(Contains(parse_error(text), "controller.heading_deg is missing"));
   // ... valid once the bare word open_loop replaces the type.
   const sim::Scenario sc = parse_scenario(text, "test.toml", {"controller.type=open_loop"});
-  ASSERT_TRUE(std::holds_alternative<control::OpenLoopParams>(sc.controller));
-  EXPECT_DOUBLE_EQ(std::get<control::OpenLoopParams>(sc.controller).sail_rad, deg2rad(25.0));
+  ASSERT_TRUE(sc.controller.holds<control::OpenLoopParams>());
+  EXPECT_DOUBLE_EQ(sc.controller.get<control::OpenLoopParams>().sail_rad, deg2rad(25.0));
 
   // Quoted TOML strings and TOML booleans work too.
   const sim::Scenario sc2 =
       parse_scenario(kMinimal, "test.toml", {"controller.type=\"pd_heading\"", "controller.heading_deg=10",
                                              "wind.gusts=false"});
-  ASSERT_TRUE(std::holds_alternative<control::PdHeadingParams>(sc2.controller));
-  EXPECT_DOUBLE_EQ(std::get<control::PdHeadingParams>(sc2.controller).heading_rad, deg2rad(10.0));
+  ASSERT_TRUE(sc2.controller.holds<control::PdHeadingParams>());
+  EXPECT_DOUBLE_EQ(sc2.controller.get<control::PdHeadingParams>().heading_rad, deg2rad(10.0));
   EXPECT_FALSE(norsok(sc2).gusts);
 }
 
@@ -601,8 +607,8 @@ TEST(ScenarioLoader, BuiltInScenarioByName) {
   EXPECT_DOUBLE_EQ(norsok(sc).U_m10, 5.0);
   EXPECT_DOUBLE_EQ(norsok(sc).from_rad, deg2rad(310.0));
   EXPECT_DOUBLE_EQ(norsok(sc).direction_noise, deg2rad(0.5));
-  ASSERT_TRUE(std::holds_alternative<control::PdHeadingParams>(sc.controller));
-  const auto& pd = std::get<control::PdHeadingParams>(sc.controller);
+  ASSERT_TRUE(sc.controller.holds<control::PdHeadingParams>());
+  const auto& pd = sc.controller.get<control::PdHeadingParams>();
   EXPECT_DOUBLE_EQ(pd.kp, 1.0);
   EXPECT_DOUBLE_EQ(pd.kd_s, 3.0);
   EXPECT_DOUBLE_EQ(pd.sail_rad, deg2rad(3.0));

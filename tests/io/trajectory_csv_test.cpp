@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "leeway/control/pd_heading.hpp"
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
 #include "leeway/io/scenario_loader.hpp"
@@ -247,7 +248,7 @@ TEST(TrajectoryCsv, RunRecordingIsWrittenRowForRow) {
   // the built-in wind comes from about 310 deg, written as such (not as radians, not "toward")
   EXPECT_NEAR(csv.at(0, "true_wind_from_deg"), 310.0, 5.0);
   // the PD controller holds the boom at its set angle to leeward (to starboard: negative)
-  const double boom_deg = rad2deg(std::get<control::PdHeadingParams>(sc.controller).sail_rad);
+  const double boom_deg = rad2deg(sc.controller.get<control::PdHeadingParams>().sail_rad);
   EXPECT_NEAR(csv.at(csv.rows.size() - 1, "sail_cmd_deg"), -boom_deg, 1e-3);
 }
 

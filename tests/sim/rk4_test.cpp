@@ -7,7 +7,7 @@
 #include "../boat/test_boat.hpp"
 #include "leeway/control/open_loop.hpp"
 #include "leeway/core/angles.hpp"
-#include "leeway/sim/simulation.hpp"
+#include "leeway/sim/simulate.hpp"
 
 namespace leeway {
 namespace {

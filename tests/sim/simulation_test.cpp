@@ -1,4 +1,4 @@
-#include "leeway/sim/simulation.hpp"
+#include "leeway/sim/simulate.hpp"
 
 #include <cmath>
 #include <limits>
@@ -13,7 +13,7 @@ namespace fake {
 
 // A one-dimensional "boat" for testing the loop alone: x' = v, v' = a + rudder, where a is a
 // constant acceleration. It reports NaN beyond nan_beyond and "capsizes" beyond capsize_beyond.
-struct Model {
+struct Params {
   double a = 0.0;
   double nan_beyond = std::numeric_limits<double>::infinity();
   double capsize_beyond = std::numeric_limits<double>::infinity();
@@ -21,11 +21,22 @@ struct Model {
 struct State {
   double x, v;
 };
+class Model {
+ public:
+  using Params = fake::Params;
+  using State = fake::State;
+  explicit Model(Params p = {}) : p_(p) {}
+  const Params& params() const { return p_; }
+
+ private:
+  Params p_;
+};
 State deriv(const Model& m, const State& s, const boat::Command& c, const env::Environment&, double) {
-  if (s.x > m.nan_beyond) return {std::nan(""), 0.0};
-  return {s.v, m.a + c.rudder_rad};
+  if (s.x > m.params().nan_beyond) return {std::nan(""), 0.0};
+  return {s.v, m.params().a + c.rudder_rad};
 }
 double wind_height(const Model&, const State&) { return 10.0; }
+std::vector<double> wind_heights(const Model&) { return {10.0}; }
 boat::Observation observe(const Model&, double t, const State& s, const boat::Command&,
                           const env::EnvSample&) {
   boat::Observation o;
@@ -34,9 +45,23 @@ boat::Observation observe(const Model&, double t, const State& s, const boat::Co
   o.surge_mps = s.v;
   return o;
 }
-std::string check(const Model& m, const State& s) {
-  return s.x > m.capsize_beyond ? "capsized for the test" : "";
+boat::ForceBreakdown force_breakdown(const Model& m, const State&, const boat::Command& c, const env::EnvSample&) {
+  boat::ForceBreakdown b;
+  b.n_dof = 1;
+  b.dofs[0] = {"surge", "N"};
+  b.add("push", {m.params().a, 0, 0, 0});
+  b.add("rudder", {c.rudder_rad, 0, 0, 0});
+  return b;
 }
+State initial_state(const Model&, const boat::InitialConditions& ic, const core::Vec2&) {
+  return {ic.north_m, ic.surge_mps};
+}
+std::string check(const Model& m, const State& s) {
+  return s.x > m.params().capsize_beyond ? "capsized for the test" : "";
+}
+constexpr boat::StateField kFields[] = {{"x_m", "position"}, {"v_mps", "speed"}};
+std::span<const boat::StateField> state_fields(const Model&) { return kFields; }
+static_assert(boat::BoatModel<Model>);
 
 }  // namespace fake
 
@@ -70,7 +95,7 @@ sim::RunSettings settings(double duration, double dt, double control_dt, double 
 TEST(Simulation, ControlRunsAtItsOwnRateAndRecordsAtTheirsWithExactTimes) {
   const auto env = still_air();
   CountingController ctl;
-  const auto r = sim::simulate(fake::Model{}, fake::State{0, 0}, ctl, env, settings(1.0, 0.01, 0.1, 0.05));
+  const auto r = sim::simulate(fake::Model(), fake::State{0, 0}, ctl, env, settings(1.0, 0.01, 0.1, 0.05));
   ASSERT_FALSE(r.failed);
   ASSERT_EQ(ctl.times.size(), 11u);  // t = 0, 0.1, ..., 1.0
   for (std::size_t i = 0; i < ctl.times.size(); ++i) EXPECT_EQ(ctl.times[i], 0.01 * (10 * i));
@@ -83,7 +108,7 @@ TEST(Simulation, ControlRunsAtItsOwnRateAndRecordsAtTheirsWithExactTimes) {
 TEST(Simulation, CommandsAreHeldBetweenControlUpdates) {
   const auto env = still_air();
   CountingController ctl;
-  const auto r = sim::simulate(fake::Model{}, fake::State{0, 0}, ctl, env, settings(1.0, 0.01, 0.1, 0.1));
+  const auto r = sim::simulate(fake::Model(), fake::State{0, 0}, ctl, env, settings(1.0, 0.01, 0.1, 0.1));
   double x = 0, v = 0;
   for (int i = 1; i <= 10; ++i) {  // the i-th command (value i) acts over [0.1 (i-1), 0.1 i]
     x += v * 0.1 + 0.5 * i * 0.01;
@@ -98,9 +123,7 @@ TEST(Simulation, CommandsAreHeldBetweenControlUpdates) {
 TEST(Simulation, NanStopsTheRunSayingWhenAndKeepsTheRecording) {
   const auto env = still_air();
   CountingController ctl;
-  fake::Model m;
-  m.a = 2.0;
-  m.nan_beyond = 1.0;  // x = t^2 (plus the rudder's push) crosses 1 before t = 1
+  const fake::Model m({.a = 2.0, .nan_beyond = 1.0});  // x = t^2 (plus the rudder's push) crosses 1 before t = 1
   const auto r = sim::simulate(m, fake::State{0, 0}, ctl, env, settings(10.0, 0.01, 0.1, 0.1));
   ASSERT_TRUE(r.failed);
   EXPECT_NE(r.failure.find("NaN"), std::string::npos) << r.failure;
@@ -114,9 +137,7 @@ TEST(Simulation, NanStopsTheRunSayingWhenAndKeepsTheRecording) {
 TEST(Simulation, ModelCheckStopsTheRunWithItsReason) {
   const auto env = still_air();
   CountingController ctl;
-  fake::Model m;
-  m.a = 2.0;
-  m.capsize_beyond = 0.5;
+  const fake::Model m({.a = 2.0, .capsize_beyond = 0.5});
   const auto r = sim::simulate(m, fake::State{0, 0}, ctl, env, settings(10.0, 0.01, 0.1, 0.1));
   ASSERT_TRUE(r.failed);
   EXPECT_EQ(r.failure, "capsized for the test");
@@ -126,9 +147,9 @@ TEST(Simulation, ModelCheckStopsTheRunWithItsReason) {
 TEST(Simulation, BadSettingsAreRejected) {
   const auto env = still_air();
   CountingController ctl;
-  EXPECT_THROW(sim::simulate(fake::Model{}, fake::State{0, 0}, ctl, env, settings(1.0, 0.01, 0.015, 0.1)),
+  EXPECT_THROW(sim::simulate(fake::Model(), fake::State{0, 0}, ctl, env, settings(1.0, 0.01, 0.015, 0.1)),
                core::InputError);
-  EXPECT_THROW(sim::simulate(fake::Model{}, fake::State{0, 0}, ctl, env, settings(1.0, 0.0, 0.1, 0.1)),
+  EXPECT_THROW(sim::simulate(fake::Model(), fake::State{0, 0}, ctl, env, settings(1.0, 0.0, 0.1, 0.1)),
                core::InputError);
 }
 

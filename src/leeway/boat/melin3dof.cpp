@@ -36,6 +36,12 @@ const std::array kSpecs = {
 
 std::span<const ParamSpec<Params>> param_specs() { return kSpecs; }
 
+Params read_params(core::ParamReader& r) {
+  Params p{};
+  boat::read_params(p, param_specs(), r);
+  return p;
+}
+
 Model::Model(Params params) : p_(params) { validate_params<Params>(p_, kSpecs); }
 
 ApparentWind apparent_wind(const State& s, const env::EnvSample& e) {
@@ -132,5 +138,47 @@ std::string check(const Model&, const State& s) {
     return fmt::format("the state diverged (speed {:.3g} m/s): try a smaller run.dt_s", std::hypot(s.v, s.u));
   return {};
 }
+
+State initial_state(const Model& m, const InitialConditions& ic, const core::Vec2& current_n) {
+  const Params& P = m.params();
+  check_actuator_start(ic.rudder_rad, P.rudder_max, ic.sail_rad, P.sail_max, "rudder_max_deg", "sail_max_deg");
+  // Paper 2's letters: v forward, u lateral, through the water.
+  const core::Vec2 current_b = core::earth_to_body(ic.heading_rad, 0.0, current_n);
+  return {ic.north_m,
+          ic.east_m,
+          ic.heading_rad,
+          ic.surge_mps - current_b.x(),
+          ic.sway_mps - current_b.y(),
+          ic.yaw_rate_rps};
+}
+
+ForceBreakdown force_breakdown(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
+  const Params& P = m.params();
+  const Forces f = forces(m, s, c, e);
+  const double wind = P.p1 * f.a_tw * f.a_tw;
+  ForceBreakdown b;
+  b.n_dof = 3;
+  b.dofs = {{{"surge", "N"}, {"sway", "N"}, {"yaw", "N_m"}}};
+  b.add("sail", {f.g_s * std::sin(f.delta_s), 0.0, f.g_s * (P.p6 - P.p7 * std::cos(f.delta_s)), 0.0});
+  b.add("rudder", {-f.g_rv * P.p11 * std::sin(f.delta_r), -f.g_ru * P.p11 * std::cos(f.delta_r),
+                   -f.g_rv * P.p8 * std::cos(f.delta_r), 0.0});
+  b.add("hull_friction", {-P.p2 * s.v * std::abs(s.v), -P.p2 * s.u * std::abs(s.u),
+                          -P.p3 * s.omega * std::abs(s.v), 0.0});
+  b.add("hull_wind", {wind * std::cos(f.psi_tw - s.theta), wind * std::sin(f.psi_tw - s.theta), 0.0, 0.0});
+  return b;
+}
+
+namespace {
+constexpr std::array<StateField, 6> kStateFields = {{
+    {"north_m", "x: north in n"},
+    {"east_m", "y: east in n"},
+    {"heading_rad", "theta: heading, clockwise from north"},
+    {"forward_water_mps", "v: forward speed through the water"},
+    {"lateral_water_mps", "u: lateral speed through the water, to starboard"},
+    {"yaw_rate_rps", "omega: yaw rate"},
+}};
+}  // namespace
+
+std::span<const StateField> state_fields(const Model&) { return kStateFields; }
 
 }  // namespace leeway::boat::melin3dof

@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "leeway/boat/boat_model.hpp"
 #include "leeway/boat/command.hpp"
+#include "leeway/boat/force_breakdown.hpp"
+#include "leeway/boat/initial_conditions.hpp"
 #include "leeway/boat/observation.hpp"
 #include "leeway/boat/param_spec.hpp"
 #include "leeway/env/environment.hpp"
@@ -34,6 +37,9 @@ struct Params {
 };
 
 std::span<const ParamSpec<Params>> param_specs();
+
+// The [boat] section (its preset merged in): every parameter of param_specs(), required.
+Params read_params(core::ParamReader& r);
 
 // The ODE state. Velocities are through the water (the paper has no current).
 struct State {
@@ -70,6 +76,9 @@ struct Forces {
 
 class Model {
  public:
+  using Params = melin3dof::Params;
+  using State = melin3dof::State;
+
   explicit Model(Params params);  // throws InputError for a parameter out of range
   const Params& params() const { return p_; }
 
@@ -91,5 +100,20 @@ Observation observe(const Model& m, double t, const State& s, const Command& c,
                     const env::EnvSample& e);
 // Empty while the state is sound; the 3-DOF boat cannot capsize, only diverge.
 std::string check(const Model& m, const State& s);
+
+// The start from the shared initial conditions: their velocities are over ground, the state's
+// through the water, so the current comes off; roll is ignored (the boat has none). Throws
+// InputError for actuators outside their limits.
+State initial_state(const Model& m, const InitialConditions& ic, const core::Vec2& current_n);
+
+// Eqs 4-6's forces part by part in [forward, lateral, yaw] (N, N, N m), as they enter the
+// numerators: sail (g_s), rudder (g_rv, g_ru with the brake p11), hull friction (p2, p3) and
+// the wind's drift on the hull (p1 a_tw^2).
+ForceBreakdown force_breakdown(const Model& m, const State& s, const Command& c, const env::EnvSample& e);
+
+// Names and units of State's members, in order.
+std::span<const StateField> state_fields(const Model& m);
+
+static_assert(BoatModel<Model>);
 
 }  // namespace leeway::boat::melin3dof

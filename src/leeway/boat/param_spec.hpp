@@ -3,12 +3,9 @@
 // meaning. One list per Params struct serves loading, validation, overrides and documentation.
 
 #include <span>
-#include <string>
-
-#include <fmt/format.h>
 
 #include "leeway/core/angles.hpp"
-#include "leeway/core/error.hpp"
+#include "leeway/core/param_reader.hpp"
 
 namespace leeway::boat {
 
@@ -23,6 +20,10 @@ struct ParamSpec {
   const char* meaning;
 };
 
+// Throws InputError: "boat parameter KEY = VALUE UNIT is outside [MIN, MAX] (MEANING)".
+[[noreturn]] void throw_param_out_of_range(const char* key, double shown, const char* unit,
+                                           double min, double max, const char* meaning);
+
 // Throws InputError naming the first parameter of `p` outside its spec's range.
 template <class P>
 void validate_params(const P& p, std::span<const ParamSpec<P>> specs) {
@@ -30,10 +31,29 @@ void validate_params(const P& p, std::span<const ParamSpec<P>> specs) {
     const double v = p.*(s.member);
     const double shown = s.degrees ? core::rad2deg(v) : v;
     if (!(shown >= s.min && shown <= s.max))
-      throw core::InputError(fmt::format("boat parameter {} = {} {} is outside [{}, {}] ({})", s.key,
-                                         shown, s.unit, s.min, s.max, s.meaning));
+      throw_param_out_of_range(s.key, shown, s.unit, s.min, s.max, s.meaning);
   }
 }
 
+// Every parameter of `specs` from `r`, required, range-checked, degrees converted.
+template <class P>
+void read_params(P& p, std::span<const ParamSpec<P>> specs, core::ParamReader& r) {
+  for (const auto& s : specs) {
+    const double v = r.number(s.key, s.min, s.max, s.unit);
+    p.*(s.member) = s.degrees ? core::deg2rad(v) : v;
+  }
+}
+
+// The parameters of `specs` that `r` gives, on top of `p`; all keys count as known.
+template <class P>
+void override_params(P& p, std::span<const ParamSpec<P>> specs, core::ParamReader& r) {
+  for (const auto& s : specs) {
+    if (r.has(s.key)) {
+      const double v = r.number(s.key, s.min, s.max, s.unit);
+      p.*(s.member) = s.degrees ? core::deg2rad(v) : v;
+    }
+    r.mark_read({s.key});  // so that an unknown key's message lists them all
+  }
+}
 
 }  // namespace leeway::boat

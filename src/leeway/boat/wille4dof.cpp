@@ -82,7 +82,7 @@ foil::Foil make_foil(const std::string& table, double area, double aspect, doubl
   g.aspect_ratio = aspect;
   g.thickness_ratio = tc;
   g.viscous_drag = viscous;
-  return {foil::FoilTable::from_embedded(table), g};
+  return {foil::FoilTable::from_data_file(table), g};
 }
 
 // The generalised force [X, Y, K, N] of a horizontal force (Fx, Fy) acting at body position
@@ -96,6 +96,16 @@ Vec4 foil_wrench(double Fx, double Fy, double x, double y, double z) {
 
 std::span<const ParamSpec<Params>> param_specs() { return kSpecs; }
 
+Params read_params(core::ParamReader& r) {
+  Params p{};
+  boat::read_params(p, param_specs(), r);
+  p.keel_table = r.data_file("keel_table");
+  p.rudder_table = r.data_file("rudder_table");
+  p.sail_table = r.data_file("sail_table");
+  p.hoerner_table = r.data_file("hoerner_table");
+  return p;
+}
+
 Vec4 Forces::total() const {
   return sail.F + keel.F + rudder.F - C_RB_nu - C_A_nu_r - D - g;  // eq 3
 }
@@ -106,7 +116,7 @@ Model::Model(Params params) : p_(std::move(params)) {
   keel_ = make_foil(p_.keel_table, p_.A_k, p_.Asp_k, p_.tc_k, true);
   rudder_ = make_foil(p_.rudder_table, p_.A_r, p_.Asp_r, p_.tc_r, true);
 
-  const auto hoerner = core::parse_csv(core::embedded_file(p_.hoerner_table), p_.hoerner_table);
+  const auto hoerner = core::parse_csv(core::read_data_file(p_.hoerner_table), p_.hoerner_table);
   const core::Table1D cd(hoerner.column("B_over_2T"), hoerner.column("CD_2D"), "Hoerner table");
   hull_ = {p_.L_WL, p_.T_hull, p_.T_hull > 0 ? cd(p_.B_hull / (2.0 * p_.T_hull)) : 0.0};
 
@@ -371,5 +381,48 @@ std::string check(const Model& m, const State& s) {
                        core::rad2deg(s.phi), core::rad2deg(m.params().capsize_roll));
   return {};
 }
+
+State initial_state(const Model& m, const InitialConditions& ic, const core::Vec2&) {
+  const Params& P = m.params();
+  check_actuator_start(ic.rudder_rad, P.sigma_sat, ic.sail_rad, P.lambda_sat, "sigma_sat_deg", "lambda_sat_deg");
+  if (std::abs(ic.roll_rad) > P.capsize_roll)
+    throw core::InputError(fmt::format("initial.roll_deg = {:g} is beyond the boat's capsize limit of {:g} deg (boat.capsize_roll_deg)",
+                                       core::rad2deg(ic.roll_rad), core::rad2deg(P.capsize_roll)));
+  return {ic.north_m,  ic.east_m,        ic.roll_rad,     ic.heading_rad, ic.surge_mps,
+          ic.sway_mps, ic.roll_rate_rps, ic.yaw_rate_rps, ic.rudder_rad,  ic.sail_rad};
+}
+
+ForceBreakdown force_breakdown(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
+  const Forces f = forces(m, s, c, e);
+  ForceBreakdown b;
+  b.n_dof = 4;
+  b.dofs = {{{"surge", "N"}, {"sway", "N"}, {"roll", "N_m"}, {"yaw", "N_m"}}};
+  const auto add = [&](const char* name, const Vec4& v) { b.add(name, {v[0], v[1], v[2], v[3]}); };
+  add("sail", f.sail.F);
+  add("keel", f.keel.F);
+  add("rudder", f.rudder.F);
+  add("hull_damping", -f.D);
+  add("restoring", -f.g);
+  add("coriolis_rigid_body", -f.C_RB_nu);
+  add("coriolis_added_mass", -f.C_A_nu_r);
+  return b;
+}
+
+namespace {
+constexpr std::array<StateField, 10> kStateFields = {{
+    {"north_m", "x: north in n"},
+    {"east_m", "y: east in n"},
+    {"roll_rad", "phi: roll, + heeling to starboard"},
+    {"heading_rad", "psi: heading, clockwise from north"},
+    {"surge_mps", "u: forward body velocity over ground"},
+    {"sway_mps", "v: body velocity over ground to starboard"},
+    {"roll_rate_rps", "p: roll rate"},
+    {"yaw_rate_rps", "r: yaw rate"},
+    {"rudder_rad", "sigma: rudder angle, + turns the boat to port"},
+    {"sail_rad", "lambda: boom angle, + to port"},
+}};
+}  // namespace
+
+std::span<const StateField> state_fields(const Model&) { return kStateFields; }
 
 }  // namespace leeway::boat::wille4dof

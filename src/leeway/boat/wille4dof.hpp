@@ -5,10 +5,14 @@
 #include <span>
 #include <string>
 
+#include "leeway/boat/boat_model.hpp"
 #include "leeway/boat/command.hpp"
+#include "leeway/boat/force_breakdown.hpp"
 #include "leeway/boat/hull_crossflow.hpp"
+#include "leeway/boat/initial_conditions.hpp"
 #include "leeway/boat/observation.hpp"
 #include "leeway/boat/param_spec.hpp"
+#include "leeway/core/param_reader.hpp"
 #include "leeway/core/vec.hpp"
 #include "leeway/env/environment.hpp"
 #include "leeway/foil/foil.hpp"
@@ -64,14 +68,19 @@ struct Params {
   double T_sigma;       // rudder time constant (s)
   double T_lambda;      // sail time constant (s)
   double capsize_roll;  // |phi| beyond which the run stops as capsized (rad)
-  std::string keel_table;    // embedded path of the keel's section polar (CSV)
-  std::string rudder_table;  // embedded path of the rudder's section polar (CSV)
-  std::string sail_table;    // embedded path of the sail's polar (CSV)
-  std::string hoerner_table; // embedded path of the 2-D cross-flow C_D against B/(2T) (CSV)
+  // Data files (CSV): an embedded name ("data/foils/...") or a path on disk.
+  std::string keel_table;    // the keel's section polar
+  std::string rudder_table;  // the rudder's section polar
+  std::string sail_table;    // the sail's polar
+  std::string hoerner_table; // the 2-D cross-flow C_D against B/(2T)
 };
 
 // Every numeric field of Params with its key, unit and allowed range.
 std::span<const ParamSpec<Params>> param_specs();
+
+// The [boat] section (its preset merged in): every parameter of param_specs() and the four
+// table files, required.
+Params read_params(core::ParamReader& r);
 
 // The ODE state: eta (eq 1), nu (eq 2) and the actuator positions.
 struct State {
@@ -118,6 +127,9 @@ struct Forces {
 // The boat: validated parameters, its foils and hull, and constants derived from them.
 class Model {
  public:
+  using Params = wille4dof::Params;
+  using State = wille4dof::State;
+
   explicit Model(Params params);  // throws InputError if a parameter is out of range
   const Params& params() const { return p_; }
   const foil::Foil& sail() const { return sail_; }
@@ -174,5 +186,19 @@ Observation observe(const Model& m, double t, const State& s, const Command& c,
 
 // Empty when the state is sound; otherwise why the run must stop (capsize).
 std::string check(const Model& m, const State& s);
+
+// The start: the shared initial conditions as this boat's state. Throws InputError for actuators
+// outside their limits or a roll beyond capsize.
+State initial_state(const Model& m, const InitialConditions& ic, const core::Vec2& current_n);
+
+// The terms of eq 3 part by part in [X, Y, K, N] (surge, sway, roll, yaw), signed as they enter
+// its right-hand side: sail, keel, rudder, -D (hull damping), -g (restoring), -C_RB nu and
+// -C_A nu_r (rigid-body and added-mass Coriolis).
+ForceBreakdown force_breakdown(const Model& m, const State& s, const Command& c, const env::EnvSample& e);
+
+// Names and units of State's members, in order.
+std::span<const StateField> state_fields(const Model& m);
+
+static_assert(BoatModel<Model>);
 
 }  // namespace leeway::boat::wille4dof

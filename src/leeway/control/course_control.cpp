@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "leeway/core/angles.hpp"
+#include "leeway/core/error.hpp"
 
 namespace leeway::control {
 
@@ -25,12 +28,42 @@ boat::Command CourseControl::update(const boat::Observation& obs, double dt_s) {
   if (p_.mode != CourseMode::kHeading) {
     const double raw = drift_correction(fl_, view, lambda_dot, p_.correction);
     const double keep = p_.correction_filter_s > 0.0 ? std::exp(-dt_s / p_.correction_filter_s) : 0.0;
-    beta_b_ = started_ ? keep * beta_b_ + (1.0 - keep) * raw : raw;
+    m_.beta_b = m_.started ? keep * m_.beta_b + (1.0 - keep) * raw : raw;
   }
-  const double e1 = core::wrap_pi(obs.heading_rad + beta_b_ - p_.course_rad);  // eq 52
+  const double e1 = core::wrap_pi(obs.heading_rad + m_.beta_b - p_.course_rad);  // eq 52
   const double R = fl_.desired_moment(view, e1, lambda_dot);
-  started_ = true;
+  m_.started = true;
   return {fl_.rudder_for_moment(view, R), sail};
+}
+
+CourseControlParams read_course_control_params(core::ParamReader& r, const core::AnyParams& plant) {
+  CourseControlParams c;
+  c.course_rad = r.degrees("course_deg", -360, 360);
+  const std::string mode = r.string("mode", {"heading", "course", "course_drag"}, "course");
+  c.mode = mode == "heading"  ? CourseMode::kHeading
+           : mode == "course" ? CourseMode::kCourse
+                              : CourseMode::kCourseWithDrag;
+  c.gains.K_p = r.number("K_p", 0, 1e9, "N m/rad", 3e5);
+  c.gains.K_d = r.number("K_d", 0, 1e10, "N m s/rad", 1e6);
+  c.gains.linearisation_rad = r.degrees("linearisation_deg", 0.5, 15, 5.0);
+  c.correction.limit_rad = r.degrees("correction_limit_deg", 0, 45, 10.0);
+  c.correction.min_speed_mps = r.number("correction_min_speed_mps", 1e-3, 5, "m/s", 0.05);
+  c.correction_filter_s = r.number("correction_filter_s", 0, 1000, "s", 5.0);
+  c.sail.heel_limit_rad = r.degrees("sail_heel_limit_deg", 0, 80, 20.0);
+  c.sail.ease_gain = r.number("sail_ease_gain", 0, 100, "rad/rad", 2.0);
+  c.sail.search_step_rad = r.degrees("sail_search_step_deg", 0.01, 5, 0.5);
+  // The controller's boat: the plant's, with [controller.model] on top (robustness studies).
+  const auto* plant4 = plant.get_if<boat::wille4dof::Params>();
+  if (!plant4)
+    throw core::InputError(fmt::format(
+        "{}: controller.type = \"course_control\" is model-based on paper 1's 4-DOF boat; the "
+        "scenario's boat is not boat.model = \"wille4dof\"",
+        r.where("")));
+  c.model = *plant4;
+  const auto model = r.section("model");
+  boat::override_params(c.model, boat::wille4dof::param_specs(), *model);
+  model->reject_unknown();
+  return c;
 }
 
 }  // namespace leeway::control

@@ -8,6 +8,8 @@
 #include "leeway/control/course_correction.hpp"
 #include "leeway/control/heading_fl.hpp"
 #include "leeway/control/sail_trim.hpp"
+#include "leeway/core/any_params.hpp"
+#include "leeway/core/param_reader.hpp"
 
 namespace leeway::control {
 
@@ -32,16 +34,27 @@ struct CourseControlParams {
 
 class CourseControl {
  public:
+  // What the controller remembers between updates: all that a snapshot must hold.
+  struct Memory {
+    bool started = false;  // an update has run (the filter starts from the first raw value)
+    double beta_b = 0.0;   // the filtered drift correction (rad)
+  };
+
   explicit CourseControl(const CourseControlParams& params);
   boat::Command update(const boat::Observation& obs, double dt_s);
-  double last_correction() const { return beta_b_; }  // beta_b of the last update (rad)
+  double last_correction() const { return m_.beta_b; }  // beta_b of the last update (rad)
+  const Memory& memory() const { return m_; }
+  void restore(const Memory& m) { m_ = m; }
 
  private:
   CourseControlParams p_;
   HeadingFl fl_;
   SailTrim trim_;
-  bool started_ = false;
-  double beta_b_ = 0.0;
+  Memory m_;
 };
+
+// The [controller] section of type "course_control" for the boat `plant` (which must be paper
+// 1's 4-DOF boat: the controller keeps a copy of it, with [controller.model] on top).
+CourseControlParams read_course_control_params(core::ParamReader& r, const core::AnyParams& plant);
 
 }  // namespace leeway::control

@@ -3,6 +3,7 @@
 
 #include "leeway/boat/command.hpp"
 #include "leeway/boat/observation.hpp"
+#include "leeway/core/param_reader.hpp"
 
 namespace leeway::control {
 
@@ -13,11 +14,18 @@ struct OpenLoopParams {
 
 class OpenLoop {
  public:
+  struct Memory {};  // none: the command depends on the observation alone
   explicit OpenLoop(const OpenLoopParams& p) : p_(p) {}
   boat::Command update(const boat::Observation&, double) const { return {p_.rudder_rad, p_.sail_rad}; }
+
+  Memory memory() const { return {}; }
+  void restore(const Memory&) {}
 
  private:
   OpenLoopParams p_;
 };
+
+// The [controller] section of type "open_loop": rudder_deg, sail_deg.
+OpenLoopParams read_open_loop_params(core::ParamReader& r);
 
 }  // namespace leeway::control

@@ -6,6 +6,7 @@
 
 #include "leeway/boat/command.hpp"
 #include "leeway/boat/observation.hpp"
+#include "leeway/core/param_reader.hpp"
 
 namespace leeway::control {
 
@@ -18,13 +19,20 @@ struct PdHeadingParams {
 
 class PdHeading {
  public:
+  struct Memory {};  // none: the command depends on the observation alone
   explicit PdHeading(const PdHeadingParams& p) : p_(p) {}
   // Rudder kp e + kd r with e = wrap(psi - psi_d): positive rudder turns to port, so a boat
   // heading (or turning) to starboard of the setpoint gets positive rudder.
   boat::Command update(const boat::Observation& obs, double dt_s) const;
 
+  Memory memory() const { return {}; }
+  void restore(const Memory&) {}
+
  private:
   PdHeadingParams p_;
 };
+
+// The [controller] section of type "pd_heading": heading_deg, kp, kd_s, sail_deg.
+PdHeadingParams read_pd_heading_params(core::ParamReader& r);
 
 }  // namespace leeway::control

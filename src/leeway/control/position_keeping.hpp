@@ -9,6 +9,8 @@
 #include "leeway/boat/observation.hpp"
 #include "leeway/control/rudder_course.hpp"
 #include "leeway/control/sail_adaptive.hpp"
+#include "leeway/core/any_params.hpp"
+#include "leeway/core/param_reader.hpp"
 
 namespace leeway::control {
 
@@ -50,28 +52,40 @@ const char* to_string(PositionBranch b);
 
 class PositionKeeping {
  public:
+  // What the strategy remembers between updates: all that a snapshot must hold.
+  struct Memory {
+    bool started = false;
+    double wind_n = 0.0, wind_e = 0.0;  // filtered unit vector of the true wind (toward)
+    int q = 0;                          // the tack, +1 or -1, 0 before any
+    PositionBranch branch = PositionBranch::kDirect;
+    double theta_bar = 0.0;
+    double vdot_star = 0.0;
+  };
+
   // Throws InputError unless 0 < d_T < d_M, k_p > 0 and k_v > 2 sqrt(k_p) (section 4.2).
   explicit PositionKeeping(const PositionKeepingParams& params);
   boat::Command update(const boat::Observation& obs, double dt_s);
 
   // What the last update decided, for tests and plots.
-  PositionBranch branch() const { return branch_; }
-  double desired_orientation() const { return theta_bar_; }  // theta_bar (rad)
-  double desired_acceleration() const { return vdot_star_; } // vdot* of eq 18 (m/s^2)
-  int tack() const { return q_; }                             // q: +1 or -1, 0 before any tack
+  PositionBranch branch() const { return m_.branch; }
+  double desired_orientation() const { return m_.theta_bar; }  // theta_bar (rad)
+  double desired_acceleration() const { return m_.vdot_star; } // vdot* of eq 18 (m/s^2)
+  int tack() const { return m_.q; }                             // q: +1 or -1, 0 before any tack
+  const Memory& memory() const { return m_; }
+  void restore(const Memory& m) { m_ = m; }
 
  private:
   PositionKeepingParams p_;
-  bool started_ = false;
-  double wind_n_ = 0.0, wind_e_ = 0.0;  // filtered unit vector of the true wind (toward)
-  int q_ = 0;
-  PositionBranch branch_ = PositionBranch::kDirect;
-  double theta_bar_ = 0.0;
-  double vdot_star_ = 0.0;
+  Memory m_;
 };
 
 // The turning radius r_t = p8 / sin(delta_r,max) of section 4.1 (m), with which d_T >= 2 r_t and
 // d_M >= d_T + 2 r_t are chosen.
 double turning_radius(double p8_m, double rudder_max_rad);
+
+// The [controller] section of type "position_keeping" for the boat `plant`: the sail actuator
+// defaults to the plant's (a sheet on paper 2's boat, a boom servo on paper 1's) and d_T, d_M are
+// checked against the boat's turning radius (section 4.1), given or from paper 2's boat.
+PositionKeepingParams read_position_keeping_params(core::ParamReader& r, const core::AnyParams& plant);
 
 }  // namespace leeway::control

@@ -19,4 +19,11 @@ const std::vector<EmbeddedFile>& embedded_files();
 // files that do exist.
 std::string_view embedded_file(std::string_view path);
 
+// True when `path` names an embedded file.
+bool is_embedded(std::string_view path);
+
+// A data file's text: the embedded file of that name, else the file on disk at `path`. Throws
+// InputError naming the path when neither exists or the file cannot be read.
+std::string read_data_file(const std::string& path);
+
 }  // namespace leeway::core

@@ -126,6 +126,10 @@ FoilTable FoilTable::from_embedded(std::string_view path) {
   return from_csv(core::parse_csv(core::embedded_file(path), std::string(path)));
 }
 
+FoilTable FoilTable::from_data_file(const std::string& path) {
+  return from_csv(core::parse_csv(core::read_data_file(path), path));
+}
+
 Coefficients FoilTable::section_at(const Section& s, std::size_t i, double w) {
   return blend({s.cl[i], s.cd[i]}, {s.cl[i + 1], s.cd[i + 1]}, w);
 }

@@ -33,6 +33,8 @@ class FoilTable {
   static FoilTable from_csv(const core::CsvTable& csv);
   // From an embedded data file, e.g. "data/foils/naca0015_sheldahl_klimas.csv".
   static FoilTable from_embedded(std::string_view path);
+  // From an embedded data file or, when no embedded file has that name, the CSV file on disk.
+  static FoilTable from_data_file(const std::string& path);
 
   // Coefficients at angle of attack alpha (rad, any value: wrapped to [-pi, pi)) and Reynolds
   // number Re (clamped to the tabulated range, interpolated linearly in log10 Re).

@@ -14,6 +14,7 @@
 #include "leeway/core/embedded_files.hpp"
 #include "leeway/core/error.hpp"
 #include "leeway/io/toml_reader.hpp"
+#include "leeway/sim/registry.hpp"
 
 namespace leeway::io {
 
@@ -101,64 +102,61 @@ void apply_override(toml::table& root, const std::string& text) {
   }
 }
 
-// A string naming a file compiled into the binary.
-std::string embedded_data_path(TomlReader& r, const std::string& key) {
-  std::string path = r.string(key);
-  for (const auto& f : core::embedded_files())
-    if (f.path == path) return path;
-  throw core::InputError(fmt::format("{}: {} = \"{}\" is not a data file built into Leeway",
-                                     where(r.node(key)->source()), r.dotted(key), path));
-}
-
-// Every numeric parameter of a spec list, required, range-checked, degrees converted.
-template <class P>
-void read_numbers(P& p, std::span<const boat::ParamSpec<P>> specs, TomlReader& r) {
-  for (const auto& s : specs) {
-    const double v = r.number(s.key, s.min, s.max, s.unit);
-    p.*(s.member) = s.degrees ? core::deg2rad(v) : v;
+// The text of a boat preset: a file on disk (relative to the scenario that names it) when one
+// exists there, else the built-in data/boats/NAME.toml. `source` becomes its name in messages.
+std::string preset_text(TomlReader& boat, const std::string& name, std::string& source) {
+  namespace fs = std::filesystem;
+  const toml::node* n = boat.node("preset");
+  if (n && (name.find('/') != std::string::npos || name.ends_with(".toml"))) {
+    fs::path path(name);
+    const std::string origin = n->source().path ? *n->source().path : std::string();
+    if (path.is_relative() && !origin.empty() && origin.rfind("--set", 0) != 0 && origin.rfind("built-in:", 0) != 0)
+      path = fs::path(origin).parent_path() / path;
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+      throw core::InputError(fmt::format("{}: boat.preset = \"{}\": no such file (looked for {})",
+                                         where(n->source()), name, path.string()));
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    source = path.string();
+    return ss.str();
   }
-}
-
-// `boat_table` is the scenario's [boat], moved in so its entries keep their file positions
-// (toml++ copies drop them).
-sim::BoatParams read_boat(toml::table boat_table, std::string& preset_name) {
-  TomlReader boat(boat_table, "boat");
-  const std::string model = boat.string("model", {"wille4dof", "melin3dof"}, "wille4dof");
-  preset_name = boat.string("preset", {}, model == "wille4dof" ? "wille2017" : "viel2018");
-  const std::string preset_path = std::string(kBoatDir) + preset_name + ".toml";
-  std::string_view preset_text;
+  source = std::string(kBoatDir) + name + ".toml";
   try {
-    preset_text = core::embedded_file(preset_path);
+    return std::string(core::embedded_file(source));
   } catch (const std::out_of_range&) {
-    const toml::node* n = boat.node("preset");
     std::vector<std::string> names;
     for (const auto& f : core::embedded_files())
       if (f.path.rfind(kBoatDir, 0) == 0 && f.path.ends_with(".toml"))
         names.emplace_back(f.path.substr(std::string_view(kBoatDir).size(),
                                          f.path.size() - std::string_view(kBoatDir).size() - 5));
-    throw core::InputError(fmt::format("{}: boat.preset = \"{}\" is not a built-in preset (known: {})",
-                                       n ? where(n->source()) : std::string("boat"), preset_name,
-                                       fmt::join(names, ", ")));
+    throw core::InputError(fmt::format("{}: boat.preset = \"{}\" is neither a built-in preset (known: {}) "
+                                       "nor a .toml file",
+                                       n ? where(n->source()) : std::string("boat"), name, fmt::join(names, ", ")));
+  }
+}
+
+// `boat_table` is the scenario's [boat], moved in so its entries keep their file positions
+// (toml++ copies drop them). The boat's registered reader reads the preset with [boat] on top.
+core::AnyParams read_boat(toml::table boat_table, std::string& preset_name) {
+  TomlReader boat(boat_table, "boat");
+  const auto& reg = sim::registry();
+  const std::string model = boat.string("model", reg.boat_names(), "wille4dof");
+  const sim::BoatEntry& entry = *reg.boat(model);
+  toml::table merged;
+  preset_name = boat.string("preset", {}, entry.default_preset);
+  if (!preset_name.empty()) {
+    std::string source;
+    const std::string text = preset_text(boat, preset_name, source);
+    merged = parse_toml(text, source);
   }
   // The preset, then every other key of [boat] on top of it.
-  toml::table merged = parse_toml(preset_text, preset_path);
   for (auto&& [k, v] : boat_table)
     if (k.str() != "model" && k.str() != "preset") merged.insert_or_assign(k, std::move(v));
 
   TomlReader r(merged, "boat");
   r.mark_read({"model", "preset"});
-  if (model == "melin3dof") {
-    boat::melin3dof::Params p{};
-    read_numbers(p, boat::melin3dof::param_specs(), r);
-    r.reject_unknown();
-    return p;
-  }
-  boat::wille4dof::Params p{};
-  read_numbers(p, boat::wille4dof::param_specs(), r);
-  p.keel_table = embedded_data_path(r, "keel_table");
-  p.rudder_table = embedded_data_path(r, "rudder_table");
-  p.sail_table = embedded_data_path(r, "sail_table");
-  p.hoerner_table = embedded_data_path(r, "hoerner_table");
+  core::AnyParams p{model, entry.read(r)};
   r.reject_unknown();
   return p;
 }
@@ -234,121 +232,10 @@ env::CurrentParams read_current(TomlReader r) {
   return c;
 }
 
-// Numeric boat parameters from `r` on top of `p`, each checked against its spec.
-void override_params(boat::wille4dof::Params& p, TomlReader& r) {
-  for (const auto& s : boat::wille4dof::param_specs()) {
-    if (r.has(s.key)) {
-      const double v = r.number(s.key, s.min, s.max, s.unit);
-      p.*(s.member) = s.degrees ? core::deg2rad(v) : v;
-    }
-    r.mark_read({s.key});  // so that an unknown key's message lists them all
-  }
-  r.reject_unknown();
-}
-
-control::CourseControlParams read_course_control(TomlReader& r, const sim::BoatParams& plant) {
-  control::CourseControlParams c;
-  c.course_rad = r.degrees("course_deg", -360, 360);
-  const std::string mode = r.string("mode", {"heading", "course", "course_drag"}, "course");
-  c.mode = mode == "heading"  ? control::CourseMode::kHeading
-           : mode == "course" ? control::CourseMode::kCourse
-                              : control::CourseMode::kCourseWithDrag;
-  c.gains.K_p = r.number("K_p", 0, 1e9, "N m/rad", 3e5);
-  c.gains.K_d = r.number("K_d", 0, 1e10, "N m s/rad", 1e6);
-  c.gains.linearisation_rad = r.degrees("linearisation_deg", 0.5, 15, 5.0);
-  c.correction.limit_rad = r.degrees("correction_limit_deg", 0, 45, 10.0);
-  c.correction.min_speed_mps = r.number("correction_min_speed_mps", 1e-3, 5, "m/s", 0.05);
-  c.correction_filter_s = r.number("correction_filter_s", 0, 1000, "s", 5.0);
-  c.sail.heel_limit_rad = r.degrees("sail_heel_limit_deg", 0, 80, 20.0);
-  c.sail.ease_gain = r.number("sail_ease_gain", 0, 100, "rad/rad", 2.0);
-  c.sail.search_step_rad = r.degrees("sail_search_step_deg", 0.01, 5, 0.5);
-  // The controller's boat: the plant's, with [controller.model] on top (robustness studies).
-  const auto* plant4 = std::get_if<boat::wille4dof::Params>(&plant);
-  if (!plant4)
-    throw core::InputError(fmt::format(
-        "{}: controller.type = \"course_control\" is model-based on paper 1's 4-DOF boat; the "
-        "scenario's boat is not boat.model = \"wille4dof\"",
-        where(r.raw().source())));
-  c.model = *plant4;
-  TomlReader model = r.table("model");
-  override_params(c.model, model);
-  return c;
-}
-
-control::PositionKeepingParams read_position_keeping(TomlReader& r, const sim::BoatParams& plant) {
-  control::PositionKeepingParams c;
-  c.target_north_m = r.number("target_north_m", -1e7, 1e7, "m", 0.0);
-  c.target_east_m = r.number("target_east_m", -1e7, 1e7, "m", 0.0);
-  c.d_T_m = r.number("d_T_m", 0.1, 1e5, "m", 7.0);
-  c.d_M_m = r.number("d_M_m", 0.2, 1e5, "m", 14.0);
-  c.delta_rad = r.degrees("delta_deg", 1, 89, 45.0);
-  c.k_p = r.number("k_p", 1e-6, 1e3, "1/s^2", 1.0);
-  c.k_v = r.number("k_v", 1e-6, 1e3, "1/s", 8.0);
-  c.wind_filter_s = r.number("wind_filter_s", 0, 1000, "s", 0.0);
-  // Paper 2's boat sets its sail by a sheet, paper 1's by a boom servo. On paper 2's boat "boom"
-  // sends eq 20's angle itself as the sheet (the held sheet of docs/model-notes.md, kept for
-  // comparison); paper 1's boat has no sheet to pay out.
-  const bool sheeted = std::holds_alternative<boat::melin3dof::Params>(plant);
-  c.sail_actuator = r.string("sail_actuator", {"sheet", "boom"}, sheeted ? "sheet" : "boom") == "sheet"
-                        ? control::SailActuator::kSheet
-                        : control::SailActuator::kBoom;
-  if (!sheeted && c.sail_actuator == control::SailActuator::kSheet)
-    throw core::InputError(fmt::format(
-        "{}: controller.sail_actuator = \"sheet\" is not allowed for boat.model = \"wille4dof\": "
-        "paper 1's boom is set by a servo (give \"boom\")",
-        where(r.node("sail_actuator")->source())));
-  c.rudder.rudder_max_rad = r.degrees("rudder_max_deg", 1, 90, 45.0);
-  c.rudder.eps_theta_rad = r.degrees("eps_theta_deg", 0, 90, 22.5);
-  c.sail.k_s = r.number("k_s", 0, 1e3, "rad s/m", 5.0);
-  c.sail.eps_delta_s_rad = r.degrees("eps_delta_s_deg", 0, 45, 5.0);
-  c.sail.sail_max_rad = r.degrees("sail_max_deg", 1, 180, 90.0);
-  // Section 4.1: d_T >= 2 r_t and d_M >= d_T + 2 r_t for the turning radius r_t. The 3-DOF boat's
-  // r_t = p8 / sin(delta_r,max) follows from its parameters; another boat's may be given.
-  double r_t = r.number("turning_radius_m", 0, 1e4, "m", 0.0);
-  if (r_t == 0.0)
-    if (const auto* m3 = std::get_if<boat::melin3dof::Params>(&plant))
-      r_t = control::turning_radius(m3->p8, c.rudder.rudder_max_rad);
-  const auto at = [&](const char* key) {
-    const toml::node* n = r.node(key);
-    return n ? where(n->source()) : where(r.raw().source());
-  };
-  if (c.d_T_m < 2.0 * r_t)
-    throw core::InputError(fmt::format("{}: controller.d_T_m = {} is below 2 r_t = {:.2f} m, twice the "
-                                       "boat's turning radius (paper 2, section 4.1)",
-                                       at("d_T_m"), c.d_T_m, 2.0 * r_t));
-  if (c.d_M_m < c.d_T_m + 2.0 * r_t)
-    throw core::InputError(fmt::format("{}: controller.d_M_m = {} is below d_T + 2 r_t = {:.2f} m "
-                                       "(paper 2, section 4.1)",
-                                       at("d_M_m"), c.d_M_m, c.d_T_m + 2.0 * r_t));
-  try {
-    control::PositionKeeping check(c);
-  } catch (const core::InputError& e) {
-    throw core::InputError(where(r.raw().source()) + ": " + e.what());
-  }
-  return c;
-}
-
-control::ControllerParams read_controller(TomlReader r, const sim::BoatParams& plant) {
-  const std::string type =
-      r.string("type", {"open_loop", "pd_heading", "course_control", "position_keeping"});
-  control::ControllerParams out;
-  if (type == "open_loop") {
-    control::OpenLoopParams c;
-    c.rudder_rad = r.degrees("rudder_deg", -90, 90, 0.0);
-    c.sail_rad = r.degrees("sail_deg", -180, 180, 0.0);
-    out = c;
-  } else if (type == "course_control") {
-    out = read_course_control(r, plant);
-  } else if (type == "position_keeping") {
-    out = read_position_keeping(r, plant);
-  } else {
-    control::PdHeadingParams c;
-    c.heading_rad = r.degrees("heading_deg", -360, 360);
-    c.kp = r.number("kp", 0, 100, "rad/rad", 1.0);
-    c.kd_s = r.number("kd_s", 0, 100, "s", 1.0);
-    c.sail_rad = r.degrees("sail_deg", 0, 180, 30.0);
-    out = c;
-  }
+core::AnyParams read_controller(TomlReader r, const core::AnyParams& plant) {
+  const auto& reg = sim::registry();
+  const std::string type = r.string("type", reg.controller_names());
+  core::AnyParams out{type, reg.controller(type)->read(r, plant)};
   r.reject_unknown();
   return out;
 }
@@ -393,6 +280,7 @@ sim::Scenario parse_scenario(std::string_view text, const std::string& source,
     sc.run = read_run(run);
     sc.seed = static_cast<std::uint64_t>(run.integer("seed", 0, std::numeric_limits<long long>::max(), 1));
     sc.metrics_from_s = run.number("metrics_from_s", 0, sc.run.duration_s, "s", 0.0);
+    sc.record_forces = run.boolean("record_forces", false);
     run.reject_unknown();
   }
   {
@@ -410,7 +298,7 @@ sim::Scenario parse_scenario(std::string_view text, const std::string& source,
   return sc;
 }
 
-sim::BoatParams load_boat_preset(const std::string& name, const std::string& model) {
+core::AnyParams load_boat_preset(const std::string& name, const std::string& model) {
   toml::table boat;
   boat.insert("model", model);
   boat.insert("preset", name);

@@ -19,9 +19,9 @@ sim::Scenario load_scenario(const std::string& path, const std::vector<std::stri
 sim::Scenario parse_scenario(std::string_view text, const std::string& source,
                              const std::vector<std::string>& overrides = {});
 
-// The parameters of a built-in boat preset (data/boats/NAME.toml) for boat model `model`
-// ("wille4dof" or "melin3dof"), validated.
-sim::BoatParams load_boat_preset(const std::string& name, const std::string& model = "wille4dof");
+// The parameters of a boat preset (data/boats/NAME.toml, or a .toml file) for the registered
+// boat model `model` ("wille4dof", "melin3dof", ...), validated.
+core::AnyParams load_boat_preset(const std::string& name, const std::string& model = "wille4dof");
 
 // Throws InputError if an override sets one of `owned` (a key, or a table prefix ending in '.'),
 // which `what` (a reproduction) sets itself.

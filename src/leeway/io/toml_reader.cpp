@@ -1,13 +1,14 @@
 #include "leeway/io/toml_reader.hpp"
 
-#include <cmath>
-#include <sstream>
-
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
 
 #include <fmt/format.h>
 
 #include "leeway/core/angles.hpp"
+#include "leeway/core/embedded_files.hpp"
 #include "leeway/core/error.hpp"
 
 namespace leeway::io {
@@ -57,10 +58,13 @@ bool TomlReader::has(const std::string& key) const { return table_->contains(key
 
 const toml::node* TomlReader::node(const std::string& key) const { return table_->get(key); }
 
+std::string TomlReader::where(const std::string& key) const {
+  const toml::node* n = key.empty() ? nullptr : node(key);
+  return n ? io::where(n->source()) : io::where(table_->source());
+}
+
 void TomlReader::fail(const std::string& key, const std::string& what) const {
-  const toml::node* n = node(key);
-  const std::string loc = n ? where(n->source()) : where(table_->source());
-  throw core::InputError(fmt::format("{}: {} {}", loc, dotted(key), what));
+  throw core::InputError(fmt::format("{}: {} {}", where(key), dotted(key), what));
 }
 
 double TomlReader::number(const std::string& key, double min, double max, const char* unit,
@@ -133,6 +137,28 @@ std::string TomlReader::string(const std::string& key, const std::vector<std::st
   return v;
 }
 
+std::string TomlReader::data_file(const std::string& key, std::optional<std::string> fallback) {
+  const std::string given = string(key, {}, std::move(fallback));
+  if (core::is_embedded(given)) return given;
+  // A path on disk, relative to the file the key was written in.
+  namespace fs = std::filesystem;
+  fs::path path(given);
+  const toml::node* n = node(key);
+  const std::string origin = n && n->source().path ? *n->source().path : std::string();
+  const bool from_file = !origin.empty() && origin.rfind("--set", 0) != 0 && origin.rfind("built-in:", 0) != 0 &&
+                         origin.rfind("data/", 0) != 0;
+  if (path.is_relative() && from_file) path = fs::path(origin).parent_path() / path;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    fail(key, fmt::format("= \"{}\" is neither a data file built into Leeway nor a file on disk (looked for {})",
+                          given, path.string()));
+  return path.string();
+}
+
+std::unique_ptr<core::ParamReader> TomlReader::section(const std::string& key, bool required) {
+  return std::make_unique<TomlReader>(table(key, required));
+}
+
 TomlReader TomlReader::table(const std::string& key, bool required) {
   read_.insert(key);
   const toml::node* n = node(key);
@@ -150,7 +176,7 @@ void TomlReader::reject_unknown() const {
     const std::string key(k.str());
     if (!read_.count(key))
       throw core::InputError(fmt::format("{}: unknown key '{}' (known keys here: {})",
-                                         where(k.source()), dotted(key), fmt::join(known, ", ")));
+                                         io::where(k.source()), dotted(key), fmt::join(known, ", ")));
   }
 }
 

@@ -11,38 +11,39 @@
 
 #include <toml++/toml.h>
 
+#include "leeway/core/param_reader.hpp"
+
 namespace leeway::io {
 
 // "file:line:col" for a node, or its override's text ("--set wind.from_deg=400").
 std::string where(const toml::source_region& src);
 
-class TomlReader {
+// The TOML implementation of core::ParamReader (see there for each call).
+class TomlReader final : public core::ParamReader {
  public:
   // `path` is the dotted name of the table ("wind"), empty for the root.
   TomlReader(const toml::table& table, std::string path);
 
-  bool has(const std::string& key) const;
-  // A number in [min, max] (unit for messages); integers are accepted as numbers.
+  bool has(const std::string& key) const override;
   double number(const std::string& key, double min, double max, const char* unit,
-                std::optional<double> fallback = std::nullopt);
-  // An angle given in degrees in [min_deg, max_deg], returned in radians.
+                std::optional<double> fallback = std::nullopt) override;
   double degrees(const std::string& key, double min_deg, double max_deg,
-                 std::optional<double> fallback_deg = std::nullopt);
+                 std::optional<double> fallback_deg = std::nullopt) override;
   long long integer(const std::string& key, long long min, long long max,
-                    std::optional<long long> fallback = std::nullopt);
-  bool boolean(const std::string& key, std::optional<bool> fallback = std::nullopt);
-  // A string, one of `allowed` unless that is empty.
+                    std::optional<long long> fallback = std::nullopt) override;
+  bool boolean(const std::string& key, std::optional<bool> fallback = std::nullopt) override;
   std::string string(const std::string& key, const std::vector<std::string>& allowed = {},
-                     std::optional<std::string> fallback = std::nullopt);
+                     std::optional<std::string> fallback = std::nullopt) override;
+  std::string data_file(const std::string& key, std::optional<std::string> fallback = std::nullopt) override;
+  std::unique_ptr<core::ParamReader> section(const std::string& key, bool required = false) override;
   // A sub-table; an empty one when absent and optional.
   TomlReader table(const std::string& key, bool required = false);
 
-  // Counts keys as read that another part of the loader handles.
-  void mark_read(std::initializer_list<const char*> keys) { read_.insert(keys.begin(), keys.end()); }
-  // Throws InputError for the first key never read, listing the keys this table knows.
-  void reject_unknown() const;
+  void mark_read(std::initializer_list<const char*> keys) override { read_.insert(keys.begin(), keys.end()); }
+  void reject_unknown() const override;
+  std::string where(const std::string& key) const override;
   const std::string& path() const { return path_; }
-  std::string dotted(const std::string& key) const;
+  std::string dotted(const std::string& key) const override;
   const toml::node* node(const std::string& key) const;
   const toml::table& raw() const { return *table_; }
 

@@ -1,6 +1,6 @@
 #pragma once
-// Runs a loaded scenario: builds the boat, environment and controller it names and calls the
-// simulation loop with the concrete types.
+// Runs a loaded scenario from start to end on the stepping simulator, recording at the
+// scenario's record period: what `leeway run`, sweeps and the reproductions use.
 
 #include <string>
 

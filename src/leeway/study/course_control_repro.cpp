@@ -8,6 +8,7 @@
 #include <fmt/ostream.h>
 
 #include "leeway/boat/wille4dof.hpp"
+#include "leeway/control/course_control.hpp"
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
 #include "leeway/env/wind.hpp"
@@ -30,7 +31,7 @@ constexpr const char* kLabels[] = {"heading controller (beta_b = 0)",
 constexpr double kFig3Speed = 10.0, kFig3Duration = 100.0, kFig3Step = 0.05;
 
 void write_fig3(const std::string& dir, const sim::Scenario& sc) {
-  const auto& boat = std::get<boat::wille4dof::Params>(sc.boat);
+  const auto& boat = sc.boat.get<boat::wille4dof::Params>();
   auto wind = std::get<env::NorsokWindParams>(sc.wind);
   wind.U_m10 = kFig3Speed;
   wind.direction_noise = 0.0;
@@ -139,7 +140,7 @@ std::vector<CourseControlRun> run_course_control(const std::vector<std::string>&
     o.push_back(std::string("controller.mode=") + mode);
     CourseControlRun r{io::load_scenario(kScenario, o), {}, {}};
     r.result = sim::run_scenario(r.scenario);
-    const auto& ctl = std::get<control::CourseControlParams>(r.scenario.controller);
+    const auto& ctl = r.scenario.controller.get<control::CourseControlParams>();
     const auto& wind = std::get<env::NorsokWindParams>(r.scenario.wind);
     r.figures = course_run_figures(mode, r.result.recording, ctl.course_rad, wind.from_rad);
     r.figures.failed = r.result.failed;

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "leeway/control/course_control.hpp"
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
 #include "leeway/io/scenario_loader.hpp"
@@ -23,7 +24,7 @@ CourseRunFigures run_one(const char* mode, double from_deg, const std::vector<st
   o.push_back(fmt::format("wind.from_deg={}", from_deg));
   const sim::Scenario sc = io::load_scenario("course_control", o);
   const sim::ScenarioResult r = sim::run_scenario(sc);
-  const auto& ctl = std::get<control::CourseControlParams>(sc.controller);
+  const auto& ctl = sc.controller.get<control::CourseControlParams>();
   auto f = course_run_figures(mode, r.recording, ctl.course_rad, core::deg2rad(from_deg));
   f.failed = r.failed;
   f.failure = r.failure;

@@ -9,6 +9,7 @@
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
 
+#include "leeway/control/position_keeping.hpp"
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
 #include "leeway/io/scenario_loader.hpp"
@@ -215,7 +216,7 @@ KeepingRun run_one(const std::string& scenario, int wind_case, const Start& s, s
   o.push_back(fmt::format("initial.heading_deg={}", core::rad2deg(std::atan2(-s.east_m, -s.north_m))));
   o.insert(o.end(), overrides.begin(), overrides.end());
   const sim::Scenario sc = io::load_scenario(scenario, o);
-  const auto& pk = std::get<control::PositionKeepingParams>(sc.controller);
+  const auto& pk = sc.controller.get<control::PositionKeepingParams>();
   sim::ScenarioResult result = sim::run_scenario(sc);
   KeepingRun r{wind_case,  s.name,          s.north_m, s.east_m, pk.d_T_m, pk.d_M_m,
                sc.run.duration_s, {}, result.failed, result.failure, std::move(result.recording)};

@@ -1,0 +1,46 @@
+// The boats and controllers Leeway ships, registered by the names scenarios use. A new boat or
+// controller is its own folder plus one line here.
+
+#include "leeway/boat/melin3dof.hpp"
+#include "leeway/boat/wille4dof.hpp"
+#include "leeway/control/course_control.hpp"
+#include "leeway/control/open_loop.hpp"
+#include "leeway/control/pd_heading.hpp"
+#include "leeway/control/position_keeping.hpp"
+#include "leeway/sim/registry.hpp"
+
+namespace leeway::sim {
+
+namespace {
+
+// A reader that does not need the plant.
+template <class P>
+std::function<P(core::ParamReader&, const core::AnyParams&)> plant_free(P (*read)(core::ParamReader&)) {
+  return [read](core::ParamReader& r, const core::AnyParams&) { return read(r); };
+}
+
+Registry make_builtin_registry() {
+  Registry r;
+  r.add(boat_entry<boat::wille4dof::Model>("wille4dof", "wille2017", "paper 1's 4-DOF boat (surge, sway, roll, yaw)",
+                                           boat::wille4dof::read_params));
+  r.add(boat_entry<boat::melin3dof::Model>("melin3dof", "viel2018", "paper 2's 3-DOF boat (surge, sway, yaw)",
+                                           boat::melin3dof::read_params));
+  r.add(controller_entry<control::OpenLoop, control::OpenLoopParams>(
+      "open_loop", "fixed rudder and sail setpoints", plant_free(control::read_open_loop_params)));
+  r.add(controller_entry<control::PdHeading, control::PdHeadingParams>(
+      "pd_heading", "PD heading autopilot, sail at a fixed angle to leeward", plant_free(control::read_pd_heading_params)));
+  r.add(controller_entry<control::CourseControl, control::CourseControlParams>(
+      "course_control", "paper 1's heading and course controllers", control::read_course_control_params));
+  r.add(controller_entry<control::PositionKeeping, control::PositionKeepingParams>(
+      "position_keeping", "paper 2's strategy to reach a point and keep it", control::read_position_keeping_params));
+  return r;
+}
+
+}  // namespace
+
+Registry& registry() {
+  static Registry r = make_builtin_registry();
+  return r;
+}
+
+}  // namespace leeway::sim
