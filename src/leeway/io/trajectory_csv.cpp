@@ -19,13 +19,23 @@ std::string trajectory_header() {
          "true_wind_speed_mps,true_wind_from_deg";
 }
 
+std::string force_header(const boat::ForceBreakdown& f) {
+  std::string h;
+  for (std::size_t i = 0; i < f.n_parts; ++i)
+    for (std::size_t d = 0; d < f.n_dof; ++d)
+      h += fmt::format(",{}_{}_{}", f.part_names[i], f.dofs[d].name, f.dofs[d].unit);
+  return h;
+}
+
 void write_trajectory_csv(std::ostream& out, const sim::Recording& rec) {
-  out << trajectory_header() << '\n';
-  for (const auto& row : rec.rows) {
+  const bool forces = !rec.forces.empty() && rec.forces.size() == rec.rows.size();
+  out << trajectory_header() << (forces ? force_header(rec.forces.front()) : std::string()) << '\n';
+  for (std::size_t r = 0; r < rec.rows.size(); ++r) {
+    const auto& row = rec.rows[r];
     const auto& o = row.obs;
     fmt::print(out,
                "{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{:.4f},{:.4f},"
-               "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n",
+               "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}",
                o.t_s, o.north_m, o.east_m, core::compass_deg(o.heading_rad, 4), core::compass_deg(o.course_rad, 4),
                rad2deg(boat::drift_angle(o)), o.speed_over_ground_mps, o.surge_mps, o.sway_mps,
                std::hypot(o.surge_water_mps, o.sway_water_mps), rad2deg(o.roll_rad),
@@ -33,6 +43,12 @@ void write_trajectory_csv(std::ostream& out, const sim::Recording& rec) {
                rad2deg(o.sail_rad), rad2deg(row.command.rudder_rad), rad2deg(row.command.sail_rad),
                o.apparent_wind_speed_mps, rad2deg(o.apparent_wind_angle_rad),
                o.true_wind_speed_mps, core::compass_deg(o.true_wind_from_rad, 4));
+    if (forces) {
+      const auto& f = rec.forces[r];
+      for (std::size_t i = 0; i < f.n_parts; ++i)
+        for (std::size_t d = 0; d < f.n_dof; ++d) fmt::print(out, ",{:.3f}", f.values[i][d] + 0.0);  // no -0
+    }
+    out << '\n';
   }
 }
 
