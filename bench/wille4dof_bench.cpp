@@ -1,5 +1,6 @@
 // Speed of the 4-DOF boat: the derivative, one RK4 step with gusts, and a whole 200 s run.
-// Targets (docs/performance.md): an RK4 step with gusts in at most 1 us.
+// Targets (docs/performance.md): an RK4 step with gusts in at most 1 us; the simulator adds
+// little to its steps.
 
 #include <benchmark/benchmark.h>
 
@@ -72,6 +73,30 @@ void BM_Run200s(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Run200s)->Unit(benchmark::kMillisecond);
+
+// The stepping simulator driven from outside: one step(command) per control period (one RK4
+// step in the default scenario, whose control period is dt), no observers, steady wind. Compare
+// with BM_Rk4StepWithGusts/0 for the cost of the loop around the physics.
+void BM_SimulatorStepCommand(benchmark::State& state) {
+  sim::Scenario sc = io::load_scenario(io::kDefaultScenario);
+  sc.run.duration_s = 1e5;  // room for every iteration
+  env::NorsokWindParams steady;  // no gust synthesis over that span: gusts are measured above
+  steady.gusts = false;
+  steady.from_rad = core::deg2rad(310.0);
+  sc.wind = steady;
+  const auto simulator = sim::make_simulator(sc);
+  simulator->set_controller(nullptr);
+  const boat::Command c{0.02, -0.2};
+  for (auto _ : state) {
+    if (simulator->done()) {
+      state.PauseTiming();
+      simulator->reset();
+      state.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(simulator->step(c));
+  }
+}
+BENCHMARK(BM_SimulatorStepCommand);
 
 // Gust synthesis alone (1000 frequencies, 5 heights, 0.05 s grid over 200 s).
 void BM_GustSynthesis200s(benchmark::State& state) {
