@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "leeway/boat/wille4dof.hpp"
 #include "leeway/control/pd_heading.hpp"
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
@@ -250,6 +251,48 @@ TEST(TrajectoryCsv, RunRecordingIsWrittenRowForRow) {
   // the PD controller holds the boom at its set angle to leeward (to starboard: negative)
   const double boom_deg = rad2deg(sc.controller.get<control::PdHeadingParams>().sail_rad);
   EXPECT_NEAR(csv.at(csv.rows.size() - 1, "sail_cmd_deg"), -boom_deg, 1e-3);
+}
+
+// [run] record_forces adds one column per part and degree of freedom, named with its unit, whose
+// values are the simulator's force breakdown at that row (to the 3 decimals written); without it
+// the header is the plain one.
+TEST(TrajectoryCsv, RecordForcesAddsEveryPartPerDegreeOfFreedomWithUnits) {
+  const auto sc = load_scenario("course_control", {"run.duration_s=1", "run.record_forces=true"});
+  const auto r = sim::run_scenario(sc);
+  std::ostringstream out;
+  write_trajectory_csv(out, r.recording);
+  std::istringstream in(out.str());
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  const std::string forces = header.substr(trajectory_header().size());
+  EXPECT_EQ(header.rfind(trajectory_header(), 0), 0u);
+  // 7 parts (sail, keel, rudder, hull damping, restoring, two Coriolis) x 4 DOF on paper 1's boat
+  EXPECT_EQ(std::count(forces.begin(), forces.end(), ','), 28);
+  EXPECT_NE(forces.find(",sail_surge_N,"), std::string::npos);
+  EXPECT_NE(forces.find(",keel_roll_N_m,"), std::string::npos);
+  EXPECT_NE(forces.find(",restoring_roll_N_m,"), std::string::npos);
+
+  // The breakdown at the start, computed from the boat's own functions with the first command.
+  namespace w4 = boat::wille4dof;
+  const w4::Model m(sc.boat.get<w4::Params>());
+  const env::Environment env(sc.wind, sc.current, sc.run.duration_s, w4::wind_heights(m), sc.seed);
+  const w4::State x0 = w4::initial_state(m, sc.initial, env.current_n());
+  const boat::ForceBreakdown f0 =
+      w4::force_breakdown(m, x0, r.recording.rows[0].command, env.sample(0.0, w4::wind_height(m, x0)));
+  std::vector<double> cells;
+  std::stringstream row(first);
+  for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
+  const std::size_t plain = static_cast<std::size_t>(std::count(header.begin(), header.begin() +
+                                                                 static_cast<long>(trajectory_header().size()), ',')) + 1;
+  ASSERT_EQ(cells.size(), plain + 28);
+  // Written with 3 decimals: within half of the last one.
+  for (std::size_t i = 0; i < 28; ++i) EXPECT_NEAR(cells[plain + i], f0.values[i / 4][i % 4], 5.01e-4) << i;
+
+  const auto plain_run = sim::run_scenario(load_scenario("course_control", {"run.duration_s=1"}));
+  std::ostringstream plain_out;
+  write_trajectory_csv(plain_out, plain_run.recording);
+  EXPECT_EQ(plain_out.str().substr(0, plain_out.str().find('\n')), trajectory_header());
 }
 
 }  // namespace
