@@ -103,11 +103,12 @@ TEST(PositionKeepingRepro, EveryRunReachesTheTargetArea) {
   }
 }
 
-// The paper's claim, part 2: once in, the boat stays. The paper reports under 6.4 m; the
-// issue's bound is the target area itself, 7.0 m, in every case from every start. Case 6 (30 deg
-// direction swings at 1 Hz) is the one that needs eq 20's sheet paid out (see
-// tests/control/position_keeping_test.cpp); the paper's 6.4 m is not met (docs/reproductions.md).
-TEST(PositionKeepingRepro, StaysWithinTheTargetAreaAfterEntryInEveryCase) {
+// The paper's claim, part 2: once in, the boat stays. The bound is the target area
+// itself, 7.0 m, from the first entry on, in every case from every start. The paper's 6.4 m
+// cannot hold from the entry itself (the boat enters at 7 m); it is held from 10 s after entry
+// on (docs/reproductions.md). Case 6 (30 deg direction swings at 1 Hz) is the one that needs
+// eq 20's sheet paid out (see tests/control/position_keeping_test.cpp).
+TEST(PositionKeepingRepro, StaysInTheTargetAreaAfterEntryAndWithin6_4mOnceSettledInEveryCase) {
   double worst_all = 0.0, worst_settled = 0.0;
   for (const auto& run : runs()) {
     const double worst = run.figures.max_distance_after_entry_m;
@@ -134,7 +135,7 @@ TEST(PositionKeepingRepro, StaysWithinTheTargetAreaAfterEntryInEveryCase) {
 // the approach) by about tenfold every 10 s of holding, and past 160-190 s a switch flips (the
 // runs then differ by 0.6 rad of rudder). So: 1e-9 over the first 100 s (the approach and at
 // least 30 s of holding; measured at most 7e-11), and the same first entry into the target area.
-TEST(PositionKeepingRepro, NorthAndSouthStartsMirrorInASteadyDirection) {
+TEST(PositionKeepingRepro, NorthAndSouthStartsMirrorForTheFirst100sInASteadyDirection) {
   for (int c = 1; c <= 3; ++c) {
     const KeepingRun *north = nullptr, *south = nullptr;
     for (const auto& run : runs())
@@ -160,18 +161,27 @@ TEST(PositionKeepingRepro, NorthAndSouthStartsMirrorInASteadyDirection) {
   }
 }
 
-// Determinism: the same scenario gives the same numbers, run again.
+// Determinism: the same 24 runs, run again, give the same doubles at every recorded row (position,
+// heading, speed and both commands) and the same figures.
 TEST(PositionKeepingRepro, RunsAreDeterministic) {
   const auto again = study::run_position_keeping();
   ASSERT_EQ(again.size(), runs().size());
   for (std::size_t i = 0; i < again.size(); ++i) {
-    ASSERT_EQ(again[i].recording.rows.size(), runs()[i].recording.rows.size());
-    const auto& a = again[i].recording.rows.back().obs;
-    const auto& b = runs()[i].recording.rows.back().obs;
-    EXPECT_EQ(a.north_m, b.north_m);
-    EXPECT_EQ(a.east_m, b.east_m);
-    EXPECT_EQ(a.heading_rad, b.heading_rad);
+    const auto& x = again[i].recording.rows;
+    const auto& y = runs()[i].recording.rows;
+    ASSERT_EQ(x.size(), y.size());
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      const auto &a = x[k].obs, &b = y[k].obs;
+      if (a.north_m != b.north_m || a.east_m != b.east_m || a.heading_rad != b.heading_rad ||
+          a.surge_mps != b.surge_mps || x[k].command.rudder_rad != y[k].command.rudder_rad ||
+          x[k].command.sail_rad != y[k].command.sail_rad)
+        ++differ;
+    }
+    EXPECT_EQ(differ, 0u) << "case " << again[i].wind_case << " " << again[i].start;
+    EXPECT_EQ(again[i].figures.time_to_reach_s, runs()[i].figures.time_to_reach_s);
     EXPECT_EQ(again[i].figures.max_distance_after_entry_m, runs()[i].figures.max_distance_after_entry_m);
+    EXPECT_EQ(again[i].figures.final_distance_m, runs()[i].figures.final_distance_m);
   }
 }
 
