@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string_view>
 
 namespace leeway::boat {
 
@@ -30,6 +31,18 @@ struct ForceBreakdown {
     part_names[n_parts] = name;
     values[n_parts] = v;
     ++n_parts;
+  }
+  // The values of the part called `name` (per degree of freedom), or null when there is none.
+  const std::array<double, kMaxDof>* part(std::string_view name) const {
+    for (std::size_t i = 0; i < n_parts; ++i)
+      if (name == part_names[i]) return &values[i];
+    return nullptr;
+  }
+  // The index of the degree of freedom called `name` ("surge", "yaw"), or n_dof when none is.
+  std::size_t dof(std::string_view name) const {
+    for (std::size_t d = 0; d < n_dof; ++d)
+      if (name == dofs[d].name) return d;
+    return n_dof;
   }
   // The sum of all parts in degree of freedom `dof`.
   double total(std::size_t dof) const {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -36,6 +37,10 @@ const std::vector<double>& CsvTable::column(std::string_view name) const {
     if (names[j] == name) return columns[j];
   throw InputError(fmt::format("{}: no column '{}' (columns: {})", source, name,
                                fmt::join(names, ", ")));
+}
+
+std::string CsvTable::where(std::size_t row) const {
+  return row < row_lines.size() ? fmt::format("{}:{}", source, row_lines[row]) : source;
 }
 
 CsvTable parse_csv(std::string_view text, const std::string& source,
@@ -79,12 +84,13 @@ CsvTable parse_csv(std::string_view text, const std::string& source,
       const std::string_view cell = trim(cells[j]);
       double value = 0.0;
       const auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
-      if (ec != std::errc() || ptr != cell.data() + cell.size())
-        throw InputError(fmt::format("{}:{}: column '{}': '{}' is not a number", source, line_no,
-                                     table.names[j], cell));
+      if (ec != std::errc() || ptr != cell.data() + cell.size() || !std::isfinite(value))
+        throw InputError(fmt::format("{}:{}: column {} ('{}'): '{}' is not a finite number", source,
+                                     line_no, j + 1, table.names[j], cell));
       table.columns[j].push_back(value);
     }
     ++table.row_count;
+    table.row_lines.push_back(line_no);
   }
   if (table.names.empty()) throw InputError(source + ": no header line");
   return table;

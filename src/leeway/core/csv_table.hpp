@@ -17,11 +17,15 @@ struct CsvTable {
   // The column called `name`; throws InputError naming the file and the columns it has.
   const std::vector<double>& column(std::string_view name) const;
   std::size_t rows() const { return row_count; }
+  // "file:line" of data row i, for messages about it.
+  std::string where(std::size_t row) const;
   std::size_t row_count = 0;                 // data lines read
+  std::vector<int> row_lines;                // the file's line number of each data row
 };
 
-// Parses `text`; errors name `source` and the line. Non-numeric cells are rejected, except in
-// columns listed in `text_columns`, which are skipped.
+// Parses `text`; errors name `source`, the line and the column. Cells that are not finite
+// numbers (NaN and infinities included) are rejected, except in columns listed in
+// `text_columns`, which are skipped.
 CsvTable parse_csv(std::string_view text, const std::string& source,
                    const std::vector<std::string>& text_columns = {});
 

@@ -14,6 +14,8 @@ namespace leeway::foil {
 
 namespace {
 constexpr double kAngleTolerance = 1e-9;  // (rad)
+// Lift and drag coefficients beyond this are no foil's: a flat plate peaks near 2, a sail near 2.5.
+constexpr double kMaxCoefficient = 5.0;
 constexpr double kLatticeTolerance = 1e-12;  // how far an angle may sit off the lattice (in steps)
 constexpr std::size_t kMaxLatticePoints = 3601;  // 0.1 deg over the full circle
 }  // namespace
@@ -67,11 +69,20 @@ FoilTable FoilTable::from_csv(const core::CsvTable& csv) {
 
   std::vector<std::vector<double>> block_alpha;
   std::vector<double> first_block_deg;
+  // Each value within what a foil table can mean, with its file and line when not.
+  const auto check_range = [&](std::size_t i, const char* name, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi))
+      throw core::InputError(fmt::format("{}: {} = {} is outside [{}, {}]", csv.where(i), name, v, lo, hi));
+  };
   for (std::size_t i = 0; i < alpha.size(); ++i) {
+    check_range(i, "alpha_deg", alpha[i], -180.0, 180.0);
+    check_range(i, "cl", cl[i], -kMaxCoefficient, kMaxCoefficient);
+    check_range(i, "cd", cd[i], 0.0, kMaxCoefficient);
+    if (has_re) check_range(i, "Re", re[i], 1.0, 1e10);
     if (t.reynolds_.empty() || re[i] != t.reynolds_.back()) {
       if (!t.reynolds_.empty() && !(re[i] > t.reynolds_.back()))
         throw core::InputError(fmt::format("{}: Reynolds blocks must increase ({} after {})",
-                                           csv.source, re[i], t.reynolds_.back()));
+                                           csv.where(i), re[i], t.reynolds_.back()));
       t.reynolds_.push_back(re[i]);
       t.sections_.emplace_back();
       block_alpha.emplace_back();
@@ -81,7 +92,7 @@ FoilTable FoilTable::from_csv(const core::CsvTable& csv) {
     const double a = core::deg2rad(alpha[i]);
     if (!a_block.empty() && !(a > a_block.back()))
       throw core::InputError(fmt::format("{}: alpha_deg must increase within a block ({} at Re {})",
-                                         csv.source, alpha[i], re[i]));
+                                         csv.where(i), alpha[i], re[i]));
     a_block.push_back(a);
     if (t.sections_.size() == 1) first_block_deg.push_back(alpha[i]);
     s.cl.push_back(cl[i]);

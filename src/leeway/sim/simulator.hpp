@@ -7,7 +7,11 @@
 //   while (!sim->done()) sim->step(my_controller(sim->observation()));
 //
 // Time runs on the grid t = t0 + k dt. The controller acts at every multiple of the control
-// period with a zero-order hold; step() and step(command) each advance one control period.
+// period with a zero-order hold; step() and step(command) each advance one control period. The
+// control instants are 0, dt_c, ..., duration, the last one included, as `leeway run` has them:
+// when the clock reaches the end the run still reports kRunning, and one more step (or step
+// (command)) takes the last command, shows the final state to the observers with it and
+// finishes without integrating. That command never acts; it is recorded beside the final state.
 // Everything that decides the future of a run is in a Snapshot: restored, the run continues
 // with the same bytes. Stepping allocates nothing.
 
@@ -79,9 +83,10 @@ class Simulator {
   virtual const std::string& failure() const = 0;  // why the run failed, when it did
   virtual double failure_time() const = 0;         // when (s)
 
-  // What the sensors report now, with the command in force until now.
+  // What the sensors report now, with the command in force until now. The reference is valid
+  // until the next call that steps, resets or restores.
   virtual const boat::Observation& observation() const = 0;
-  // The boat's state now, in the order of state_fields().
+  // The boat's state now, in the order of state_fields(); valid like observation().
   virtual std::span<const double> state() const = 0;
   virtual std::span<const boat::StateField> state_fields() const = 0;
   virtual const boat::Command& command() const = 0;  // the setpoints in force
