@@ -224,40 +224,145 @@ TEST(Melin3Dof, Eqs1To9TermByTermAgainstHandValues) {
   }
 }
 
-// The same equations written out in the test, at random states: each term of eqs 4-6 as the
-// paper prints it (with the readings above). Guards every sign, not only two states.
-TEST(Melin3Dof, Eqs4To6MatchThePrintedFormAtRandomStates) {
+// Random states, commands and winds for the properties below: ahead and astern, drifting either
+// way, turning, every heading and wind direction, rudder and sheet beyond their limits.
+struct RandomCase {
+  m3::State s;
+  boat::Command c;
+  env::EnvSample e;
+};
+
+std::vector<RandomCase> random_cases(unsigned seed, int n) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  std::vector<RandomCase> out;
+  for (int i = 0; i < n; ++i) {
+    RandomCase k;
+    k.s = {10 * U(rng), 10 * U(rng), 4 * U(rng), 3 * U(rng), U(rng), 0.5 * U(rng)};
+    k.c = {1.2 * U(rng), 2.0 * U(rng)};
+    k.e = wind_toward(6.0 + 5.0 * U(rng), 3.1 * U(rng));
+    out.push_back(k);
+  }
+  return out;
+}
+
+// Port/starboard mirror, pointwise: with east, heading, lateral speed, yaw rate, rudder and the
+// wind's east component negated, eqs 1-9 give the mirrored rates (east, heading, lateral and
+// yaw rates negated, the rest unchanged). Guards the sign of every odd term (the rudder's, the
+// sail's side, the wind's lateral drift) without writing the equations out. The mirrored doubles
+// are exact (atan2, sin odd, cos even); 1e-12 relative covers an ulp here and there.
+TEST(Melin3Dof, DerivativeIsMirrorSymmetricAtRandomStates) {
+  const auto& m = viel_boat();
+  for (const auto& k : random_cases(7, 2000)) {
+    env::EnvSample e2 = k.e;
+    e2.wind_n = {k.e.wind_n.x(), -k.e.wind_n.y()};
+    const m3::State s2{k.s.x, -k.s.y, -k.s.theta, k.s.v, -k.s.u, -k.s.omega};
+    const m3::StateDot a = m3::deriv(m, k.s, k.c, k.e);
+    const m3::StateDot b = m3::deriv(m, s2, {-k.c.rudder_rad, k.c.sail_rad}, e2);
+    auto close = [](double x, double y) { return std::abs(x - y) <= 1e-12 * std::max(1.0, std::abs(x)); };
+    EXPECT_TRUE(close(a.x, b.x) && close(a.y, -b.y) && close(a.theta, -b.theta) && close(a.v, b.v) &&
+                close(a.u, -b.u) && close(a.omega, -b.omega))
+        << "v " << k.s.v << " u " << k.s.u << ": " << a.v << " " << b.v << ", " << a.u << " " << -b.u
+        << ", " << a.omega << " " << -b.omega;
+  }
+}
+
+// Rotating the boat and the wind together by R changes nothing the boat feels: the body-frame
+// accelerations stay (eqs 4-9 see only psi_tw - theta), and the position rate turns with R.
+// The position rate is the body velocity (v ahead, u to starboard) turned through the heading:
+// of the same length, pointing theta + atan2(u, v) (eqs 1-3). 1e-9: the rotated wind's direction
+// is recovered by atan2, exact to 1e-15 relative, on accelerations of order 1-10.
+TEST(Melin3Dof, DerivativeIsRotationInvariantAtRandomStates) {
+  const auto& m = viel_boat();
+  for (const auto& k : random_cases(8, 2000)) {
+    const m3::StateDot a = m3::deriv(m, k.s, k.c, k.e);
+    EXPECT_NEAR(std::hypot(a.x, a.y), std::hypot(k.s.v, k.s.u), 1e-12);
+    EXPECT_NEAR(core::wrap_pi(std::atan2(a.y, a.x) - k.s.theta - std::atan2(k.s.u, k.s.v)), 0.0, 1e-12);
+    EXPECT_EQ(a.theta, k.s.omega);
+    for (double R : {0.7, -2.4}) {
+      env::EnvSample e2 = k.e;
+      e2.wind_n = {k.e.wind_n.x() * std::cos(R) - k.e.wind_n.y() * std::sin(R),
+                   k.e.wind_n.x() * std::sin(R) + k.e.wind_n.y() * std::cos(R)};
+      m3::State s2 = k.s;
+      s2.theta += R;
+      const m3::StateDot b = m3::deriv(m, s2, k.c, e2);
+      EXPECT_NEAR(b.v, a.v, 1e-9);
+      EXPECT_NEAR(b.u, a.u, 1e-9);
+      EXPECT_NEAR(b.omega, a.omega, 1e-9);
+      EXPECT_NEAR(b.x, a.x * std::cos(R) - a.y * std::sin(R), 1e-12);
+      EXPECT_NEAR(b.y, a.x * std::sin(R) + a.y * std::cos(R), 1e-12);
+    }
+  }
+}
+
+// In calm air, rudder amidships, nothing drives the boat: the apparent wind is its own head wind
+// (psi_aw = pi), so eq 12 leaves the sail no room and it luffs (delta_s = 0, g_s = 0 to rounding),
+// the wind's drift on the hull is zero, and the rudder only resists sideways motion (eq 8). Then the kinetic energy
+// (p9 (v^2 + u^2) + p10 omega^2) / 2 can only fall: its rate p9 (v v' + u u') + p10 omega omega'
+// is -p2 |v|^3 - (p2 + p5 p11) |u|^3 - p3 omega^2 |v| <= 0. Checked at random states, ahead and
+// astern (eq 6 read with |v|: with the printed v the yaw would gain energy astern).
+TEST(Melin3Dof, InCalmAirWithTheRudderAmidshipsTheHullOnlyDissipates) {
   const auto& m = viel_boat();
   const auto& P = m.params();
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
-  for (int i = 0; i < 500; ++i) {
-    const m3::State s{10 * U(rng), 10 * U(rng), 4 * U(rng), 3 * U(rng), U(rng), 0.5 * U(rng)};
-    const boat::Command c{1.2 * U(rng), 2.0 * U(rng)};
-    const double a_tw = 6.0 + 5.0 * U(rng), psi_tw = 3.1 * U(rng);
-    const auto e = wind_toward(a_tw, psi_tw);
-    const double dr = std::clamp(c.rudder_rad, -P.rudder_max, P.rudder_max);
-    const double Wx = a_tw * std::cos(psi_tw - s.theta) - std::abs(s.v), Wy = a_tw * std::sin(psi_tw - s.theta);
-    const double a_aw = std::hypot(Wx, Wy), psi_aw = std::atan2(Wy, Wx);
-    const double ds = -core::sign(psi_aw) * std::min({std::abs(c.sail_rad), P.sail_max, kPi - std::abs(psi_aw)});
-    const double g_rv = P.p5 * s.v * s.v * std::sin(dr);
-    const double g_ru = P.p5 * s.u * std::abs(s.u) * std::cos(dr);
-    const double g_s = P.p4 * a_aw * std::sin(ds - psi_aw);
-    const double vd = (g_s * std::sin(ds) - g_rv * P.p11 * std::sin(dr) - P.p2 * s.v * std::abs(s.v) +
-                       P.p1 * a_tw * a_tw * std::cos(psi_tw - s.theta)) / P.p9;
-    const double ud = (-g_ru * P.p11 * std::cos(dr) - P.p2 * s.u * std::abs(s.u) +
-                       P.p1 * a_tw * a_tw * std::sin(psi_tw - s.theta)) / P.p9;
-    const double wd = (g_s * (P.p6 - P.p7 * std::cos(ds)) - g_rv * P.p8 * std::cos(dr) -
-                       P.p3 * s.omega * std::abs(s.v)) / P.p10;
-    const m3::StateDot d = m3::deriv(m, s, c, e);
-    // 1e-9 absolute on accelerations of order 1-10: rounding of the wind vector's polar round
-    // trip (atan2 of its components) is 1e-15 relative.
-    EXPECT_NEAR(d.v, vd, 1e-9) << i;
-    EXPECT_NEAR(d.u, ud, 1e-9) << i;
-    EXPECT_NEAR(d.omega, wd, 1e-9) << i;
-    EXPECT_NEAR(d.x, s.v * std::cos(s.theta) - s.u * std::sin(s.theta), 1e-12);
-    EXPECT_NEAR(d.y, s.v * std::sin(s.theta) + s.u * std::cos(s.theta), 1e-12);
+  int strictly = 0;
+  for (const auto& k : random_cases(9, 2000)) {
+    const m3::StateDot d = m3::deriv(m, k.s, {0.0, k.c.sail_rad}, env::EnvSample{});
+    const double power = P.p9 * (k.s.v * d.v + k.s.u * d.u) + P.p10 * k.s.omega * d.omega;
+    const double scale = P.p2 * std::pow(std::abs(k.s.v), 3) + P.p3 * k.s.omega * k.s.omega * std::abs(k.s.v);
+    EXPECT_LE(power, 1e-12 * scale) << "v " << k.s.v << " u " << k.s.u << " omega " << k.s.omega;
+    if (power < 0.0) ++strictly;
   }
+  EXPECT_EQ(strictly, 2000);  // every moving boat loses energy
+}
+
+// Going straight (no sideways motion, no turning) with the rudder amidships, the rudder gives no
+// force at all (eqs 7-8), whatever the wind; in calm air the boat then neither turns nor slides,
+// it only slows.
+TEST(Melin3Dof, RudderAmidshipsGoingStraightGivesNoRudderForce) {
+  const auto& m = viel_boat();
+  for (const auto& k : random_cases(10, 500)) {
+    const m3::State s{k.s.x, k.s.y, k.s.theta, k.s.v, 0.0, 0.0};
+    const m3::Forces f = m3::forces(m, s, {0.0, k.c.sail_rad}, k.e);
+    EXPECT_EQ(f.g_rv, 0.0);
+    EXPECT_EQ(f.g_ru, 0.0);
+    const m3::StateDot d = m3::deriv(m, s, {0.0, k.c.sail_rad}, env::EnvSample{});
+    EXPECT_EQ(d.u, 0.0);
+    EXPECT_EQ(d.omega, 0.0);
+    EXPECT_EQ(core::sign(d.v), -core::sign(s.v));
+  }
+}
+
+// Two states worked out by hand from eqs 4-9 with Table 1 (p1 0.03, p4 200, p6 = p7 = 0.5,
+// p9 300, p10 400).
+// At rest head to wind in 10 m/s (theta = psi_tw + pi): the apparent wind blows toward the stern,
+// psi_aw = pi, so eq 12 leaves the sail no room (delta_s = 0) whatever the sheet, and g_s =
+// p4 a_aw sin(0 - pi) = 0. Only the hull's windage acts: v' = p1 a^2 cos(pi) / p9 = -3 / 300 =
+// -0.01 m/s^2 (pushed astern), u' = omega' = 0.
+// At rest on a beam reach, 6 m/s blowing toward starboard (psi_tw - theta = pi/2, so psi_aw =
+// pi/2, a_aw = 6), sheet 0.5 rad: the sail goes to -0.5 (eq 12: min(0.5, pi/2, pi/2)), g_s =
+// 200 * 6 sin(-0.5 - pi/2) = -1200 cos 0.5 = -1053.099 N, and
+//   v' = g_s sin(-0.5) / p9 = 1200 cos 0.5 sin 0.5 / 300 = 2 sin 1 = 1.682942 m/s^2 (ahead),
+//   u' = p1 36 / p9 = 0.0036 m/s^2 (to leeward, starboard),
+//   omega' = g_s (0.5 - 0.5 cos 0.5) / p10 = -1.5 cos 0.5 (1 - cos 0.5) = -0.1611471 rad/s^2
+// (to port: the boat luffs up toward the wind, weather helm).
+TEST(Melin3Dof, HeadToWindAndBeamReachFromRestByHand) {
+  const auto& m = viel_boat();
+  const m3::State head{0, 0, deg2rad(30.0) + kPi, 0, 0, 0};
+  for (double sheet : {0.0, 0.6, 1.5}) {
+    const auto d = m3::deriv(m, head, {0.0, sheet}, wind_toward(10.0, deg2rad(30.0)));
+    EXPECT_NEAR(d.v, -0.01, 1e-12);
+    EXPECT_NEAR(d.u, 0.0, 1e-12);
+    EXPECT_NEAR(d.omega, 0.0, 1e-12);
+  }
+  const m3::State beam{0, 0, deg2rad(-20.0), 0, 0, 0};
+  const auto e = wind_toward(6.0, deg2rad(70.0));
+  const auto f = m3::forces(m, beam, {0.0, 0.5}, e);
+  EXPECT_NEAR(f.delta_s, -0.5, 1e-12);
+  EXPECT_NEAR(f.g_s, -1053.099074, 1e-6);
+  const auto d = m3::deriv(m, beam, {0.0, 0.5}, e);
+  EXPECT_NEAR(d.v, 1.682941970, 1e-9);
+  EXPECT_NEAR(d.u, 0.0036, 1e-12);
+  EXPECT_NEAR(d.omega, -0.1611471, 1e-7);
 }
 
 // Eq 6 read with |v|: the angular friction damps the yaw whether the boat moves ahead or astern.
@@ -296,9 +401,10 @@ TEST(Melin3Dof, ApparentWindAsSection23WritesIt) {
   auto drifting = ahead;
   drifting.u = 0.7;
   const auto a = m3::apparent_wind(ahead, e);
-  const double Wx = 8.0 * std::cos(deg2rad(60.0)) - 2.0, Wy = 8.0 * std::sin(deg2rad(60.0));
-  EXPECT_NEAR(a.a_aw, std::hypot(Wx, Wy), 1e-12);
-  EXPECT_NEAR(a.psi_aw, std::atan2(Wy, Wx), 1e-12);
+  // By hand: the wind blows 60 deg to starboard of the bow, W = (8 cos 60 - 2, 8 sin 60) =
+  // (2, 4 sqrt 3), so a_aw = sqrt(4 + 48) = sqrt 52 and psi_aw = atan(2 sqrt 3) = 73.898 deg.
+  EXPECT_NEAR(a.a_aw, std::sqrt(52.0), 1e-12);
+  EXPECT_NEAR(a.psi_aw, std::atan(2.0 * std::sqrt(3.0)), 1e-12);
   const auto b = m3::apparent_wind(astern, e), c = m3::apparent_wind(drifting, e);
   EXPECT_DOUBLE_EQ(b.a_aw, a.a_aw);
   EXPECT_DOUBLE_EQ(b.psi_aw, a.psi_aw);
