@@ -1,6 +1,7 @@
 #include "leeway/boat/wille4dof.hpp"
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include "leeway/core/error.hpp"
 #include "leeway/core/frames.hpp"
 #include "leeway/core/state_vector.hpp"
+#include "leeway/sim/rk4.hpp"
 #include "leeway/sim/simulate.hpp"
 #include "test_boat.hpp"
 
@@ -304,12 +306,148 @@ TEST(Wille4Dof, MassMatrixIsTheFullRigidBodyPlusAddedMass) {
   EXPECT_TRUE((M * m.mass_inverse()).isApprox(core::Mat4::Identity(), 1e-12));
 }
 
-// The Munk moment of C_A: (Y_vdot - X_udot) u_r v_r on the right-hand side of eq 3.
-TEST(Wille4Dof, AddedMassCoriolisGivesTheMunkMoment) {
+// The Munk moment of C_A by hand: at u_r = 2 m/s, v_r = 0.3 m/s, no rotation, the yaw row of
+// -C_A(nu_r) nu_r is (Y_vdot - X_udot) u_r v_r = (-1200 + 160) 2 0.3 = -624 N m. Negative: the
+// boat, sliding to starboard of its heading, turns its bow to port, away from its velocity, so
+// that the drift angle grows (the Munk moment destabilises); surge and sway rows vanish without r.
+TEST(Wille4Dof, AddedMassCoriolisGivesTheMunkMomentByHand) {
   const auto& P = paper1_boat().params();
-  const double u = 2.0, v = 0.3;
-  const auto CA = boat::wille4dof::added_mass_coriolis(P, {u, v}, 0.0, 0.0);
-  EXPECT_NEAR(-CA[3], (P.Y_vdot - P.X_udot) * u * v, 1e-9);
+  ASSERT_EQ(P.Y_vdot, -1.2e3);
+  ASSERT_EQ(P.X_udot, -160.0);
+  const auto CA = boat::wille4dof::added_mass_coriolis(P, {2.0, 0.3}, 0.0, 0.0);
+  EXPECT_NEAR(-CA[3], -624.0, 1e-9);
+  EXPECT_EQ(CA[0], 0.0);
+  EXPECT_EQ(CA[1], 0.0);
+  EXPECT_EQ(CA[2], 0.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Energy
+
+// Random states for the energy properties: heeled either way, any heading, turning and rolling,
+// drifting either way, rudder and boom anywhere in their range; u in [u_min, 4] m/s.
+std::vector<State> random_states(unsigned seed, int n, double u_min) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(-1.0, 1.0), W(0.0, 1.0);
+  std::vector<State> out;
+  for (int i = 0; i < n; ++i)
+    out.push_back({5 * U(rng), 5 * U(rng), 0.5 * U(rng), kPi * U(rng), u_min + (4.0 - u_min) * W(rng),
+                   0.6 * U(rng), 0.3 * U(rng), 0.3 * U(rng), 0.6 * U(rng), 1.5 * U(rng)});
+  return out;
+}
+
+// The Coriolis and centripetal terms only turn the velocity, never change the kinetic energy:
+// nu . C_RB(nu) nu = 0 (eq 9, with nu over ground) and nu_r . C_A(nu_r) nu_r = 0 (eq 10, with
+// nu_r = (u_r, v_r, p, r) through the water), for every state, in a current as well. Both are
+// skew-symmetric forms; a sign slip or a missing term in either would leave a residue of the
+// order of the terms themselves. 1e-12 of |nu| |C nu| is rounding.
+TEST(Wille4Dof, CoriolisTermsDoNoWork) {
+  const auto& m = paper1_boat();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  int nonzero = 0;
+  for (const State& s : random_states(21, 2000, -2.0)) {
+    const env::EnvSample e{core::polar_toward(8.0 * (1 + U(rng)), kPi * U(rng)),
+                           core::polar_toward(0.5 * (1 + U(rng)), kPi * U(rng))};
+    const auto f = boat::wille4dof::forces(m, s, {s.sigma, s.lambda}, e);
+    const core::Vec4 nu{s.u, s.v, s.p, s.r};
+    const core::Vec4 nu_r{f.nu_r.x(), f.nu_r.y(), s.p, s.r};
+    EXPECT_NEAR(nu.dot(f.C_RB_nu), 0.0, 1e-12 * nu.norm() * f.C_RB_nu.norm());
+    EXPECT_NEAR(nu_r.dot(f.C_A_nu_r), 0.0, 1e-12 * nu_r.norm() * f.C_A_nu_r.norm());
+    if (f.C_A_nu_r.norm() > 10.0 && f.C_RB_nu.norm() > 10.0) ++nonzero;
+  }
+  EXPECT_GT(nonzero, 1000);  // the terms themselves were not zero
+}
+
+// Hull damping (eqs 12-19) takes energy out of the motion through the water: nu_r . D(nu_r) >= 0
+// when sailing ahead (u_r >= 0; astern eq 19's lift damping B_L p u_r changes sign, as a lift
+// term does). Linear damping, the ITTC friction |u| u, and the cross flow, whose power is the
+// integral of |v + x r|^3, are each >= 0.
+TEST(Wille4Dof, HullDampingDissipatesWhenSailingAhead) {
+  const auto& m = paper1_boat();
+  for (const State& s : random_states(22, 2000, 0.0)) {
+    const core::Vec2 nu_r{s.u, s.v};
+    const core::Vec4 D = boat::wille4dof::hull_damping(m, nu_r, s.p, s.r);
+    EXPECT_GE(core::Vec4(s.u, s.v, s.p, s.r).dot(D), 0.0) << s.u << " " << s.v << " " << s.p << " " << s.r;
+  }
+}
+
+// Each foil's force acts at its centre of effort, and its inflow (eqs 26, 30, 34) is the flow
+// that point meets. So in still water and calm air, with the boom held (the sail's inflow then
+// has no boom-rate part), the generalised force does the work of its drag alone: lift is
+// perpendicular to the point's velocity, and nu . F = -D |V|. This ties the lever arms of the
+// inflow (eqs 26, 30, 34) to those of the moments (eqs 29, 33, 36). In a current the keel and
+// rudder do the same work on the motion through the water, nu_r . F.
+TEST(Wille4Dof, FoilsDoTheWorkOfTheirDragOnly) {
+  const auto& m = paper1_boat();
+  const env::EnvSample still{};
+  const env::EnvSample current{{0.0, 0.0}, core::polar_toward(0.4, deg2rad(75.0))};
+  int lifting = 0;
+  for (const State& s : random_states(23, 2000, -2.0)) {
+    const core::Vec4 nu{s.u, s.v, s.p, s.r};
+    const auto f = boat::wille4dof::forces(m, s, {s.sigma, s.lambda}, still);
+    ASSERT_EQ(f.lambda_dot, 0.0);
+    for (const auto* load : {&f.sail, &f.keel, &f.rudder}) {
+      const double scale = std::hypot(load->lift, load->drag) * load->V;
+      EXPECT_NEAR(nu.dot(load->F), -load->drag * load->V, 1e-9 * scale + 1e-12);
+      if (std::abs(load->lift) > 10.0 * std::abs(load->drag)) ++lifting;
+    }
+    const auto g = boat::wille4dof::forces(m, s, {s.sigma, s.lambda}, current);
+    const core::Vec4 nu_r{g.nu_r.x(), g.nu_r.y(), s.p, s.r};
+    for (const auto* load : {&g.keel, &g.rudder}) {
+      const double scale = std::hypot(load->lift, load->drag) * load->V;
+      EXPECT_NEAR(nu_r.dot(load->F), -load->drag * load->V, 1e-9 * scale + 1e-12);
+    }
+  }
+  EXPECT_GT(lifting, 500);  // many cases where lift dominates: it would show if it did work
+}
+
+// The boat's mechanical energy, kinetic with the full mass matrix (eqs 7-8) and potential of
+// eq 20's restoring moment: E = nu^T M nu / 2 + rho g nabla GM_t sin^2(phi) / 2.
+double energy(const boat::wille4dof::Model& m, double u, double v, double p, double r, double phi) {
+  const auto& P = m.params();
+  const core::Vec4 nu{u, v, p, r};
+  return 0.5 * nu.dot(m.mass() * nu) +
+         0.5 * P.rho_w * P.g * m.displacement() * P.GM_t * std::sin(phi) * std::sin(phi);
+}
+
+// In calm, still water with the boom held, nothing puts energy in: the Coriolis terms do no
+// work, restoring only exchanges kinetic and potential energy, the foils do the work of their
+// drag and the hull damps. So dE/dt = nu . (M nu_dot) + rho g nabla GM_t sin(phi) cos(phi) p <= 0
+// at every state sailing ahead.
+TEST(Wille4Dof, InCalmStillWaterTheEnergyCanOnlyFall) {
+  const auto& m = paper1_boat();
+  for (const State& s : random_states(24, 2000, 0.0)) {
+    const State d = boat::wille4dof::deriv(m, s, {s.sigma, s.lambda}, env::EnvSample{});
+    const core::Vec4 nu{s.u, s.v, s.p, s.r}, nu_dot{d.u, d.v, d.p, d.r};
+    const auto& P = m.params();
+    const double dE = nu.dot(m.mass() * nu_dot) +
+                      P.rho_w * P.g * m.displacement() * P.GM_t * std::sin(s.phi) * std::cos(s.phi) * s.p;
+    EXPECT_LE(dE, 1e-9 * (1.0 + energy(m, s.u, s.v, s.p, s.r, s.phi)));
+  }
+}
+
+// The same over a whole motion: released heeled 15 deg, moving ahead, sliding and turning in calm
+// water with rudder and boom held, the energy falls at every 0.01 s RK4 step and the boat comes
+// nearly to rest. (RK4's own error, of order 1e-10 of E per step, is far below the dissipation
+// in a step.)
+TEST(Wille4Dof, ReleasedInCalmWaterItsEnergyFallsAtEveryStep) {
+  const auto& m = paper1_boat();
+  State x{0, 0, deg2rad(15.0), 0.3, 2.5, 0.3, 0.1, 0.05, deg2rad(5.0), deg2rad(30.0)};
+  const boat::Command hold{x.sigma, x.lambda};
+  const auto f = [&](double, const State& s) { return boat::wille4dof::deriv(m, s, hold, env::EnvSample{}); };
+  const auto E = [&](const State& s) { return energy(m, s.u, s.v, s.p, s.r, s.phi); };
+  const double E0 = E(x);
+  double last = E0;
+  int rises = 0;
+  for (int k = 0; k < 12000; ++k) {  // 120 s
+    x = sim::rk4_step(f, 0.01 * k, x, 0.01);
+    if (E(x) > last) ++rises;
+    last = E(x);
+  }
+  EXPECT_EQ(rises, 0);
+  EXPECT_LT(last, 0.05 * E0);
+  RecordProperty("energy_left_after_120_s", std::to_string(last / E0));
 }
 
 }  // namespace
