@@ -105,20 +105,16 @@ void apply_override(toml::table& root, const std::string& text) {
 // The text of a boat preset: a file on disk (relative to the scenario that names it) when one
 // exists there, else the built-in data/boats/NAME.toml. `source` becomes its name in messages.
 std::string preset_text(TomlReader& boat, const std::string& name, std::string& source) {
-  namespace fs = std::filesystem;
   const toml::node* n = boat.node("preset");
   if (n && (name.find('/') != std::string::npos || name.ends_with(".toml"))) {
-    fs::path path(name);
-    const std::string origin = n->source().path ? *n->source().path : std::string();
-    if (path.is_relative() && !origin.empty() && origin.rfind("--set", 0) != 0 && origin.rfind("built-in:", 0) != 0)
-      path = fs::path(origin).parent_path() / path;
+    const std::string path = beside(name, n->source());
     std::ifstream in(path, std::ios::binary);
     if (!in)
       throw core::InputError(fmt::format("{}: boat.preset = \"{}\": no such file (looked for {})",
-                                         where(n->source()), name, path.string()));
+                                         where(n->source()), name, path));
     std::ostringstream ss;
     ss << in.rdbuf();
-    source = path.string();
+    source = path;
     return ss.str();
   }
   source = std::string(kBoatDir) + name + ".toml";

@@ -21,6 +21,15 @@ std::string where(const toml::source_region& src) {
   return fmt::format("{}:{}:{}", path, src.begin.line, src.begin.column);
 }
 
+std::string beside(const std::string& path, const toml::source_region& given_at) {
+  namespace fs = std::filesystem;
+  const std::string origin = given_at.path ? *given_at.path : std::string();
+  const bool in_a_file = !origin.empty() && origin.rfind("--set", 0) != 0 &&
+                         origin.rfind("built-in:", 0) != 0 && !core::is_embedded(origin);
+  if (!in_a_file || fs::path(path).is_absolute()) return path;
+  return (fs::path(origin).parent_path() / path).string();
+}
+
 namespace {
 
 std::string describe(const toml::node& n) {
@@ -141,18 +150,13 @@ std::string TomlReader::data_file(const std::string& key, std::optional<std::str
   const std::string given = string(key, {}, std::move(fallback));
   if (core::is_embedded(given)) return given;
   // A path on disk, relative to the file the key was written in.
-  namespace fs = std::filesystem;
-  fs::path path(given);
   const toml::node* n = node(key);
-  const std::string origin = n && n->source().path ? *n->source().path : std::string();
-  const bool from_file = !origin.empty() && origin.rfind("--set", 0) != 0 && origin.rfind("built-in:", 0) != 0 &&
-                         origin.rfind("data/", 0) != 0;
-  if (path.is_relative() && from_file) path = fs::path(origin).parent_path() / path;
+  const std::string path = n ? beside(given, n->source()) : given;
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
+  if (!std::filesystem::is_regular_file(path, ec))
     fail(key, fmt::format("= \"{}\" is neither a data file built into Leeway nor a file on disk (looked for {})",
-                          given, path.string()));
-  return path.string();
+                          given, path));
+  return path;
 }
 
 std::unique_ptr<core::ParamReader> TomlReader::section(const std::string& key, bool required) {

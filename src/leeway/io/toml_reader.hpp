@@ -18,6 +18,10 @@ namespace leeway::io {
 // "file:line:col" for a node, or its override's text ("--set wind.from_deg=400").
 std::string where(const toml::source_region& src);
 
+// A path given in a file, made relative to that file's folder; as it is when absolute or given
+// by an override or a text built into Leeway (relative to the working folder then).
+std::string beside(const std::string& path, const toml::source_region& given_at);
+
 // The TOML implementation of core::ParamReader (see there for each call).
 class TomlReader final : public core::ParamReader {
  public:
