@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -18,6 +19,7 @@ namespace w4 = boat::wille4dof;
 using control::CourseCorrectionParams;
 using control::UnwantedForce;
 using core::deg2rad;
+using core::rad2deg;
 using core::Vec2;
 using core::Vec4;
 
@@ -59,6 +61,14 @@ control::HeadingFl undamped_fl() {
   p.B_F0 = p.B_L = 0.0;
   return {p, {}};
 }
+
+// Eq 58 linearises the keel's lift with the secant slope from 0 to 5 deg. The NACA 0015 table is
+// straight there, so at the 2-3 deg of drift below the keel's real lift is the linear one; what
+// separates the balance of eq 57 (body y) from exact is the keel's drag, of which sin(beta)
+// acts across the hull, and the cos(beta) of its lift: measured 0.44 %, held to 1 %. Across the
+// track (eq 56) drag has no component and lift all of it: measured 1e-14, held to 1e-6.
+constexpr double kBodyYBalance = 0.01;
+constexpr double kAcrossTrackBalance = 1e-6;
 
 // Eq 58's C_L0, recomputed from the keel's polar: the secant from 0 to 5 deg at speed V.
 double keel_slope(const w4::Model& m, double V) {
@@ -192,16 +202,110 @@ TEST(CourseCorrection, ZeroSpeedGuardIsFiniteAndContinuous) {
   EXPECT_NEAR(beta_at(1e-9), at_rest, 1e-6 * at_rest);
 }
 
-// Eqs 56 (with drag) and 57 (without) against an independent evaluation from the boat's
-// public force functions, then eqs 58-59, for a heeled, drifting, turning boat in a current.
-// In a current Leeway evaluates eq 45's drift and eq 58's u^2 + v^2 through the water (nu_r),
-// where the keel meets it (docs/model-notes.md 6.2; the paper assumes nu_r = nu).
-TEST(CourseCorrection, FollowsEqs56To59) {
+// What beta_b means: the drift angle (course minus heading) at which the keel, meeting the water
+// at it, lifts against the side force. Fed back (the boat's sway set to the drift beta_b
+// predicts, v = u tan(beta_b) / cos(phi), eq 59 backwards) until the two agree, the keel's own
+// force from its polar must balance the sail's and rudder's side force of eq 57:
+// K_y' + S_y' + R_y' = 0, up to the keel's drag across the hull (kBodyYBalance). Upright and
+// heeled; the clamp opened so the raw value is seen.
+struct Settled {
+  w4::State s;
+  double beta_b;
+};
+
+Settled settle_on_predicted_drift(const control::HeadingFl& fl, w4::State s, const env::EnvSample& e,
+                                  const CourseCorrectionParams& c) {
+  double beta_b = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    beta_b = correction(fl, s, e, c);
+    s.v = s.u * std::tan(beta_b) / std::cos(s.phi);
+  }
+  return {s, correction(fl, s, e, c)};
+}
+
+w4::State close_hauled(const control::HeadingFl& fl, const env::EnvSample& e, double phi_deg) {
+  const auto& m = fl.model();
+  const control::SailTrim trim(m.sail(), m.params().lambda_sat, {});
+  w4::State s = ahead(0.0, 2.6);
+  s.phi = deg2rad(phi_deg);
+  s.sigma = deg2rad(1.5);
+  s.lambda = trim.boom_angle(w4::observe(m, 0.0, s, {s.sigma, s.lambda}, e));
+  return s;
+}
+
+TEST(CourseCorrection, PredictedDriftIsWhereTheKeelBalancesTheSideForce) {
   const auto fl = paper_fl();
   const auto& m = fl.model();
-  const auto& P = m.params();
   CourseCorrectionParams c = params(UnwantedForce::kPaper);
-  c.limit_rad = deg2rad(45.0);  // opened, to see the raw value
+  c.limit_rad = deg2rad(45.0);
+  const auto e = wind_from(310.0, 4.6);
+  for (double phi_deg : {0.0, 15.0}) {
+    const Settled st = settle_on_predicted_drift(fl, close_hauled(fl, e, phi_deg), e, c);
+    const auto& s = st.s;
+    // converged: the boat drifts at the beta_b computed for it (eq 45's drift over ground)
+    ASSERT_NEAR(std::atan2(s.v * std::cos(s.phi), s.u), st.beta_b, 1e-12);
+    EXPECT_GT(rad2deg(st.beta_b), 1.0) << phi_deg;  // a few degrees, bow to windward
+    EXPECT_LT(rad2deg(st.beta_b), 6.0) << phi_deg;
+    const Vec2 nu_r = w4::relative_velocity(s, e);
+    const double S_y = w4::sail_load(m, s, 0.0, e).F[1];
+    const double R_y = w4::rudder_load(m, s, nu_r).F[1];
+    const double K_y = w4::keel_load(m, s, nu_r).F[1];
+    EXPECT_GT(S_y + R_y, 100.0);  // pushed to leeward (starboard) by some hundreds of newtons
+    EXPECT_LT(K_y, 0.0);          // the keel lifts to windward
+    const double imbalance = (K_y + S_y + R_y) / (S_y + R_y);
+    RecordProperty("keel_imbalance_phi" + std::to_string(int(phi_deg)), std::to_string(imbalance));
+    EXPECT_NEAR(imbalance, 0.0, kBodyYBalance) << "phi " << phi_deg << ": K_y " << K_y
+                                                << ", S_y + R_y " << S_y + R_y;
+  }
+}
+
+// Eq 56's F_U is the side force across the track, hull damping included: settled on its own
+// predicted drift (upright, so the track is at atan2(v, u) in the hull's frame), the keel must
+// balance the component of S + R - D across the track (kAcrossTrackBalance). On the preset the
+// hull's sway damping is a few per cent of the side force, so the hull here damps sway fifty
+// times harder (d_l22 = 800 kg/s) to make the difference plain: eq 56 balances it, and eq 57,
+// which leaves the damping out, leaves measured 32 % of it unbalanced and drifts 0.45 deg more.
+TEST(CourseCorrection, DragVariantIsWhereTheKeelBalancesTheForceAcrossTheTrack) {
+  w4::Params p = testing::paper1_boat().params();
+  p.d_l22 *= 50.0;
+  const control::HeadingFl fl(p, {});
+  const auto& m = fl.model();
+  const auto e = wind_from(310.0, 4.6);
+  double beta[2] = {0, 0}, across[2] = {0, 0};
+  for (auto f : {UnwantedForce::kWithDrag, UnwantedForce::kPaper}) {
+    CourseCorrectionParams c = params(f);
+    c.limit_rad = deg2rad(45.0);
+    const Settled st = settle_on_predicted_drift(fl, close_hauled(fl, e, 0.0), e, c);
+    const auto& s = st.s;
+    const Vec2 nu_r = w4::relative_velocity(s, e);
+    const double b = std::atan2(s.v, s.u);
+    const Vec2 across_track{-std::sin(b), std::cos(b)};  // to starboard of the track
+    const Vec4 SRD = w4::sail_load(m, s, 0.0, e).F + w4::rudder_load(m, s, nu_r).F -
+                     w4::hull_damping(m, nu_r, s.p, s.r);
+    const Vec4 K = w4::keel_load(m, s, nu_r).F;
+    const double F_across = SRD[0] * across_track.x() + SRD[1] * across_track.y();
+    const double K_across = K[0] * across_track.x() + K[1] * across_track.y();
+    const int i = f == UnwantedForce::kWithDrag ? 0 : 1;
+    beta[i] = st.beta_b;
+    across[i] = (K_across + F_across) / F_across;
+    EXPECT_GT(F_across, 100.0);
+  }
+  EXPECT_NEAR(across[0], 0.0, kAcrossTrackBalance) << "eq 56";
+  EXPECT_GT(std::abs(across[1]), 0.1) << "eq 57 should not balance it";
+  EXPECT_LT(beta[0], beta[1]);  // the damping takes part of the side force: less drift
+  RecordProperty("eq56_imbalance", ::testing::PrintToString(across[0]));
+  RecordProperty("eq57_imbalance", std::to_string(across[1]));
+  RecordProperty("beta_b_eq56_deg", std::to_string(rad2deg(beta[0])));
+  RecordProperty("beta_b_eq57_deg", std::to_string(rad2deg(beta[1])));
+}
+
+// beta_b depends on the motion through the water and the air only: the same boat moving with a
+// uniform current added to its velocity, to the water and to the air (a Galilean shift) gets the
+// same correction, in either mode, heeled, rolling, turning and with the boom moving. (Eq 58's
+// u^2 + v^2 is taken through the water; the paper has no current.) 1e-9 relative: the
+// observation's round trip of wind and current.
+TEST(CourseCorrection, DependsOnlyOnTheMotionThroughWaterAndAir) {
+  const auto fl = paper_fl();
   w4::State s = ahead(-15.0, 2.4);
   s.psi = deg2rad(12.0);
   s.v = 0.18;
@@ -209,26 +313,27 @@ TEST(CourseCorrection, FollowsEqs56To59) {
   s.p = -0.02;
   s.r = 0.015;
   s.sigma = deg2rad(3.0);
-  const auto e = wind_from(310.0, 6.0, core::polar_toward(0.4, deg2rad(250.0)));
-  const double lambda_dot = 0.05;
-  const Vec2 nu_r = w4::relative_velocity(s, e);
-  const Vec4 S = w4::sail_load(m, s, lambda_dot, e).F;
-  const Vec4 R = w4::rudder_load(m, s, nu_r).F;
-  const Vec4 D = w4::hull_damping(m, nu_r, s.p, s.r);
-  const double beta = std::atan2(nu_r.y() * std::cos(s.phi), nu_r.x());  // eq 45, through water
-  const double F_U57 = -S[1] - R[1];
-  // eq 56: cos(beta - pi/2) = sin(beta), sin(beta - pi/2) = -cos(beta)
-  const double F_U56 = (S[0] + R[0] - D[0]) * std::sin(beta) - (S[1] + R[1] - D[1]) * std::cos(beta);
-  const double speed2 = nu_r.squaredNorm();
-  auto beta_b = [&](double F_U) {
-    return -2.0 * F_U / (P.rho_w * P.A_k * keel_slope(m, std::sqrt(speed2)) * speed2) *
-           std::cos(s.phi);  // eqs 58-59
-  };
-  ASSERT_GT(std::abs(beta_b(F_U56) - beta_b(F_U57)), 1e-3);  // the two really differ here
-  // 1e-9 relative: same doubles apart from the observation round trip and the order of sums
-  EXPECT_NEAR(correction(fl, s, e, c, lambda_dot), beta_b(F_U57), 1e-9 * std::abs(beta_b(F_U57)));
-  c.force = UnwantedForce::kWithDrag;
-  EXPECT_NEAR(correction(fl, s, e, c, lambda_dot), beta_b(F_U56), 1e-9 * std::abs(beta_b(F_U56)));
+  const auto still = wind_from(310.0, 6.0);
+  for (double set_deg : {250.0, 45.0})
+    for (auto f : {UnwantedForce::kPaper, UnwantedForce::kWithDrag}) {
+      CourseCorrectionParams c = params(f);
+      c.limit_rad = deg2rad(45.0);
+      const Vec2 current = core::polar_toward(0.4, deg2rad(set_deg));
+      env::EnvSample moving = still;
+      moving.current_n = current;
+      moving.wind_n = still.wind_n + current;
+      w4::State t = s;
+      const Vec2 drift_b = core::earth_to_body(s.psi, s.phi, current);
+      t.u += drift_b.x();
+      t.v += drift_b.y();
+      const double a = correction(fl, s, still, c, 0.05), b = correction(fl, t, moving, c, 0.05);
+      ASSERT_GT(std::abs(a), 1e-3);
+      EXPECT_NEAR(b, a, 1e-9 * std::abs(a)) << set_deg;
+      // and a current alone (the air still) does change it: the sail sees another wind
+      env::EnvSample water_only = still;
+      water_only.current_n = current;
+      EXPECT_GT(std::abs(correction(fl, t, water_only, c, 0.05) - a), 1e-4) << set_deg;
+    }
 }
 
 // With no drift (beta = 0) eq 56's cos(beta - pi/2) = 0 and sin(beta - pi/2) = -1: with no hull
