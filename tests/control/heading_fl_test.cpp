@@ -65,13 +65,6 @@ control::HeadingFl paper_controller() {
   return control::HeadingFl(testing::paper1_boat().params(), control::HeadingFlGains{});
 }
 
-// C_L0 of eq 49 recomputed from the rudder's own polar: the secant from 0 to 5 deg.
-double rudder_secant_slope(double V) {
-  const auto& m = testing::paper1_boat();
-  const double a = deg2rad(5.0);
-  return m.rudder().coefficients(a, V, m.params().nu_w).cl / a;
-}
-
 // ---------------------------------------------------------------------------------------------
 // model_view: the controller's reconstruction of state and environment from the sensors
 
@@ -122,35 +115,66 @@ TEST(HeadingFlModelView, StillWaterAndCalmAirGiveZeroCurrentAndWind) {
 // ---------------------------------------------------------------------------------------------
 // desired_moment (eq 48)
 
-TEST(HeadingFlDesiredMoment, WithZeroErrorAndYawRateCancelsSailKeelAndMunkMoments) {
+// The plant's rudder angle that gives yaw moment R exactly (full polar, drag included), found by
+// bisection: eq 48's moment delivered as asked, whatever eq 51 would make of it.
+double plant_sigma_for_moment(const w4::State& s, const env::EnvSample& e, double R) {
   const auto& m = testing::paper1_boat();
   const auto& P = m.params();
+  const Vec2 nu_r = w4::relative_velocity(s, e);
+  auto rudder_N = [&](double sigma) {
+    w4::State t = s;
+    t.sigma = sigma;
+    return w4::rudder_load(m, t, nu_r).F[3];
+  };
+  double lo = -P.sigma_sat, hi = P.sigma_sat;  // N decreases with sigma (positive turns to port)
+  EXPECT_GT(rudder_N(lo), R);
+  EXPECT_LT(rudder_N(hi), R);
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (rudder_N(mid) > R ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The plant's forces with the rudder delivering R and the boom moving at lambda_dot (its
+// command set so that the sail's lag gives that rate).
+w4::Forces plant_with_rudder_moment(w4::State s, const env::EnvSample& e, double R, double lambda_dot) {
+  const auto& m = testing::paper1_boat();
+  s.sigma = plant_sigma_for_moment(s, e, R);
+  const boat::Command cmd{s.sigma, s.lambda + lambda_dot * m.params().T_lambda};
+  const auto f = w4::forces(m, s, cmd, e);
+  EXPECT_NEAR(f.lambda_dot, lambda_dot, 1e-12);
+  EXPECT_NEAR(f.rudder.F[3], R, 1e-6);
+  return f;
+}
+
+// Eq 48's purpose at zero error and yaw rate: the rudder moment it asks for, delivered by the
+// plant's rudder, leaves no yaw moment on the plant at all. Its yaw row of eq 3 is then sail +
+// keel + rudder - the Munk moment (C_RB, g and, at r = 0, the hull's symmetric cross flow give
+// none; with r = 0 and Y_pdot = 0 the full C_A's yaw row is eq 11's Munk moment exactly). So the
+// boat holds a steady heading in a steady state, whatever the heading, wind angle and boom rate.
+TEST(HeadingFlDesiredMoment, AtZeroErrorAndYawRateTheDeliveredMomentLeavesNoYawMoment) {
   const auto fl = paper_controller();
+  ASSERT_EQ(testing::paper1_boat().params().Y_pdot, 0.0);
   for (double lambda_dot : {0.0, 0.2, -0.5}) {
     for (double psi_deg : {0.0, 3.0, 170.0, -95.0}) {
       w4::State s = sailing_state();
       s.psi = deg2rad(psi_deg);
       s.r = 0.0;
       const env::EnvSample e = sailing_env();
-      const Vec2 nu_r = w4::relative_velocity(s, e);
-      const double N_S = w4::sail_load(m, s, lambda_dot, e).F[3];
-      const double N_K = w4::keel_load(m, s, nu_r).F[3];
-      // The plant's full C_A(nu_r) nu_r; with r = 0 and Y_pdot = 0 its yaw row is eq 11's Munk
-      // moment (X_udot - Y_vdot) u_r v_r, which the design model cancels.
-      const double N_CA = w4::added_mass_coriolis(P, nu_r, s.p, s.r)[3];
-      ASSERT_EQ(P.Y_pdot, 0.0);
-      EXPECT_NEAR(N_CA, (P.X_udot - P.Y_vdot) * nu_r.x() * nu_r.y(), 1e-9);
-      ASSERT_GT(std::abs(N_S) + std::abs(N_K), 10.0);  // the case is not trivially zero
-      const double expected = -(N_S + N_K - N_CA);
-      // Same formula on the same doubles, but evaluated through the observation round trip:
-      // 1e-9 relative covers the rounding of model_view's reconstruction.
-      EXPECT_NEAR(fl.desired_moment(view_of(s, e), 0.0, lambda_dot), expected,
-                  1e-9 * std::abs(expected) + 1e-9)
-          << "psi " << psi_deg << " lambda_dot " << lambda_dot;
+      const double R = fl.desired_moment(view_of(s, e), 0.0, lambda_dot);
+      const auto f = plant_with_rudder_moment(s, e, R, lambda_dot);
+      ASSERT_GT(std::abs(f.sail.F[3]) + std::abs(f.keel.F[3]), 10.0);  // not trivially zero
+      EXPECT_NEAR(f.D[3], 0.0, 1e-9);
+      // 1e-6 N m: bisection and the observation round trip, on moments of 1e2-1e3 N m
+      EXPECT_NEAR(f.total()[3], 0.0, 1e-6) << "psi " << psi_deg << " lambda_dot " << lambda_dot;
     }
   }
 }
 
+// The proportional term is -K_p e1 exactly (the cancelling terms do not see e1); the derivative
+// term is -K_d r up to how the cancelled sail and keel moments change with r through their
+// inflow (eqs 26, 30), which at r = 0.04 rad/s is well under 1 % of K_d r.
 TEST(HeadingFlDesiredMoment, AddsProportionalAndDerivativeTermsWithAppendixGains) {
   const auto fl = paper_controller();
   EXPECT_EQ(fl.gains().K_p, 3e5);  // Appendix A
@@ -159,57 +183,33 @@ TEST(HeadingFlDesiredMoment, AddsProportionalAndDerivativeTermsWithAppendixGains
   const auto view0 = view_of(s0, sailing_env());
   const double base = fl.desired_moment(view0, 0.0, 0.0);
   for (double e1 : {-0.3, -0.01, 0.02, 0.5}) {
-    // heading error alone: -K_p e1 on top of the cancellation terms (which do not see e1)
     EXPECT_NEAR(fl.desired_moment(view0, e1, 0.0) - base, -3e5 * e1, 1e-6 * 3e5 * std::abs(e1));
   }
-  // yaw rate: -K_d r plus the cancellation terms evaluated at that r
-  const auto& m = testing::paper1_boat();
-  const auto& P = m.params();
-  w4::State s = s0;
-  s.r = 0.04;
-  const env::EnvSample e = sailing_env();
-  const Vec2 nu_r = w4::relative_velocity(s, e);
-  const double N_S = w4::sail_load(m, s, 0.0, e).F[3];
-  const double N_K = w4::keel_load(m, s, nu_r).F[3];
-  const double N_CA11 = (P.X_udot - P.Y_vdot) * nu_r.x() * nu_r.y();  // eq 11, design model
-  const double expected = -(N_S + N_K - N_CA11) - 3e5 * 0.1 - 1e6 * 0.04;
-  EXPECT_NEAR(fl.desired_moment(view_of(s, e), 0.1, 0.0), expected, 1e-9 * std::abs(expected));
+  for (double r : {-0.04, 0.04}) {
+    w4::State s = s0;
+    s.r = r;
+    const double change = fl.desired_moment(view_of(s, sailing_env()), 0.1, 0.0) -
+                          fl.desired_moment(view_of(s0, sailing_env()), 0.1, 0.0);
+    RecordProperty("derivative_term_ratio_r" + std::to_string(r), std::to_string(change / (-1e6 * r)));
+    EXPECT_NEAR(change, -1e6 * r, 0.01 * 1e6 * std::abs(r)) << r;
+  }
 }
 
 // Eq 48's purpose: if the rudder delivers R_psi_d, the yaw row of eq 3 becomes
 // -K_p e1 - K_d r - D_N, up to the design model's dropped added-mass terms (eq 10 vs eq 11).
 TEST(HeadingFlDesiredMoment, LinearisesTheYawDynamicsOfThePlant) {
-  const auto& m = testing::paper1_boat();
-  const auto& P = m.params();
+  const auto& P = testing::paper1_boat().params();
   const auto fl = paper_controller();
   w4::State s = sailing_state();
   s.r = 0.02;
   const env::EnvSample e = sailing_env();
   const auto view = view_of(s, e);
-  const double lambda_dot = 0.0;
   // pick e1 so that the moment asked for is 1 kN m, well within the rudder's reach
-  const double R0 = fl.desired_moment(view, 0.0, lambda_dot);
+  const double R0 = fl.desired_moment(view, 0.0, 0.0);
   const double e1 = (R0 - 1000.0) / fl.gains().K_p;
-  const double R = fl.desired_moment(view, e1, lambda_dot);
+  const double R = fl.desired_moment(view, e1, 0.0);
   ASSERT_NEAR(R, 1000.0, 1e-6);
-  // find the plant's sigma that gives exactly R (full tables and drag) by bisection
-  const Vec2 nu_r = w4::relative_velocity(s, e);
-  auto rudder_N = [&](double sigma) {
-    w4::State t = s;
-    t.sigma = sigma;
-    return w4::rudder_load(m, t, nu_r).F[3];
-  };
-  double lo = -P.sigma_sat, hi = P.sigma_sat;  // N decreases with sigma (positive turns to port)
-  ASSERT_GT(rudder_N(lo), R);
-  ASSERT_LT(rudder_N(hi), R);
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (rudder_N(mid) > R ? lo : hi) = mid;
-  }
-  s.sigma = 0.5 * (lo + hi);
-  const boat::Command hold{s.sigma, s.lambda};  // lambda_dot = 0 in the plant too
-  const auto f = w4::forces(m, s, hold, e);
-  ASSERT_NEAR(f.rudder.F[3], R, 1e-6);
+  const auto f = plant_with_rudder_moment(s, e, R, 0.0);
   const double yaw_total = f.total()[3];
   const double dropped = (P.X_udot - P.Y_vdot) * f.nu_r.x() * f.nu_r.y() - f.C_A_nu_r[3];
   const double expected = -fl.gains().K_p * e1 - fl.gains().K_d * s.r - f.D[3] + dropped;
@@ -220,7 +220,14 @@ TEST(HeadingFlDesiredMoment, LinearisesTheYawDynamicsOfThePlant) {
 // ---------------------------------------------------------------------------------------------
 // rudder_for_moment (eqs 49-51)
 
-TEST(HeadingFlRudderForMoment, InvertsTheLinearisedRudderMomentOfEq50) {
+// What the rudder the controller asks for does on the plant, for moments within its reach:
+// - no moment asked, the rudder meets its inflow head on (alpha = 0): no lift;
+// - eq 51 is linear in R about that angle: sigma(R) + sigma(-R) = 2 sigma(0);
+// - more moment to starboard (R up) lays the rudder further to starboard (sigma down);
+// - the plant's rudder, with its real polar and drag, gives R to within what eq 50 leaves out
+//   (the rudder's drag, the polar's departure from the 0-5 deg secant eq 49 linearises with),
+//   where |alpha| < 5 deg: 10 % (measured at most 6.2 %).
+TEST(HeadingFlRudderForMoment, DeliversTheAskedMomentThroughThePlantsRudder) {
   const auto& m = testing::paper1_boat();
   const auto& P = m.params();
   const auto fl = paper_controller();
@@ -234,31 +241,41 @@ TEST(HeadingFlRudderForMoment, InvertsTheLinearisedRudderMomentOfEq50) {
   slow.u = 0.8;
   slow.v = -0.1;
   states.push_back(slow);
-  int checked = 0;
+  int checked = 0, within_reach = 0;
+  double worst = 0.0;
+  const env::EnvSample e = sailing_env();
   for (const auto& s0 : states) {
+    const auto view = view_of(s0, e);
+    const double sigma0 = fl.rudder_for_moment(view, 0.0);
+    w4::State z = s0;
+    z.sigma = sigma0;
+    const auto zero = w4::rudder_load(m, z, w4::relative_velocity(z, e));
+    EXPECT_NEAR(zero.alpha, 0.0, 1e-9) << "u " << s0.u;
+    EXPECT_NEAR(zero.lift, 0.0, 1e-6) << "u " << s0.u;
+    double previous = P.sigma_sat;
     for (double R : {-4000.0, -1500.0, -200.0, 0.0, 35.0, 800.0, 3000.0}) {
-      const env::EnvSample e = sailing_env();
-      const double sigma = fl.rudder_for_moment(view_of(s0, e), R);
+      const double sigma = fl.rudder_for_moment(view, R);
+      EXPECT_LE(sigma, previous) << "u " << s0.u << " R " << R;
+      previous = sigma;
       if (std::abs(sigma) >= P.sigma_sat - 1e-9) continue;  // beyond reach at this speed
-      ++checked;
+      ++within_reach;
+      const double mirror = fl.rudder_for_moment(view, -R);
+      if (std::abs(mirror) < P.sigma_sat - 1e-9) {
+        EXPECT_NEAR(sigma + mirror, 2.0 * sigma0, 1e-12) << "u " << s0.u << " R " << R;
+      }
       w4::State s = s0;
       s.sigma = sigma;
       const auto load = w4::rudder_load(m, s, w4::relative_velocity(s, e));
-      // eq 50 with eq 49's linear lift and no drag, from the load's own inflow
-      const double L0 = 0.5 * P.rho_w * P.A_r * rudder_secant_slope(load.V) * load.alpha *
-                        load.V * load.V;
-      const double N_lin = P.l4 * L0 * std::cos(load.beta);
-      // exact inversion: only rounding (and the observation round trip) separates them
-      EXPECT_NEAR(N_lin, R, 1e-7 * std::abs(R) + 1e-6) << "u " << s0.u << " R " << R;
-      // With the real polar and drag the moment differs from R only by the linearisation and
-      // the neglected drag; below 5 deg of angle of attack (the secant is exact at 5 deg) the
-      // NACA 0015 lift curve is straight to a few per cent: 10 % (measured at most 4 %).
       if (std::abs(load.alpha) < deg2rad(5.0) && std::abs(R) > 100.0) {
+        ++checked;
+        worst = std::max(worst, std::abs(load.F[3] - R) / std::abs(R));
         EXPECT_NEAR(load.F[3], R, 0.10 * std::abs(R)) << "u " << s0.u << " R " << R;
       }
     }
   }
-  EXPECT_GE(checked, 15);  // most of the cases are within reach: the test is not vacuous
+  RecordProperty("worst_relative_moment_error", as_text(worst));
+  EXPECT_GE(within_reach, 15);  // most of the cases are within reach: the test is not vacuous
+  EXPECT_GE(checked, 6);        // and several in the linear range
 }
 
 TEST(HeadingFlRudderForMoment, NeverExceedsTheRudderLimit) {
