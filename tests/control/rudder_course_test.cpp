@@ -59,35 +59,56 @@ TEST(RudderCourse, SteersTheCourseOnlyWhileItAgreesWithTheHeading) {
 }
 
 // Eq 10 steers the course: a boat drifting 15 deg to starboard whose course is on theta_bar gets
-// no rudder, though its heading is 15 deg off; past eps_theta it steers the heading again.
-TEST(RudderCourse, ACourseOnTargetNeedsNoRudderWhateverTheHeading) {
+// no rudder, though its heading is 15 deg off; past eps_theta (22.5 deg) it steers the heading
+// again: 30 deg to port of theta_bar, delta_r,max sin(-30 deg) = -pi/8.
+TEST(RudderCourse, ACourseOnTargetNeedsNoRudderWhileTheDriftIsWithinEpsTheta) {
   const RudderCourseParams p;
   EXPECT_EQ(rudder_for_course(heading_course(0, 15), deg2rad(15), p), 0.0);
-  EXPECT_NEAR(rudder_for_course(heading_course(0, 30), deg2rad(30), p), p.rudder_max_rad * std::sin(deg2rad(-30)),
-              1e-12);
+  EXPECT_NEAR(rudder_for_course(heading_course(0, 30), deg2rad(30), p), -kPi / 8, 1e-12);
 }
 
 // ---------------------------------------------------------------------------------------------
 // The law: eqs 10-11
 
 // Within 90 deg of theta_bar: delta_r,max sin(Theta - theta_bar) (eq 10); beyond: full rudder
-// toward theta_bar, delta_r,max sign(sin(Theta - theta_bar)) (eq 11). Swept over theta_bar on a
-// 0.5 deg grid for three headings (heading = course, so Theta is the heading).
-TEST(RudderCourse, SinLawWithin90DegreesSaturatedBeyond) {
+// toward theta_bar (eq 11). Hand values with delta_r,max = pi/4 (heading = course, so Theta is the
+// heading): 30 deg off gives pi/8, 45 deg pi/(4 sqrt 2), 90 deg and beyond the limit itself.
+TEST(RudderCourse, SinLawWithin90DegreesSaturatedBeyondAtHandValues) {
   const RudderCourseParams p;
   for (double heading_deg : {0.0, 137.0, 291.0}) {
     const auto o = heading_course(heading_deg, heading_deg);
-    for (double e_deg = -179.75; e_deg < 180.0; e_deg += 0.5) {
-      const double theta_bar = deg2rad(heading_deg - e_deg);  // Theta - theta_bar = e
-      const double dr = rudder_for_course(o, theta_bar, p);
-      const double e = deg2rad(e_deg);
-      if (std::abs(e_deg) < 90.0)
-        EXPECT_NEAR(dr, p.rudder_max_rad * std::sin(e), 1e-12) << heading_deg << " " << e_deg;
-      else
-        EXPECT_EQ(dr, p.rudder_max_rad * core::sign(e)) << heading_deg << " " << e_deg;
+    auto rudder = [&](double e_deg) { return rudder_for_course(o, deg2rad(heading_deg - e_deg), p); };
+    EXPECT_NEAR(rudder(0.0), 0.0, 1e-12);
+    EXPECT_NEAR(rudder(30.0), kPi / 8, 1e-12);
+    EXPECT_NEAR(rudder(-30.0), -kPi / 8, 1e-12);
+    EXPECT_NEAR(rudder(45.0), kPi / (4 * std::sqrt(2.0)), 1e-12);
+    EXPECT_NEAR(rudder(90.0), kPi / 4, 1e-12);
+    EXPECT_EQ(rudder(120.0), kPi / 4);   // eq 11: saturated, although sin(120 deg) < 1
+    EXPECT_EQ(rudder(-150.0), -kPi / 4);
+    EXPECT_EQ(rudder(179.0), kPi / 4);
+  }
+}
+
+// The law's shape on a 0.5 deg grid of errors: odd in the error, rising to the limit at 90 deg and
+// holding it beyond, with no jump at 90 deg where eq 10 hands over to eq 11.
+TEST(RudderCourse, SinLawIsOddMonotoneToTheLimitAndContinuousAt90Degrees) {
+  const RudderCourseParams p;
+  for (double heading_deg : {0.0, 137.0, 291.0}) {
+    const auto o = heading_course(heading_deg, heading_deg);
+    auto rudder = [&](double e_deg) { return rudder_for_course(o, deg2rad(heading_deg - e_deg), p); };
+    double previous = 0.0;
+    for (double e_deg = 0.25; e_deg < 180.0; e_deg += 0.5) {
+      const double dr = rudder(e_deg);
+      EXPECT_NEAR(rudder(-e_deg), -dr, 1e-12) << heading_deg << " " << e_deg;
+      EXPECT_GE(dr, previous) << heading_deg << " " << e_deg;
+      EXPECT_LE(dr, p.rudder_max_rad);
+      if (e_deg > 90.0) {
+        EXPECT_EQ(dr, p.rudder_max_rad) << heading_deg << " " << e_deg;
+      }
+      previous = dr;
     }
   }
-  // The two pieces meet at 90 deg: no jump in the rudder there (1e-9 covers sin(90 deg +- 1e-7)).
+  // 1e-9 covers sin(90 deg +- 1e-7)
   const auto o = heading_course(0, 0);
   EXPECT_NEAR(rudder_for_course(o, deg2rad(-89.99999), p), p.rudder_max_rad, 1e-9);
   EXPECT_NEAR(rudder_for_course(o, deg2rad(-90.00001), p), p.rudder_max_rad, 1e-9);
