@@ -115,9 +115,11 @@ TEST(SailAdaptive, Eqs13To17AtHandValues) {
 }
 
 // The magnitude never leaves eq 12's [0, delta_s,M], the boom is always to leeward, and each
-// branch keeps its promise: speeding up (delta_s*' <= 0) never below min(|delta_opt|,
-// delta_lim); slowing down (delta_s*' > 0) never below where the sail already was (up to the
-// limit). Random observations, gains, periods and limits.
+// branch keeps its promise: speeding up (wanting more acceleration than there is) never below
+// min(|delta_opt|, delta_lim); slowing down never below where the sail already was (up to the
+// limit), and the further the larger the excess acceleration, the gain or the period (how far
+// exactly is Eqs13To17AtHandValues' and SlowDownEasesTowardTheLimit's). Random observations,
+// gains, periods and limits.
 TEST(SailAdaptive, PropertyMagnitudeWithinEq12AndBranchesKeepTheirPromise) {
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> ang(-kPi, kPi), acc(-3.0, 3.0), sail(-2.0, 2.0),
@@ -140,15 +142,23 @@ TEST(SailAdaptive, PropertyMagnitudeWithinEq12AndBranchesKeepTheirPromise) {
     if (ds != 0.0) {
       ASSERT_EQ(core::sign(ds), boom_side(psi)) << i;
     }
-    const double rate = -p.k_s * (vdot_star - vdot);
-    if (rate <= 0.0) {
+    if (vdot_star >= vdot) {
       ++speed_up;
       const double floor = std::min(std::abs(optimal_sail(psi_tw, theta_bar)), std::max(M - p.eps_delta_s_rad, 0.0));
       ASSERT_GE(std::abs(ds), floor - 1e-12) << i;  // 1e-12: psi_tw's round trip through "from"
     } else {
       ++slow_down;
       ASSERT_GE(std::abs(ds), std::min(std::abs(o.sail_rad), M)) << i;
-      ASSERT_NEAR(std::abs(ds), std::min(std::abs(o.sail_rad) + rate * dt, M), 1e-12) << i;
+      if (std::abs(o.sail_rad) < M) {
+        ASSERT_GT(std::abs(ds), std::abs(o.sail_rad)) << i;  // it did ease
+      }
+      // more excess acceleration, a higher gain or a longer period ease at least as far
+      SailAdaptiveParams stronger = p;
+      stronger.k_s *= 2.0;
+      const auto more = seen(psi_aw, psi_tw, vdot + 0.5, o.sail_rad);
+      ASSERT_GE(std::abs(adaptive_sail(more, vdot_star, theta_bar, dt, p)), std::abs(ds)) << i;
+      ASSERT_GE(std::abs(adaptive_sail(o, vdot_star, theta_bar, dt, stronger)), std::abs(ds)) << i;
+      ASSERT_GE(std::abs(adaptive_sail(o, vdot_star, theta_bar, 2.0 * dt, p)), std::abs(ds)) << i;
     }
   }
   EXPECT_GT(speed_up, 10000);  // both branches were exercised
