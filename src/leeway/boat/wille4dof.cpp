@@ -85,6 +85,12 @@ foil::Foil make_foil(const std::string& table, double area, double aspect, doubl
   return {foil::FoilTable::from_data_file(table), g};
 }
 
+// The 2-D cross-flow drag coefficient against B/(2T) (Hoerner), from its CSV file.
+core::Table1D hoerner_table(const std::string& path) {
+  const auto csv = core::parse_csv(core::read_data_file(path), path);
+  return core::Table1D(csv.column("B_over_2T"), csv.column("CD_2D"), "Hoerner table");
+}
+
 // The generalised force [X, Y, K, N] of a horizontal force (Fx, Fy) acting at body position
 // (x', y', z').
 Vec4 foil_wrench(double Fx, double Fy, double x, double y, double z) {
@@ -99,10 +105,21 @@ std::span<const ParamSpec<Params>> param_specs() { return kSpecs; }
 Params read_params(core::ParamReader& r) {
   Params p{};
   boat::read_params(p, param_specs(), r);
-  p.keel_table = r.data_file("keel_table");
-  p.rudder_table = r.data_file("rudder_table");
-  p.sail_table = r.data_file("sail_table");
-  p.hoerner_table = r.data_file("hoerner_table");
+  // Each table is read once here, so that a broken one is reported with the key that names it.
+  const auto table = [&](const char* key, auto&& load) {
+    const std::string path = r.data_file(key);
+    try {
+      load(path);
+    } catch (const core::InputError& e) {
+      throw core::InputError(fmt::format("{}: {} = \"{}\": {}", r.where(key), r.dotted(key), path, e.what()));
+    }
+    return path;
+  };
+  const auto foil_table = [](const std::string& path) { foil::FoilTable::from_data_file(path); };
+  p.keel_table = table("keel_table", foil_table);
+  p.rudder_table = table("rudder_table", foil_table);
+  p.sail_table = table("sail_table", foil_table);
+  p.hoerner_table = table("hoerner_table", [](const std::string& path) { hoerner_table(path); });
   return p;
 }
 
@@ -116,8 +133,7 @@ Model::Model(Params params) : p_(std::move(params)) {
   keel_ = make_foil(p_.keel_table, p_.A_k, p_.Asp_k, p_.tc_k, true);
   rudder_ = make_foil(p_.rudder_table, p_.A_r, p_.Asp_r, p_.tc_r, true);
 
-  const auto hoerner = core::parse_csv(core::read_data_file(p_.hoerner_table), p_.hoerner_table);
-  const core::Table1D cd(hoerner.column("B_over_2T"), hoerner.column("CD_2D"), "Hoerner table");
+  const core::Table1D cd = hoerner_table(p_.hoerner_table);
   hull_ = {p_.L_WL, p_.T_hull, p_.T_hull > 0 ? cd(p_.B_hull / (2.0 * p_.T_hull)) : 0.0};
 
   const core::Mat4 M_RB{{p_.m, 0, 0, 0},  // eq 7

@@ -35,8 +35,8 @@ std::string_view trim(std::string_view s) {
 const std::vector<double>& CsvTable::column(std::string_view name) const {
   for (std::size_t j = 0; j < names.size(); ++j)
     if (names[j] == name) return columns[j];
-  throw InputError(fmt::format("{}: no column '{}' (columns: {})", source, name,
-                               fmt::join(names, ", ")));
+  throw InputError(fmt::format("{}:{}: no column '{}' in the header (columns: {})", source, header_line,
+                               name, fmt::join(names, ", ")));
 }
 
 std::string CsvTable::where(std::size_t row) const {
@@ -72,6 +72,7 @@ CsvTable parse_csv(std::string_view text, const std::string& source,
                                     table.names.back()) != text_columns.end());
       }
       table.columns.resize(table.names.size());
+      table.header_line = line_no;
       continue;
     }
     // A trailing free-text comment column may itself contain commas: extra cells beyond the

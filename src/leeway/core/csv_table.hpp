@@ -21,6 +21,7 @@ struct CsvTable {
   std::string where(std::size_t row) const;
   std::size_t row_count = 0;                 // data lines read
   std::vector<int> row_lines;                // the file's line number of each data row
+  int header_line = 0;                       // and of the header
 };
 
 // Parses `text`; errors name `source`, the line and the column. Cells that are not finite
