@@ -15,11 +15,11 @@ foreach(dir ${LEEWAY_TEST_DIRS})
         fmt::fmt-header-only leeway_toml nlohmann_json::nlohmann_json)
       # tests/support/: helpers shared by the test folders (temporary folders, error messages)
       target_include_directories(${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-      # LEEWAY_VERSION: the version the tests expect from the CLI and summary.json, which take it
+      # LEEWAY_EXPECTED_VERSION: the version the tests expect from the CLI and summary.json, which take it
       # from the generated <leeway/version.hpp>.
       target_compile_definitions(${module}_tests PRIVATE
         LEEWAY_BINARY="$<TARGET_FILE:leeway>" LEEWAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-        LEEWAY_VERSION="${PROJECT_VERSION}")
+        LEEWAY_EXPECTED_VERSION="${PROJECT_VERSION}")
       add_dependencies(${module}_tests leeway)
       gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60)
     endif()

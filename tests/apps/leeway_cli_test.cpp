@@ -107,7 +107,7 @@ TEST_F(LeewayCli, RunHelpDescribesItsOptions) {
 TEST_F(LeewayCli, VersionPrintsTheVersion) {
   const Result r = leeway("--version");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(Contains(r.out, std::string("leeway ") + LEEWAY_VERSION));
+  EXPECT_TRUE(Contains(r.out, std::string("leeway ") + LEEWAY_EXPECTED_VERSION));
 }
 
 TEST_F(LeewayCli, NoSubcommandIsBadInput) {

@@ -72,7 +72,7 @@ TEST(SummaryJson, EchoesTheScenario) {
   EXPECT_EQ(s.at("text"), kScenario);
   ASSERT_TRUE(s.at("overrides").is_array());
   EXPECT_EQ(s.at("overrides"), ordered_json::array({"wind.gusts=false"}));
-  EXPECT_EQ(r.json.at("leeway_version"), LEEWAY_VERSION);
+  EXPECT_EQ(r.json.at("leeway_version"), LEEWAY_EXPECTED_VERSION);
 }
 
 TEST(SummaryJson, OverridesAreEchoedInOrder) {
