@@ -12,6 +12,7 @@
 #include "leeway/io/summary_json.hpp"
 #include "leeway/io/trajectory_csv.hpp"
 #include "leeway/sim/metrics.hpp"
+#include "leeway/sim/registry.hpp"
 #include "leeway/sim/run_scenario.hpp"
 #include "leeway/study/course_control_repro.hpp"
 #include "leeway/study/points_of_sail.hpp"
@@ -133,6 +134,27 @@ int sweep_command(const std::string& scenario, const std::vector<std::string>& o
   return bad ? kExitBadInput : failed ? kExitRunFailed : kExitOk;
 }
 
+int boats_command(const std::string& model) {
+  const auto& reg = leeway::sim::registry();
+  if (model.empty()) {
+    for (const auto& name : reg.boat_names()) {
+      const auto* b = reg.boat(name);
+      fmt::print("{:<12} {} (preset: {})\n", name, b->description,
+                 b->default_preset.empty() ? "none" : b->default_preset);
+    }
+    return kExitOk;
+  }
+  const auto* b = reg.boat(model);
+  if (!b)
+    throw leeway::core::InputError(fmt::format("leeway boats {}: no such boat model (known: {})", model,
+                                               fmt::join(reg.boat_names(), ", ")));
+  fmt::print("{}: {}; its [boat] parameters (a preset gives them all, a scenario may override any):\n",
+             model, b->description);
+  for (const auto& p : b->parameters)
+    fmt::print("  {:<18} {:<20} {:<9} {}\n", p.key, fmt::format("[{:g}, {:g}]", p.min, p.max), p.unit, p.meaning);
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -152,6 +174,10 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "Output folder (default: out)");
 
   auto* list = app.add_subcommand("scenarios", "List the built-in scenarios");
+  std::string boat_name;
+  auto* boats = app.add_subcommand("boats", "List the boat models (boat.model), or one model's parameters");
+  boats->add_option("model", boat_name, "A boat model: list its [boat] parameters with units and ranges");
+  auto* controllers = app.add_subcommand("controllers", "List the controllers (controller.type)");
 
   std::string what = "all";
   std::vector<std::string> repro_overrides;
@@ -188,6 +214,13 @@ int main(int argc, char** argv) {
   try {
     if (*list) {
       for (const auto& name : leeway::io::builtin_scenarios()) fmt::print("{}\n", name);
+      return kExitOk;
+    }
+    if (*boats) return boats_command(boat_name);
+    if (*controllers) {
+      const auto& reg = leeway::sim::registry();
+      for (const auto& name : reg.controller_names())
+        fmt::print("{:<20} {}\n", name, reg.controller(name)->description);
       return kExitOk;
     }
     if (*repro) {

@@ -110,6 +110,28 @@ TEST_F(LeewayCli, VersionPrintsTheVersion) {
   EXPECT_TRUE(Contains(r.out, std::string("leeway ") + LEEWAY_EXPECTED_VERSION));
 }
 
+// The registries as a user sees them: every registered boat and controller, and a boat's
+// parameters with unit and range.
+TEST_F(LeewayCli, BoatsAndControllersListTheRegistries) {
+  const Result boats = leeway("boats");
+  EXPECT_EQ(boats.exit_code, 0) << boats.err;
+  EXPECT_TRUE(Contains(boats.out, "wille4dof"));
+  EXPECT_TRUE(Contains(boats.out, "melin3dof"));
+  EXPECT_TRUE(Contains(boats.out, "wille2017"));
+  const Result params = leeway("boats wille4dof");
+  EXPECT_EQ(params.exit_code, 0) << params.err;
+  EXPECT_TRUE(Contains(params.out, "sigma_sat_deg"));
+  EXPECT_TRUE(Contains(params.out, "[0, 90]"));
+  EXPECT_TRUE(Contains(params.out, "deg"));
+  const Result unknown = leeway("boats raft");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_TRUE(Contains(unknown.err, "known: wille4dof, melin3dof"));
+  const Result controllers = leeway("controllers");
+  EXPECT_EQ(controllers.exit_code, 0) << controllers.err;
+  for (const char* c : {"open_loop", "pd_heading", "course_control", "position_keeping"})
+    EXPECT_TRUE(Contains(controllers.out, c)) << c;
+}
+
 TEST_F(LeewayCli, NoSubcommandIsBadInput) {
   const Result r = leeway("");
   EXPECT_EQ(r.exit_code, 2);

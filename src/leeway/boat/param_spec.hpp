@@ -3,6 +3,8 @@
 // meaning. One list per Params struct serves loading, validation, overrides and documentation.
 
 #include <span>
+#include <string>
+#include <vector>
 
 #include "leeway/core/angles.hpp"
 #include "leeway/core/param_reader.hpp"
@@ -19,6 +21,21 @@ struct ParamSpec {
   bool degrees;          // the file gives degrees, stored as radians
   const char* meaning;
 };
+
+// A parameter as listings show it, whatever struct it belongs to.
+struct ParamInfo {
+  std::string key;      // key in files
+  std::string unit;     // the file's unit
+  double min, max;      // allowed range, in that unit
+  std::string meaning;
+};
+
+template <class P>
+std::vector<ParamInfo> describe(std::span<const ParamSpec<P>> specs) {
+  std::vector<ParamInfo> out;
+  for (const auto& s : specs) out.push_back({s.key, s.unit, s.min, s.max, s.meaning});
+  return out;
+}
 
 // Throws InputError: "boat parameter KEY = VALUE UNIT is outside [MIN, MAX] (MEANING)".
 [[noreturn]] void throw_param_out_of_range(const char* key, double shown, const char* unit,

@@ -22,9 +22,9 @@ std::function<P(core::ParamReader&, const core::AnyParams&)> plant_free(P (*read
 Registry make_builtin_registry() {
   Registry r;
   r.add(boat_entry<boat::wille4dof::Model>("wille4dof", "wille2017", "paper 1's 4-DOF boat (surge, sway, roll, yaw)",
-                                           boat::wille4dof::read_params));
+                                           boat::wille4dof::read_params, boat::describe(boat::wille4dof::param_specs())));
   r.add(boat_entry<boat::melin3dof::Model>("melin3dof", "viel2018", "paper 2's 3-DOF boat (surge, sway, yaw)",
-                                           boat::melin3dof::read_params));
+                                           boat::melin3dof::read_params, boat::describe(boat::melin3dof::param_specs())));
   r.add(controller_entry<control::OpenLoop, control::OpenLoopParams>(
       "open_loop", "fixed rudder and sail setpoints", plant_free(control::read_open_loop_params)));
   r.add(controller_entry<control::PdHeading, control::PdHeadingParams>(

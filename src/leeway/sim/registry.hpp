@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "leeway/boat/boat_model.hpp"
+#include "leeway/boat/param_spec.hpp"
 #include "leeway/control/controller.hpp"
 #include "leeway/core/any_params.hpp"
 #include "leeway/core/param_reader.hpp"
@@ -27,6 +28,7 @@ struct BoatEntry {
   std::string name;            // boat.model in scenario files
   std::string default_preset;  // data/boats/NAME.toml used when boat.preset is absent ("" : none)
   std::string description;
+  std::vector<boat::ParamInfo> parameters;  // its numeric [boat] keys, for listings
   // The [boat] section, its preset merged in, to the boat's Params (in a std::any).
   std::function<std::any(core::ParamReader&)> read;
   // The simulator for a scenario whose boat is this one, with `controller` (may be null).
@@ -61,14 +63,17 @@ class Registry {
 // thread-safe: add before runs start on other threads.
 Registry& registry();
 
-// An entry for boat model M read by `read` (the [boat] section to M::Params).
+// An entry for boat model M read by `read` (the [boat] section to M::Params), listing
+// `parameters`.
 template <boat::BoatModel M>
 BoatEntry boat_entry(std::string name, std::string default_preset, std::string description,
-                     std::function<typename M::Params(core::ParamReader&)> read) {
+                     std::function<typename M::Params(core::ParamReader&)> read,
+                     std::vector<boat::ParamInfo> parameters = {}) {
   BoatEntry e;
   e.name = name;
   e.default_preset = std::move(default_preset);
   e.description = std::move(description);
+  e.parameters = std::move(parameters);
   e.read = [read = std::move(read)](core::ParamReader& r) { return std::any(read(r)); };
   e.make = [name](const Scenario& sc, std::unique_ptr<control::ControllerBase> controller) -> std::unique_ptr<Simulator> {
     M model(sc.boat.get<typename M::Params>());
