@@ -11,7 +11,8 @@ capture() {  # BINARY DIR
   for s in $("$b" scenarios); do
     "$b" run "$s" --out "$o/$s" > "$o/$s.stdout" 2>&1 || echo "rc=$?" >> "$o/$s.stdout"
   done
-  "$b" run course_control --set boat.m=1e8 --out "$o/capsize" > "$o/capsize.stdout" 2>&1 || echo "rc=$?" >> "$o/capsize.stdout"
+  "$b" run close_hauled_pd --set wind.speed_10m_mps=40 --set initial.roll_deg=70 --set run.duration_s=60 \
+    --set run.metrics_from_s=0 --out "$o/capsize" > "$o/capsize.stdout" 2>&1 || echo "rc=$?" >> "$o/capsize.stdout"
   "$b" run course_control --set current.speed_mps=0.5 --set current.toward_deg=90 --set run.dt_s=0.005 \
     --set run.control_dt_s=0.05 --set run.record_dt_s=0.05 --out "$o/current" > "$o/current.stdout" 2>&1
   "$b" run position_keeping --set run.record_dt_s=0.3 --set run.control_dt_s=0.2 --out "$o/pk" > "$o/pk.stdout" 2>&1

@@ -2,7 +2,9 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
+#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
 #include "leeway/actuator/first_order_lag.hpp"
@@ -440,5 +442,26 @@ constexpr std::array<StateField, 10> kStateFields = {{
 }  // namespace
 
 std::span<const StateField> state_fields(const Model&) { return kStateFields; }
+
+StepLimit max_stable_step(const Model& m) {
+  const Params& P = m.params();
+  StepLimit fastest{std::numeric_limits<double>::infinity(), "none"};
+  const auto consider = [&](double rate, std::string mode) {
+    if (rate > 0.0 && kRk4StabilityBound / rate < fastest.max_dt_s)
+      fastest = {kRk4StabilityBound / rate, fmt::format("{} at {:.3g} 1/s", mode, rate)};
+  };
+  // eq 20 linearised: K phi with K = rho g nabla GM_t acts on the roll row of M^-1.
+  const double K = P.rho_w * P.g * m.displacement() * P.GM_t;
+  consider(std::sqrt(K * m.mass_inverse()(2, 2)), "roll oscillation");
+  // The linear damping at rest (eq 13, and eq 19's B_F0) through the mass matrix: the
+  // eigenvalues of M^-1 D, real since both are symmetric and M positive definite.
+  const core::Vec4 d{P.d_l11, P.d_l22, P.B_F0, P.d_l66};
+  const Eigen::GeneralizedSelfAdjointEigenSolver<core::Mat4> damping(core::Mat4(d.asDiagonal()), m.mass(),
+                                                                     Eigen::EigenvaluesOnly);
+  consider(damping.eigenvalues().cwiseAbs().maxCoeff(), "linear hull damping");
+  consider(1.0 / P.T_sigma, "rudder lag");
+  consider(1.0 / P.T_lambda, "sail lag");
+  return fastest;
+}
 
 }  // namespace leeway::boat::wille4dof

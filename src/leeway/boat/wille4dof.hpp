@@ -12,6 +12,7 @@
 #include "leeway/boat/initial_conditions.hpp"
 #include "leeway/boat/observation.hpp"
 #include "leeway/boat/param_spec.hpp"
+#include "leeway/boat/step_limit.hpp"
 #include "leeway/core/param_reader.hpp"
 #include "leeway/core/vec.hpp"
 #include "leeway/env/environment.hpp"
@@ -198,6 +199,12 @@ ForceBreakdown force_breakdown(const Model& m, const State& s, const Command& c,
 
 // Names and units of State's members, in order.
 std::span<const StateField> state_fields(const Model& m);
+
+// The largest stable RK4 step from the modes the parameters fix at rest: the roll oscillation
+// (eq 20's restoring against the roll row of the inverse mass matrix), the linear damping of
+// eqs 13 and 19 through the mass matrix, and the actuator lags. The foils' lift adds modes that
+// grow with speed; at sailing speeds they are far slower than these.
+StepLimit max_stable_step(const Model& m);
 
 static_assert(BoatModel<Model>);
 

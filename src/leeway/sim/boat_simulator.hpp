@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "leeway/boat/boat_model.hpp"
+#include "leeway/boat/step_limit.hpp"
 #include "leeway/core/state_vector.hpp"
 #include "leeway/env/environment.hpp"
 #include "leeway/sim/rk4.hpp"
@@ -47,6 +48,7 @@ class BoatSimulator final : public Simulator {
   BoatSimulator(M model, const SimulatorSetup& setup, std::unique_ptr<control::ControllerBase> controller)
       : model_(std::move(model)), setup_(setup) {
     validate(setup_.run);
+    check_step_limit();
     const RunSettings& s = setup_.run;
     n_steps_ = std::lround(s.duration_s / s.dt_s);
     control_every_ = std::lround(s.control_dt_s / s.dt_s);
@@ -64,6 +66,7 @@ class BoatSimulator final : public Simulator {
       : model_(std::move(model)), env_(std::move(environment)), given_environment_(true) {
     setup_.run = run;
     validate(setup_.run);
+    check_step_limit();
     n_steps_ = std::lround(run.duration_s / run.dt_s);
     control_every_ = std::lround(run.control_dt_s / run.dt_s);
     x0_ = x0;
@@ -200,6 +203,11 @@ class BoatSimulator final : public Simulator {
       throw std::logic_error("this simulator was given its environment: it cannot draw one for another seed");
     setup_.seed = seed;
     env_.emplace(setup_.wind, setup_.current, setup_.run.t0_s + setup_.run.duration_s, wind_heights(model_), seed);
+  }
+
+  // Boats that know their fastest mode refuse a step RK4 cannot integrate stably.
+  void check_step_limit() const {
+    if constexpr (requires { max_stable_step(model_); }) boat::check_step(max_stable_step(model_), setup_.run.dt_s);
   }
 
   void require_controller(const char* what) const {
