@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs every Debian package Leeway needs to build, run, test and benchmark. Idempotent:
+# Installs every Debian package Leeway needs to build, run, test, benchmark and fuzz. Idempotent:
 # packages already present are skipped, so a second run costs a dpkg query and nothing else.
 set -euo pipefail
 
@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev          # unit tests
   libbenchmark-dev                   # bench/
   gnuplot-nox                        # figures
+  clang libclang-rt-14-dev           # fuzz/: clang++ 14 and its libFuzzer/ASan/UBSan runtimes
 )
 
 missing=()
