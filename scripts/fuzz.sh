@@ -19,9 +19,10 @@ if ! command -v clang++ >/dev/null; then
   echo "fuzz: clang++ not found (scripts/setup.sh installs it)" >&2
   exit 2
 fi
+mkdir -p "$build"
 CXX=clang++ cmake -S . -B "$build" -DLEEWAY_BUILD_FUZZ=ON \
-  -DLEEWAY_BUILD_TESTS=OFF -DLEEWAY_BUILD_BENCH=OFF >"$build.configure.log" 2>&1 \
-  || { cat "$build.configure.log" >&2; exit 2; }
+  -DLEEWAY_BUILD_TESTS=OFF -DLEEWAY_BUILD_BENCH=OFF >"$build/configure.log" 2>&1 \
+  || { cat "$build/configure.log" >&2; exit 2; }
 cmake --build "$build" --target fuzz -j"$(nproc)"
 
 # Longest input per harness: scenarios and CSV files a few times the largest built-in one.
