@@ -30,11 +30,16 @@ std::string beside(const std::string& path, const toml::source_region& given_at)
   return (fs::path(origin).parent_path() / path).string();
 }
 
+std::string abbreviate(std::string_view text, std::size_t max) {
+  if (text.size() <= max) return std::string(text);
+  return fmt::format("{}... ({} bytes)", text.substr(0, max), text.size());
+}
+
 namespace {
 
 std::string describe(const toml::node& n) {
   std::ostringstream os;
-  if (n.is_string()) os << '"' << *n.value<std::string>() << '"';
+  if (n.is_string()) os << '"' << abbreviate(*n.value<std::string>()) << '"';
   else if (n.is_table()) os << "a table";
   else if (n.is_array()) os << "an array";
   else if (n.is_boolean()) os << (*n.value<bool>() ? "true" : "false");
@@ -56,8 +61,8 @@ const char* type_name(const toml::node& n) {
 
 }  // namespace
 
-TomlReader::TomlReader(const toml::table& table, std::string path)
-    : table_(&table), path_(std::move(path)) {}
+TomlReader::TomlReader(const toml::table& table, std::string path, std::string origin)
+    : table_(&table), path_(std::move(path)), origin_(std::move(origin)) {}
 
 std::string TomlReader::dotted(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
@@ -69,7 +74,9 @@ const toml::node* TomlReader::node(const std::string& key) const { return table_
 
 std::string TomlReader::where(const std::string& key) const {
   const toml::node* n = key.empty() ? nullptr : node(key);
-  return n ? io::where(n->source()) : io::where(table_->source());
+  if (n) return io::where(n->source());
+  if (!origin_.empty()) return origin_;
+  return io::where(table_->source());
 }
 
 void TomlReader::fail(const std::string& key, const std::string& what) const {
@@ -142,7 +149,7 @@ std::string TomlReader::string(const std::string& key, const std::vector<std::st
     fail(key, fmt::format("= {} must be {}, not {}", describe(*n), choices, type_name(*n)));
   std::string v = *n->value<std::string>();
   if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end())
-    fail(key, fmt::format("= \"{}\" is not allowed: give {}", v, choices));
+    fail(key, fmt::format("= \"{}\" is not allowed: give {}", abbreviate(v), choices));
   return v;
 }
 
@@ -155,7 +162,7 @@ std::string TomlReader::data_file(const std::string& key, std::optional<std::str
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     fail(key, fmt::format("= \"{}\" is neither a data file built into Leeway nor a file on disk (looked for {})",
-                          given, path));
+                          abbreviate(given), abbreviate(path)));
   return path;
 }
 

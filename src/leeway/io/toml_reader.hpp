@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <toml++/toml.h>
@@ -22,11 +23,17 @@ std::string where(const toml::source_region& src);
 // by an override or a text built into Leeway (relative to the working folder then).
 std::string beside(const std::string& path, const toml::source_region& given_at);
 
+// A value as echoed in a message: as it is up to `max` bytes, else its first `max` bytes and
+// "... (N bytes)", so that a huge bad value does not flood the terminal.
+std::string abbreviate(std::string_view text, std::size_t max = 80);
+
 // The TOML implementation of core::ParamReader (see there for each call).
 class TomlReader final : public core::ParamReader {
  public:
-  // `path` is the dotted name of the table ("wind"), empty for the root.
-  TomlReader(const toml::table& table, std::string path);
+  // `path` is the dotted name of the table ("wind"), empty for the root. `origin`, when given,
+  // is where("") and where() of an absent key instead of the table's own position: for a table
+  // merged from several (a boat preset with the scenario's [boat] on top), where the user wrote it.
+  TomlReader(const toml::table& table, std::string path, std::string origin = {});
 
   bool has(const std::string& key) const override;
   double number(const std::string& key, double min, double max, const char* unit,
@@ -56,6 +63,7 @@ class TomlReader final : public core::ParamReader {
 
   const toml::table* table_;
   std::string path_;
+  std::string origin_;
   std::set<std::string> read_;
   static const toml::table kEmpty;
 };
