@@ -122,6 +122,13 @@ Params read_params(core::ParamReader& r) {
   p.rudder_table = table("rudder_table", foil_table);
   p.sail_table = table("sail_table", foil_table);
   p.hoerner_table = table("hoerner_table", [](const std::string& path) { hoerner_table(path); });
+  // What only the whole set of parameters decides (the mass matrix must be positive definite) is
+  // found by building the model once, and reported where [boat] was written.
+  try {
+    (void)Model{p};
+  } catch (const core::InputError& e) {
+    throw core::InputError(fmt::format("{}: {}", r.where(""), e.what()));
+  }
   return p;
 }
 
