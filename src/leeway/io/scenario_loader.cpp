@@ -40,8 +40,145 @@ void require_ascii(std::string_view text, const std::string& source) {
   }
 }
 
+// toml++ recurses once per level of nesting while it parses, without a limit for table headers
+// and dotted keys: a deep enough input overflows the stack. Inputs are refused before toml++ sees
+// them when larger than kMaxInputBytes or nested deeper than kMaxNesting levels.
+constexpr std::size_t kMaxInputBytes = std::size_t{1} << 20;  // 1 MiB
+constexpr int kMaxNesting = 32;
+
+void require_size(std::size_t bytes, const std::string& source) {
+  if (bytes > kMaxInputBytes)
+    throw core::InputError(fmt::format("{}: larger than 1 MiB ({} bytes), the most a scenario file, boat "
+                                       "file or --set override may have",
+                                       source, kMaxInputBytes));
+}
+
+// The text of a file, read no further than one byte past the size limit.
+std::string read_bounded(std::ifstream& in, const std::string& source) {
+  std::string text(kMaxInputBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  require_size(text.size(), source);
+  return text;
+}
+
+// Counts the nesting of TOML text (table header parts, dotted key parts, arrays and inline
+// tables, added up), starting from `base` levels, and refuses more than kMaxNesting naming the
+// line. A lexer just good enough to tell keys from values, strings and comments: what is not
+// TOML is left to toml++ to report (its nesting is then small enough for it).
+void require_shallow(std::string_view text, const std::string& source, bool is_file, int base = 0) {
+  struct Open {
+    char kind;  // '[' array, '{' inline table
+    int depth;  // the depth just inside it
+  };
+  std::vector<Open> open;
+  int line = 1;
+  int header_depth = base, depth = base;
+  bool in_key = false, line_start = true;
+  const auto check = [&] {
+    if (depth > kMaxNesting)
+      throw core::InputError(fmt::format(
+          "{}{}: nested more than {} levels deep (table header parts, dotted key parts, arrays and "
+          "inline tables together): flatten the structure",
+          source, is_file ? fmt::format(":{}", line) : std::string(), kMaxNesting));
+  };
+  const std::size_t n = text.size();
+  // Skips a string that starts at i (a quote), leaving i on its last byte.
+  const auto skip_string = [&](std::size_t& i) {
+    const char q = text[i];
+    const bool basic = q == '"';
+    if (text.substr(i, 3) == std::string(3, q)) {  // multi-line
+      for (i += 3; i < n; ++i) {
+        if (basic && text[i] == '\\') {
+          if (i + 1 < n && text[i + 1] == '\n') ++line;
+          ++i;
+        } else if (text[i] == '\n') {
+          ++line;
+        } else if (text.substr(i, 3) == std::string(3, q)) {
+          i += 2;
+          while (i + 1 < n && text[i + 1] == q) ++i;  // up to two quotes end the content
+          return;
+        }
+      }
+      i = n - 1;
+      return;
+    }
+    for (++i; i < n && text[i] != '\n'; ++i) {
+      if (basic && text[i] == '\\') ++i;
+      else if (text[i] == q) return;
+    }
+    if (i >= n || text[i] == '\n') --i;  // unterminated: toml++ reports it
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      if (open.empty()) {
+        line_start = true;
+        in_key = false;
+        depth = header_depth;
+      }
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r') continue;
+    if (c == '#') {
+      while (i + 1 < n && text[i + 1] != '\n') ++i;
+      continue;
+    }
+    if (line_start) {
+      line_start = false;
+      if (c == '[') {  // a table header: [a.b.c] or [[a.b.c]]
+        header_depth = base + 1;
+        for (++i; i < n && text[i] != '\n' && text[i] != ']'; ++i) {
+          if (text[i] == '"' || text[i] == '\'') skip_string(i);
+          else if (text[i] == '.') ++header_depth;
+          depth = header_depth;
+          check();
+        }
+        depth = header_depth;
+        if (i < n && text[i] == '\n') --i;
+        continue;
+      }
+      in_key = true;
+      depth = header_depth + 1;
+      check();
+    }
+    if (c == '"' || c == '\'') {
+      skip_string(i);
+      continue;
+    }
+    if (in_key) {
+      if (c == '.') {
+        ++depth;
+        check();
+      } else if (c == '=') {
+        in_key = false;
+      } else if (c == '}' && !open.empty() && open.back().kind == '{') {  // {} or {a = 1,}
+        depth = open.back().depth - 1;
+        open.pop_back();
+        in_key = false;
+      }
+      continue;
+    }
+    if (c == '[' || c == '{') {
+      ++depth;
+      check();
+      open.push_back({c, depth});
+      in_key = c == '{';
+    } else if (c == ',' && !open.empty()) {
+      depth = open.back().depth;
+      in_key = open.back().kind == '{';
+    } else if ((c == ']' || c == '}') && !open.empty()) {
+      depth = open.back().depth - 1;
+      open.pop_back();
+    }
+  }
+}
+
 toml::table parse_toml(std::string_view text, const std::string& source) {
+  require_size(text.size(), source);
   require_ascii(text, source);
+  require_shallow(text, source, true);
   try {
     return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
@@ -49,20 +186,47 @@ toml::table parse_toml(std::string_view text, const std::string& source) {
   }
 }
 
+// An override is one line of plain ASCII text: a newline would end the value early and let the
+// rest be read as more TOML (run.duration_s=20\nbogus = 1), and toml++ must not see other bytes.
+void require_override_text(const std::string& text, const std::string& source) {
+  require_size(text.size(), source);
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x80 || c < 0x20 || c == 0x7F)
+      throw core::InputError(fmt::format(
+          "{}: byte 0x{:02X}{} at column {} is not allowed: a --set override is one line of plain "
+          "ASCII text (give one --set per key)",
+          source, c, c == '\n' ? " (a newline)" : c == '\t' ? " (a tab)" : "", i + 1));
+  }
+}
+
 // Puts the value of "a.b.c=value" into root, creating tables on the way.
 void apply_override(toml::table& root, const std::string& text) {
+  // Every message about the override, and every key and table it creates, names its text
+  // (shortened when long).
+  std::string shown;  // control bytes shown as \xNN, so that the message stays one line
+  for (const char ch : abbreviate(text))
+    shown += static_cast<unsigned char>(ch) < 0x20 || ch == 0x7F
+                 ? fmt::format("\\x{:02X}", static_cast<unsigned char>(ch))
+                 : std::string(1, ch);
+  const std::string source = "--set " + shown;
+  require_override_text(text, source);
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw core::InputError(fmt::format("--set {}: expected key=value, e.g. wind.from_deg=310", text));
+    throw core::InputError(fmt::format("{}: expected key=value, e.g. wind.from_deg=310", source));
   const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
-  const std::string source = "--set " + text;
+  // The key's parts are tables the value sits in: they count towards its nesting.
+  const int key_parts = static_cast<int>(std::count(key.begin(), key.end(), '.')) + 1;
+  if (key_parts > kMaxNesting)
+    throw core::InputError(fmt::format("{}: the key has {} parts, more than the {} levels of nesting allowed",
+                                       source, key_parts, kMaxNesting));
+  require_shallow("v = " + value, source, false, key_parts - 1);
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value, source);
   } catch (const toml::parse_error&) {
     // Not a TOML value: take it as a bare string (controller.type=open_loop), escaped so that
     // quotes and backslashes in it stay part of the string.
-    require_ascii(value, source);
     std::string quoted = "\"";
     for (char ch : value) {
       if (ch == '"' || ch == '\\') quoted += '\\';
@@ -84,7 +248,7 @@ void apply_override(toml::table& root, const std::string& text) {
   while (true) {
     const auto dot = key.find('.', start);
     const std::string part = key.substr(start, dot - start);
-    if (part.empty()) throw core::InputError(source + ": empty part in key '" + key + "'");
+    if (part.empty()) throw core::InputError(source + ": empty part in key '" + abbreviate(key) + "'");
     if (dot == std::string::npos) {
       // The value is moved: a copy would drop its source region.
       t->insert_or_assign(toml::key(part, region), std::move(value_node));
@@ -96,7 +260,7 @@ void apply_override(toml::table& root, const std::string& text) {
       next = &t->insert_or_assign(toml::key(part, region), std::move(created)).first->second;
     }
     if (!next->is_table())
-      throw core::InputError(fmt::format("{}: '{}' is not a table", source, key.substr(0, dot)));
+      throw core::InputError(fmt::format("{}: '{}' is not a table", source, abbreviate(key.substr(0, dot))));
     t = next->as_table();
     start = dot + 1;
   }
@@ -112,10 +276,8 @@ std::string preset_text(TomlReader& boat, const std::string& name, std::string& 
     if (!in)
       throw core::InputError(fmt::format("{}: boat.preset = \"{}\": no such file (looked for {})",
                                          where(n->source()), name, path));
-    std::ostringstream ss;
-    ss << in.rdbuf();
     source = path;
-    return ss.str();
+    return read_bounded(in, path);
   }
   source = std::string(kBoatDir) + name + ".toml";
   try {
@@ -134,7 +296,8 @@ std::string preset_text(TomlReader& boat, const std::string& name, std::string& 
 
 // `boat_table` is the scenario's [boat], moved in so its entries keep their file positions
 // (toml++ copies drop them). The boat's registered reader reads the preset with [boat] on top.
-core::AnyParams read_boat(toml::table boat_table, std::string& preset_name) {
+// `origin` names where [boat] was written, for what concerns the whole boat.
+core::AnyParams read_boat(toml::table boat_table, std::string& preset_name, const std::string& origin) {
   TomlReader boat(boat_table, "boat");
   const auto& reg = sim::registry();
   const std::string model = boat.string("model", reg.boat_names(), "wille4dof");
@@ -150,7 +313,8 @@ core::AnyParams read_boat(toml::table boat_table, std::string& preset_name) {
   for (auto&& [k, v] : boat_table)
     if (k.str() != "model" && k.str() != "preset") merged.insert_or_assign(k, std::move(v));
 
-  TomlReader r(merged, "boat");
+  // The merged table's own position is the preset's: [boat]'s, or `origin`, stands for it.
+  TomlReader r(merged, "boat", origin);
   r.mark_read({"model", "preset"});
   core::AnyParams p{model, entry.read(r)};
   r.reject_unknown();
@@ -174,22 +338,33 @@ sim::InitialConditions read_initial(TomlReader r) {
 }
 
 // Gusts from N midpoint lines in (0, f_max] change sign after N / f_max seconds
-// (U(t + N/f_max) = -U(t)): a run must end before that. Absent, N grows to fit the run.
-int gust_lines(TomlReader& r, double f_max_hz, double duration_s) {
-  constexpr long long kDefault = 1000, kMax = 100000;
+// (U(t + N/f_max) = -U(t)): a run must end before that, so it needs ceil(duration x f_max)
+// lines. Absent, N grows to fit the run. Either way at most kMaxGustLines: a run that needs more
+// is refused, saying what to change.
+constexpr long long kDefaultGustLines = 1000, kMaxGustLines = 100000;
+
+int gust_lines(TomlReader& r, double f_max_hz, double duration_s, const std::string& duration_at) {
   const long long needed = static_cast<long long>(std::ceil(duration_s * f_max_hz));
-  if (!r.node("gust_frequencies")) return static_cast<int>(std::min(std::max(kDefault, needed), kMax));
-  const long long n = r.integer("gust_frequencies", 1, kMax);
+  if (needed > kMaxGustLines)
+    throw core::InputError(fmt::format(
+        "{}: run.duration_s = {} s with wind.gust_f_max_hz = {} Hz needs {} gust frequency lines "
+        "(duration x f_max), more than the {} Leeway synthesises: shorten the run to at most {:g} s, "
+        "lower wind.gust_f_max_hz to at most {:g} Hz, or set wind.gusts = false",
+        duration_at, duration_s, f_max_hz, needed, kMaxGustLines,
+        std::floor(static_cast<double>(kMaxGustLines) / f_max_hz),
+        static_cast<double>(kMaxGustLines) / duration_s));
+  if (!r.node("gust_frequencies")) return static_cast<int>(std::max(kDefaultGustLines, needed));
+  const long long n = r.integer("gust_frequencies", 1, kMaxGustLines);
   if (n < needed)
     throw core::InputError(fmt::format(
         "{}: wind.gust_frequencies = {} is too few for run.duration_s = {} s: with gust_f_max_hz = {} "
         "the gust record changes sign after {} / {} = {:g} s; give at least {} (up to {})",
         where(r.node("gust_frequencies")->source()), n, duration_s, f_max_hz, n, f_max_hz,
-        static_cast<double>(n) / f_max_hz, needed, kMax));
+        static_cast<double>(n) / f_max_hz, needed, kMaxGustLines));
   return static_cast<int>(n);
 }
 
-env::WindParams read_wind(TomlReader r, double duration_s) {
+env::WindParams read_wind(TomlReader r, double duration_s, const std::string& duration_at) {
   const std::string model = r.string("model", {"norsok", "scripted"}, "norsok");
   env::WindParams out;
   if (model == "norsok") {
@@ -198,7 +373,8 @@ env::WindParams read_wind(TomlReader r, double duration_s) {
     w.from_rad = r.degrees("from_deg", -360, 360);
     w.gusts = r.boolean("gusts", true);
     w.gust_f_max_hz = r.number("gust_f_max_hz", 0.01, 5, "Hz", 0.4);
-    w.gust_frequencies = gust_lines(r, w.gust_f_max_hz, w.gusts ? duration_s : 0.0);  // no gusts, no limit
+    // No gusts, no limit.
+    w.gust_frequencies = gust_lines(r, w.gust_f_max_hz, w.gusts ? duration_s : 0.0, duration_at);
     w.direction_noise = r.degrees("direction_noise_deg_per_sqrt_s", 0, 10, 0.0);
     w.direction_limit_rad = r.degrees("direction_limit_deg", 0, 45, 5.0);
     out = w;
@@ -238,7 +414,7 @@ core::AnyParams read_controller(TomlReader r, const core::AnyParams& plant) {
 
 sim::RunSettings read_run(TomlReader& r) {
   sim::RunSettings s;
-  s.duration_s = r.number("duration_s", 1e-3, 1e6, "s", 200.0);
+  s.duration_s = r.number("duration_s", 1e-3, sim::kMaxDurationS, "s", 200.0);
   s.dt_s = r.number("dt_s", 1e-5, 1.0, "s", 0.01);
   s.control_dt_s = r.number("control_dt_s", 1e-5, 100.0, "s", 0.1);
   s.record_dt_s = r.number("record_dt_s", 1e-5, 1e4, "s", 0.1);
@@ -267,6 +443,7 @@ sim::Scenario parse_scenario(std::string_view text, const std::string& source,
 
   TomlReader r(root, "");
   sim::Scenario sc;
+  std::string duration_at;  // where run.duration_s was given, for the limits that depend on it
   sc.source = source;
   sc.name = stem(source);
   sc.text = std::string(text);
@@ -274,20 +451,25 @@ sim::Scenario parse_scenario(std::string_view text, const std::string& source,
   {
     TomlReader run = r.table("run");
     sc.run = read_run(run);
+    duration_at = run.where("duration_s");
     sc.seed = static_cast<std::uint64_t>(run.integer("seed", 0, std::numeric_limits<long long>::max(), 1));
     sc.metrics_from_s = run.number("metrics_from_s", 0, sc.run.duration_s, "s", 0.0);
     sc.record_forces = run.boolean("record_forces", false);
     run.reject_unknown();
   }
   {
+    // Where [boat] was written: its header, else the key an override created it with.
+    std::string boat_at = source + ": [boat]";
+    if (auto it = root.find("boat"); it != root.end())
+      boat_at = where(it->second.source().path ? it->second.source() : it->first.source());
     toml::table boat_table;
     if (toml::table* b = root.get_as<toml::table>("boat")) boat_table = std::move(*b);
     else r.table("boat");  // reports a [boat] that is not a table
     r.mark_read({"boat"});
-    sc.boat = read_boat(std::move(boat_table), sc.boat_preset);
+    sc.boat = read_boat(std::move(boat_table), sc.boat_preset, boat_at);
   }
   sc.initial = read_initial(r.table("initial"));
-  sc.wind = read_wind(r.table("wind", true), sc.run.duration_s);
+  sc.wind = read_wind(r.table("wind", true), sc.run.duration_s, duration_at);
   sc.current = read_current(r.table("current"));
   sc.controller = read_controller(r.table("controller", true), sc.boat);
   r.reject_unknown();
@@ -299,7 +481,7 @@ core::AnyParams load_boat_preset(const std::string& name, const std::string& mod
   boat.insert("model", model);
   boat.insert("preset", name);
   std::string preset;
-  return read_boat(std::move(boat), preset);
+  return read_boat(std::move(boat), preset, "boat preset " + name);
 }
 
 void reject_overrides_of(const std::vector<std::string>& overrides,
@@ -308,7 +490,7 @@ void reject_overrides_of(const std::vector<std::string>& overrides,
     const std::string key = o.substr(0, o.find('='));
     for (const auto& k : owned)
       if (k.ends_with('.') ? key.rfind(k, 0) == 0 : key == k)
-        throw core::InputError(fmt::format("--set {}: {} sets {} itself (it sets: {})", o, what, key,
+        throw core::InputError(fmt::format("--set {}: {} sets {} itself (it sets: {})", abbreviate(o), what, abbreviate(key),
                                            fmt::join(owned, ", ")));
   }
 }
@@ -327,9 +509,8 @@ sim::Scenario load_scenario(const std::string& path, const std::vector<std::stri
   if (std::filesystem::exists(path)) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw core::InputError(path + ": cannot be read");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return parse_scenario(ss.str(), path, overrides);
+    const std::string text = read_bounded(in, path);
+    return parse_scenario(text, path, overrides);
   }
   const std::string name = path.ends_with(".toml") ? path.substr(0, path.size() - 5) : path;
   const std::string builtin = std::string(kScenarioDir) + name + ".toml";
