@@ -1,9 +1,9 @@
 #include "leeway/io/summary_json.hpp"
 
-#include <fstream>
 
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
+#include "leeway/io/atomic_file.hpp"
 #include "leeway/version.hpp"
 
 namespace leeway::io {
@@ -67,11 +67,14 @@ nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::Scenario
   return j;
 }
 
+std::string json_text(const nlohmann::ordered_json& j) {
+  // A string that is not UTF-8 (a file name, an override) is written with U+FFFD in place of
+  // its invalid bytes rather than refused: the summary of a sound run is always written.
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + '\n';
+}
+
 void write_json(const std::string& path, const nlohmann::ordered_json& j) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw core::OutputError(path + ": cannot be written");
-  out << j.dump(2) << '\n';
-  if (!out) throw core::OutputError(path + ": write failed");
+  write_file_atomically(path, json_text(j));
 }
 
 }  // namespace leeway::io

@@ -1,16 +1,41 @@
 #include "leeway/io/trajectory_csv.hpp"
 
-#include <fstream>
+#include <cmath>
+#include <iterator>
 
 #include <fmt/format.h>
-#include <fmt/ostream.h>
 
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
+#include "leeway/io/atomic_file.hpp"
 
 namespace leeway::io {
 
 using core::rad2deg;
+
+namespace {
+
+// One row, newline included, appended to `line`.
+void append_row(std::string& line, const boat::Observation& o, const boat::Command& command,
+                const boat::ForceBreakdown* f) {
+  auto it = std::back_inserter(line);
+  fmt::format_to(it,
+                 "{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{:.4f},{:.4f},"
+                 "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}",
+                 o.t_s, o.north_m, o.east_m, core::compass_deg(o.heading_rad, 4), core::compass_deg(o.course_rad, 4),
+                 rad2deg(boat::drift_angle(o)), o.speed_over_ground_mps, o.surge_mps, o.sway_mps,
+                 std::hypot(o.surge_water_mps, o.sway_water_mps), rad2deg(o.roll_rad),
+                 rad2deg(o.roll_rate_rps), rad2deg(o.yaw_rate_rps), rad2deg(o.rudder_rad),
+                 rad2deg(o.sail_rad), rad2deg(command.rudder_rad), rad2deg(command.sail_rad),
+                 o.apparent_wind_speed_mps, rad2deg(o.apparent_wind_angle_rad),
+                 o.true_wind_speed_mps, core::compass_deg(o.true_wind_from_rad, 4));
+  if (f)
+    for (std::size_t i = 0; i < f->n_parts; ++i)
+      for (std::size_t d = 0; d < f->n_dof; ++d) fmt::format_to(it, ",{:.3f}", f->values[i][d] + 0.0);  // no -0
+  line += '\n';
+}
+
+}  // namespace
 
 std::string trajectory_header() {
   return "t_s,north_m,east_m,heading_deg,course_deg,drift_deg,speed_mps,surge_mps,sway_mps,"
@@ -30,33 +55,35 @@ std::string force_header(const boat::ForceBreakdown& f) {
 void write_trajectory_csv(std::ostream& out, const sim::Recording& rec) {
   const bool forces = !rec.forces.empty() && rec.forces.size() == rec.rows.size();
   out << trajectory_header() << (forces ? force_header(rec.forces.front()) : std::string()) << '\n';
+  std::string line;
   for (std::size_t r = 0; r < rec.rows.size(); ++r) {
-    const auto& row = rec.rows[r];
-    const auto& o = row.obs;
-    fmt::print(out,
-               "{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{:.4f},{:.4f},"
-               "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}",
-               o.t_s, o.north_m, o.east_m, core::compass_deg(o.heading_rad, 4), core::compass_deg(o.course_rad, 4),
-               rad2deg(boat::drift_angle(o)), o.speed_over_ground_mps, o.surge_mps, o.sway_mps,
-               std::hypot(o.surge_water_mps, o.sway_water_mps), rad2deg(o.roll_rad),
-               rad2deg(o.roll_rate_rps), rad2deg(o.yaw_rate_rps), rad2deg(o.rudder_rad),
-               rad2deg(o.sail_rad), rad2deg(row.command.rudder_rad), rad2deg(row.command.sail_rad),
-               o.apparent_wind_speed_mps, rad2deg(o.apparent_wind_angle_rad),
-               o.true_wind_speed_mps, core::compass_deg(o.true_wind_from_rad, 4));
-    if (forces) {
-      const auto& f = rec.forces[r];
-      for (std::size_t i = 0; i < f.n_parts; ++i)
-        for (std::size_t d = 0; d < f.n_dof; ++d) fmt::print(out, ",{:.3f}", f.values[i][d] + 0.0);  // no -0
-    }
-    out << '\n';
+    line.clear();
+    append_row(line, rec.rows[r].obs, rec.rows[r].command, forces ? &rec.forces[r] : nullptr);
+    out.write(line.data(), static_cast<std::streamsize>(line.size()));
   }
 }
 
 void write_trajectory_csv(const std::string& path, const sim::Recording& rec) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw core::OutputError(path + ": cannot be written");
-  write_trajectory_csv(out, rec);
-  if (!out) throw core::OutputError(path + ": write failed");
+  AtomicFile file(path);
+  write_trajectory_csv(file.stream(), rec);
+  file.publish();
+}
+
+void TrajectoryCsvWriter::on_step(const sim::StepView& s) {
+  const boat::ForceBreakdown* f = with_forces_ ? s.forces : nullptr;
+  line_.clear();
+  if (!header_written_) {
+    line_ = trajectory_header() + (f ? force_header(*f) : std::string()) + '\n';
+    header_written_ = true;
+  }
+  append_row(line_, s.observation, s.command, f);
+  out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
+  ++rows_;
+}
+
+void TrajectoryCsvWriter::finish() {
+  if (!header_written_) out_ << trajectory_header() << '\n';
+  header_written_ = true;
 }
 
 }  // namespace leeway::io
