@@ -6,12 +6,13 @@
 #include <exception>
 #include <thread>
 #include <cmath>
-#include <fstream>
+#include <ostream>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
 #include "leeway/core/error.hpp"
+#include "leeway/io/atomic_file.hpp"
 #include "leeway/io/scenario_loader.hpp"
 
 namespace leeway::study {
@@ -51,8 +52,12 @@ SweepAxis parse_axis(const std::string& text) {
                  step = parse_number(range[2], text);
     if (!(step > 0.0) || b < a)
       throw core::InputError(fmt::format("--vary {}: needs start <= stop and step > 0", text));
-    const long n = std::lround(std::floor((b - a) / step + 1e-9));  // never past stop
-    if (n > 100000) throw core::InputError(fmt::format("--vary {}: more than 100000 values", text));
+    // The count is checked in floating point, before it becomes an integer: (stop - start) / step
+    // may be far beyond any integer (1e20, or inf for 0:1e300:1e-300).
+    const double last = std::floor((b - a) / step + 1e-9);  // never past stop
+    if (!(last < kMaxAxisValues))
+      throw core::InputError(fmt::format("--vary {}: more than {} values", text, kMaxAxisValues));
+    const long n = static_cast<long>(last);
     for (long i = 0; i <= n; ++i) axis.values.push_back(fmt::format("{:.10g}", a + static_cast<double>(i) * step));
   } else if (range.size() == 1) {
     axis.values = split(spec, ',');
@@ -120,8 +125,8 @@ std::vector<SweepRun> run_sweep(const std::string& scenario,
 
 void write_sweep_csv(const std::string& path, const std::vector<SweepAxis>& axes,
                      const std::vector<SweepRun>& runs) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw core::OutputError(path + ": cannot be written");
+  io::AtomicFile file(path);
+  std::ostream& out = file.stream();
   for (const auto& a : axes) out << a.key << ',';
   out << "status,failure_t_s,distance_north_m,distance_east_m,path_length_m,"
          "mean_speed_over_ground_mps,mean_speed_through_water_mps,mean_heel_leeward_deg,"
@@ -146,7 +151,7 @@ void write_sweep_csv(const std::string& path, const std::vector<SweepAxis>& axes
                m.mean_drift_leeward_deg, m.mean_abs_rudder_deg, m.mean_true_wind_angle_deg,
                message.empty() ? std::string() : quoted);
   }
-  if (!out) throw core::OutputError(path + ": write failed");
+  file.publish();  // every byte checked, the last flush and the close included
 }
 
 }  // namespace leeway::study

@@ -17,8 +17,11 @@ struct SweepAxis {
   std::vector<std::string> values;
 };
 
+// The most values one start:stop:step range may give.
+inline constexpr long kMaxAxisValues = 100000;
+
 // Parses "key=v1,v2,..." or "key=start:stop:step" (inclusive of stop within half a step).
-// Throws core::InputError naming the text.
+// Throws core::InputError naming the text, for a range of more than kMaxAxisValues values too.
 SweepAxis parse_axis(const std::string& text);
 
 struct SweepRun {
@@ -37,7 +40,8 @@ std::vector<SweepRun> run_sweep(const std::string& scenario,
                                 const std::vector<std::string>& base_overrides,
                                 const std::vector<SweepAxis>& axes, unsigned jobs = 0);
 
-// sweep.csv: one row per run, the swept values, the run's status (ok, failed, bad_input), the
+// sweep.csv (through a temporary renamed into place; core::OutputError when it cannot be
+// written, a full disk at the last flush included): one row per run, the swept values, the run's status (ok, failed, bad_input), the
 // failure time, the metrics and the failure's or bad input's message.
 void write_sweep_csv(const std::string& path, const std::vector<SweepAxis>& axes,
                      const std::vector<SweepRun>& runs);
