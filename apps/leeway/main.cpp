@@ -8,6 +8,7 @@
 
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
+#include "leeway/io/atomic_file.hpp"
 #include "leeway/io/scenario_loader.hpp"
 #include "leeway/io/summary_json.hpp"
 #include "leeway/io/trajectory_csv.hpp"
@@ -33,12 +34,29 @@ int run_command(const std::string& scenario_path, const std::vector<std::string>
   using namespace leeway;
   const sim::Scenario sc = io::load_scenario(scenario_path, overrides);
   std::filesystem::create_directories(out_dir);
-  const sim::ScenarioResult result = sim::run_scenario(sc);
+  // One run at a time per folder: a second one exits 4 (the lock goes with the process).
+  const io::FolderLock lock(out_dir);
+  const std::string csv = out_dir + "/trajectory.csv", json = out_dir + "/summary.json";
+  io::remove_stale_temporaries(out_dir, "trajectory.csv");
+  io::remove_stale_temporaries(out_dir, "summary.json");
+  // The trajectory streams to a temporary as the run goes; both files are renamed into place at
+  // the end, the old summary removed first and the new one last, so that summary.json is only
+  // ever beside the trajectory it describes, and its presence means the run was complete.
+  io::AtomicFile csv_file(csv);
+  io::TrajectoryCsvWriter writer(csv_file.stream(), sc.record_forces);
+  const sim::ScenarioResult result = sim::run_scenario(sc, &writer);
+  writer.finish();
   const sim::RunMetrics metrics = sim::compute_metrics(result.recording, sc.metrics_from_s);
   // Written whether or not the run went bad: what was recorded is kept.
-  const std::string csv = out_dir + "/trajectory.csv", json = out_dir + "/summary.json";
-  io::write_trajectory_csv(csv, result.recording);
-  io::write_json(json, io::summary_json(sc, result, metrics));
+  csv_file.finish();
+  io::AtomicFile json_file(json);
+  json_file.stream() << io::json_text(io::summary_json(sc, result, metrics));
+  json_file.finish();
+  std::error_code ec;
+  std::filesystem::remove(json, ec);
+  if (ec) throw core::OutputError(fmt::format("{}: cannot be replaced ({})", json, ec.message()));
+  csv_file.publish();
+  json_file.publish();
 
   const auto& f = result.final_observation;
   fmt::print("scenario {} ({}), seed {}: {:.1f} s simulated\n", sc.name, sc.source, sc.seed, f.t_s);
@@ -121,16 +139,23 @@ int sweep_command(const std::string& scenario, const std::vector<std::string>& o
   std::vector<leeway::study::SweepAxis> axes;
   for (const auto& v : vary) axes.push_back(leeway::study::parse_axis(v));
   std::filesystem::create_directories(out_dir);
+  const leeway::io::FolderLock lock(out_dir);  // one sweep or run at a time per folder
+  leeway::io::remove_stale_temporaries(out_dir, "sweep.csv");
   const auto runs = leeway::study::run_sweep(scenario, overrides, axes, jobs);
   const std::string csv = out_dir + "/sweep.csv";
   leeway::study::write_sweep_csv(csv, axes, runs);
   int failed = 0, bad = 0;
+  const leeway::study::SweepRun* first_bad = nullptr;
   for (const auto& r : runs) {
     failed += r.result.failed ? 1 : 0;
     bad += r.bad_input.empty() ? 0 : 1;
+    if (!r.bad_input.empty() && !first_bad) first_bad = &r;
   }
   fmt::print("sweep of {}: {} runs, {} failed, {} refused as bad input; wrote {}\n", scenario, runs.size(),
              failed, bad, csv);
+  if (first_bad)
+    fmt::print(stderr, "leeway: {} of {} combinations refused as bad input (their rows in {}); the first, {}: {}\n",
+               bad, runs.size(), csv, fmt::join(first_bad->overrides, " "), first_bad->bad_input);
   return bad ? kExitBadInput : failed ? kExitRunFailed : kExitOk;
 }
 

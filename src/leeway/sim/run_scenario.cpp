@@ -6,11 +6,12 @@
 
 namespace leeway::sim {
 
-ScenarioResult run_scenario(const Scenario& sc) {
+ScenarioResult run_scenario(const Scenario& sc, Observer* also) {
   const auto sim = make_simulator(sc);
   const auto rows = static_cast<std::size_t>(std::lround(sc.run.duration_s / sc.run.record_dt_s)) + 2;
   Recorder recorder(sc.record_forces, rows);
   sim->add_observer(recorder, sc.run.record_dt_s);
+  if (also) sim->add_observer(*also, sc.run.record_dt_s);
   sim->run();
   ScenarioResult r;
   r.recording = recorder.take();

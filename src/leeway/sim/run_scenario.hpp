@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "leeway/sim/observer.hpp"
 #include "leeway/sim/recorder.hpp"
 #include "leeway/sim/scenario.hpp"
 
@@ -18,6 +19,8 @@ struct ScenarioResult {
 };
 
 // Throws InputError for parameters the boat rejects; a run that goes bad returns failed = true.
-ScenarioResult run_scenario(const Scenario& scenario);
+// `also`, when given, sees the same steps as the recording (at the record period), as they come:
+// e.g. a writer that streams trajectory.csv.
+ScenarioResult run_scenario(const Scenario& scenario, Observer* also = nullptr);
 
 }  // namespace leeway::sim
