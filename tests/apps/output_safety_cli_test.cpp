@@ -129,6 +129,38 @@ TEST_F(OutputSafety, KillNineLeavesThePreviousOrTheNewCompleteOutputs) {
         << " bytes, complete: " << complete[d].first.size() << "), kill at " << delay_ms << " ms";
     (d == kOld ? saw_old : saw_new)++;
   }
+  // The moment trajectory.csv changes (a writer has started on it, or a new one was renamed into
+  // place), kill -9 at once: the window in which a file written in place is cut beside the old
+  // summary.
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_EQ(leeway(run_line(kOld, "o")).exit_code, 0);
+    const pid_t pid = start(run_args(kNew, "o"));
+    const fs::path trajectory = dir_ / "o" / "trajectory.csv";
+    const auto old_size = complete[kOld].first.size();
+    std::error_code ec;
+    for (int polls = 0; polls < 2000000; ++polls) {
+      const auto size = fs::file_size(trajectory, ec);
+      if (ec || size != old_size) break;
+      std::this_thread::sleep_for(std::chrono::microseconds(20));
+    }
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    const fs::path summary = dir_ / "o" / "summary.json";
+    if (!fs::exists(summary)) {
+      ++saw_none;
+      continue;
+    }
+    const std::string s = slurp(summary);
+    const auto j = nlohmann::json::parse(s, nullptr, false);
+    ASSERT_FALSE(j.is_discarded()) << "a summary.json that is not JSON after a kill as trajectory.csv changed";
+    const int d = static_cast<int>(j["scenario"]["duration_s"].get<double>());
+    ASSERT_TRUE(complete.count(d)) << d;
+    EXPECT_EQ(s, complete[d].second);
+    EXPECT_TRUE(slurp(trajectory) == complete[d].first)
+        << "summary.json of the " << d << " s run beside another trajectory.csv (" << fs::file_size(trajectory, ec)
+        << " bytes, complete: " << complete[d].first.size() << "), kill as trajectory.csv changed";
+    (d == kOld ? saw_old : saw_new)++;
+  }
   std::cout << "kills: previous outputs " << saw_old << ", new outputs " << saw_new << ", no summary " << saw_none
             << "\n";
   // A run that completes after the kills cleans up what they left.
@@ -145,12 +177,13 @@ TEST_F(OutputSafety, ASecondRunIntoABusyFolderExitsFour) {
   const pid_t pid = start(run_args(20000, "o"));
   // The first run holds the lock from before it creates its temporary trajectory.
   const fs::path tmp = dir_ / "o" / (".trajectory.csv." + std::to_string(pid) + ".tmp");
-  for (int i = 0; i < 600 && !fs::exists(tmp); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ASSERT_TRUE(fs::exists(tmp));
+  for (int i = 0; i < 200 && !fs::exists(tmp); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const bool started = fs::exists(tmp);
   const Result r = leeway(run_line(5, "o"));
   const Result s = leeway("sweep course_control --vary run.seed=1,2 --set run.duration_s=2 --out o");
   ::kill(pid, SIGKILL);
   ::waitpid(pid, nullptr, 0);
+  EXPECT_TRUE(started) << "no temporary trajectory from the first run";
   EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
   EXPECT_TRUE(contains(r.err, "another leeway run is writing to this folder")) << r.err;
   EXPECT_EQ(s.exit_code, 4) << s.out << s.err;
