@@ -20,7 +20,8 @@ namespace {
 
 std::string temporary_name(const std::string& path) {
   const std::filesystem::path p(path);
-  const std::string name = "." + p.filename().string() + "." + std::to_string(::getpid()) + ".tmp";
+  std::string name = ".";  // built by appends: GCC 12 warns falsely (-Wrestrict) on "." + string
+  name.append(p.filename().string()).append(".").append(std::to_string(::getpid())).append(".tmp");
   return p.has_parent_path() ? (p.parent_path() / name).string() : name;
 }
 
@@ -79,6 +80,9 @@ FolderLock::FolderLock(const std::string& dir) {
     const int err = errno;
     ::close(fd_);
     fd_ = -1;
+    // A file system without flock (some network mounts): the folder is written unguarded, as
+    // before, rather than refused.
+    if (err == ENOLCK || err == EOPNOTSUPP || err == ENOTSUP) return;
     if (err == EWOULDBLOCK)
       throw core::OutputError(fmt::format(
           "{}: another leeway run is writing to this folder; wait for it or choose another --out", dir));
@@ -92,7 +96,9 @@ FolderLock::~FolderLock() {
 
 void remove_stale_temporaries(const std::string& dir, const std::string& name) {
   std::error_code ec;
-  const std::string prefix = "." + name + ".", suffix = ".tmp";
+  std::string prefix = ".";
+  prefix.append(name).append(".");
+  const std::string suffix = ".tmp";
   const std::string own = temporary_name(name);
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     const std::string f = e.path().filename().string();

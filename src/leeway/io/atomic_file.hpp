@@ -39,7 +39,8 @@ void write_file_atomically(const std::string& path, const std::string& text);
 
 // An exclusive advisory lock (flock) on an output folder, held for the object's life and
 // released by the system when the process ends however it ends. Throws core::OutputError when
-// another process holds it ("another leeway run is writing to DIR").
+// another process holds it ("another leeway run is writing to DIR"); on a file system without
+// flock it holds nothing.
 class FolderLock {
  public:
   explicit FolderLock(const std::string& dir);
