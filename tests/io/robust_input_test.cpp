@@ -270,6 +270,9 @@ TEST(RobustInput, LongBadValuesAreShortenedInMessages) {
   const std::string from_set = parse_error(kMinimal, {"controller.type=" + word});
   EXPECT_TRUE(Contains(from_set, "--set controller.type=" + std::string(64, 'q') + "... (5016 bytes)"));
   EXPECT_LT(from_set.size(), 600u);
+  const std::string unknown_key = parse_error(std::string(kMinimal) + word + " = 1\n");
+  EXPECT_TRUE(Contains(unknown_key, "unknown key 'controller." + std::string(69, 'q') + "... (5011 bytes)'"));
+  EXPECT_LT(unknown_key.size(), 400u);
   const std::string data_file = parse_error(kMinimal, {"boat.keel_table=" + word + ".csv"});
   EXPECT_LT(data_file.size(), 800u);
   EXPECT_TRUE(Contains(data_file, "... (5004 bytes)"));

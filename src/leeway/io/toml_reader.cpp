@@ -187,7 +187,7 @@ void TomlReader::reject_unknown() const {
     const std::string key(k.str());
     if (!read_.count(key))
       throw core::InputError(fmt::format("{}: unknown key '{}' (known keys here: {})",
-                                         io::where(k.source()), dotted(key), fmt::join(known, ", ")));
+                                         io::where(k.source()), abbreviate(dotted(key)), fmt::join(known, ", ")));
   }
 }
 
