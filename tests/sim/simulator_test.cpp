@@ -562,7 +562,9 @@ TEST(Simulator, WithoutAControllerOnlyStepWithACommandWorks) {
 }
 
 TEST(Simulator, ACapsizeFailsTheRunSayingWhenAndWhyWithTheRecordingUpToIt) {
-  const sim::Scenario sc = io::load_scenario("course_control", {"boat.m=1e8"});
+  // A real capsize: heeled 70 deg in a 40 m/s wind, the boat goes over in about 2 s.
+  const sim::Scenario sc = io::load_scenario(
+      "close_hauled_pd", {"wind.speed_10m_mps=40", "initial.roll_deg=70", "run.duration_s=60", "run.metrics_from_s=0"});
   auto sim = sim::make_simulator(sc);
   sim::Recorder rec;
   sim->add_observer(rec);
