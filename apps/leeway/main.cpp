@@ -1,5 +1,8 @@
 // The leeway command line. No physics here: it loads, runs and writes through the library.
 
+#include <signal.h>
+
+#include <atomic>
 #include <filesystem>
 #include <iostream>
 
@@ -18,6 +21,7 @@
 #include "leeway/study/course_control_repro.hpp"
 #include "leeway/study/points_of_sail.hpp"
 #include "leeway/study/position_keeping_repro.hpp"
+#include "leeway/study/progress.hpp"
 #include "leeway/study/sweep.hpp"
 #include "leeway/version.hpp"
 
@@ -28,6 +32,33 @@ constexpr int kExitInternal = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitRunFailed = 3;
 constexpr int kExitOutput = 4;
+// Stopped by SIGINT (Ctrl-C) or SIGTERM: what was finished is written. 128 + SIGINT, as a shell
+// reports a command that Ctrl-C ended, for both signals.
+constexpr int kExitInterrupted = 130;
+
+// Set by the SIGINT and SIGTERM handlers, read by the work (through sim::Progress). The handler
+// does nothing else; it is installed with SA_RESETHAND, so a second Ctrl-C ends the process at once.
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void on_stop_signal(int) { g_stop.store(true, std::memory_order_relaxed); }
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+}
+
+// The stop flag and, on a terminal, the progress line of `line`.
+leeway::sim::Progress progress_to(leeway::study::ProgressLine& line) {
+  leeway::sim::Progress p;
+  p.stop = &g_stop;
+  if (line.enabled()) p.report = [&line](double done, double total) { line.update(done, total); };
+  return p;
+}
 
 int run_command(const std::string& scenario_path, const std::vector<std::string>& overrides,
                 const std::string& out_dir) {
@@ -44,13 +75,23 @@ int run_command(const std::string& scenario_path, const std::vector<std::string>
   // ever beside the trajectory it describes, and its presence means the run was complete.
   io::AtomicFile csv_file(csv);
   io::TrajectoryCsvWriter writer(csv_file.stream(), sc.record_forces);
-  const sim::ScenarioResult result = sim::run_scenario(sc, &writer);
+  study::ProgressLine line("s simulated");
+  const sim::Progress progress = progress_to(line);
+  const sim::ScenarioResult result = sim::run_scenario(sc, &writer, &progress);
+  line.clear();
   writer.finish();
   const sim::RunMetrics metrics = sim::compute_metrics(result.recording, sc.metrics_from_s);
   // Written whether or not the run went bad: what was recorded is kept.
   csv_file.finish();
   io::AtomicFile json_file(json);
-  json_file.stream() << io::json_text(io::summary_json(sc, result, metrics));
+  auto summary = io::summary_json(sc, result, metrics);
+  if (result.interrupted) {
+    // Complete files of a run cut short on request: the summary says so and where it stopped
+    // (its final state is the trajectory's last row).
+    summary["status"] = "interrupted";
+    summary["interrupted"] = {{"t_s", result.final_observation.t_s}, {"duration_s", sc.run.duration_s}};
+  }
+  json_file.stream() << io::json_text(summary);
   json_file.finish();
   std::error_code ec;
   std::filesystem::remove(json, ec);
@@ -72,11 +113,28 @@ int run_command(const std::string& scenario_path, const std::vector<std::string>
                result.failure, result.failure_time_s, result.recording.rows.size(), csv);
     return kExitRunFailed;
   }
+  if (result.interrupted) {
+    fmt::print(stderr, "leeway: interrupted at t = {:.2f} s of {:g} s; the {} rows up to then kept in {}, "
+               "and {} says \"interrupted\"\n",
+               f.t_s, sc.run.duration_s, result.recording.rows.size(), csv, json);
+    return kExitInterrupted;
+  }
   return kExitOk;
 }
 
+// Runs `reproduce(progress)` with a progress line of runs.
+template <class F>
+auto with_progress(F&& reproduce) {
+  leeway::study::ProgressLine line("runs");
+  const leeway::sim::Progress progress = progress_to(line);
+  auto result = reproduce(&progress);
+  line.clear();
+  return result;
+}
+
 int reproduce_course_control(const std::string& out_dir, const std::vector<std::string>& overrides) {
-  const auto runs = leeway::study::reproduce_course_control(out_dir, overrides);
+  const auto runs = with_progress(
+      [&](const leeway::sim::Progress* p) { return leeway::study::reproduce_course_control(out_dir, overrides, p); });
   fmt::print("paper 1, Table 2 (wind from 310 deg, U_m10 = 5 m/s, 200 s, desired course 0 deg):\n");
   fmt::print("  {:<12} {:>9} {:>9} {:>10} {:>10}   paper\n", "run", "north_m", "east_m", "error_deg", "speed_mps");
   bool failed = false;
@@ -94,7 +152,8 @@ int reproduce_course_control(const std::string& out_dir, const std::vector<std::
 }
 
 int reproduce_points_of_sail(const std::string& out_dir, const std::vector<std::string>& overrides) {
-  const auto points = leeway::study::reproduce_points_of_sail(out_dir, overrides);
+  const auto points = with_progress(
+      [&](const leeway::sim::Progress* p) { return leeway::study::reproduce_points_of_sail(out_dir, overrides, p); });
   double worst = 0.0;
   bool failed = false;
   for (const auto& p : points) {
@@ -108,7 +167,8 @@ int reproduce_points_of_sail(const std::string& out_dir, const std::vector<std::
 }
 
 int reproduce_position_keeping(const std::string& out_dir, const std::vector<std::string>& overrides) {
-  const auto repro = leeway::study::reproduce_position_keeping(out_dir, overrides);
+  const auto repro = with_progress(
+      [&](const leeway::sim::Progress* p) { return leeway::study::reproduce_position_keeping(out_dir, overrides, p); });
   bool failed = false;
   for (const auto* set : {&repro.paper, &repro.four_dof}) {
     using leeway::study::KeepingFigures;
@@ -141,7 +201,13 @@ int sweep_command(const std::string& scenario, const std::vector<std::string>& o
   std::filesystem::create_directories(out_dir);
   const leeway::io::FolderLock lock(out_dir);  // one sweep or run at a time per folder
   leeway::io::remove_stale_temporaries(out_dir, "sweep.csv");
-  const auto runs = leeway::study::run_sweep(scenario, overrides, axes, jobs);
+  std::size_t combinations = 1;
+  for (const auto& a : axes) combinations *= a.values.size();
+  leeway::study::ProgressLine line("runs");
+  const leeway::sim::Progress progress = progress_to(line);
+  const auto runs = leeway::study::run_sweep(scenario, overrides, axes, jobs, &progress);
+  line.clear();
+  const bool interrupted = runs.size() < combinations;
   const std::string csv = out_dir + "/sweep.csv";
   leeway::study::write_sweep_csv(csv, axes, runs);
   int failed = 0, bad = 0;
@@ -156,6 +222,11 @@ int sweep_command(const std::string& scenario, const std::vector<std::string>& o
   if (first_bad)
     fmt::print(stderr, "leeway: {} of {} combinations refused as bad input (their rows in {}); the first, {}: {}\n",
                bad, runs.size(), csv, fmt::join(first_bad->overrides, " "), first_bad->bad_input);
+  if (interrupted) {
+    fmt::print(stderr, "leeway: sweep interrupted: {} of {} runs finished, their rows written to {} "
+               "(the runs not finished are omitted)\n", runs.size(), combinations, csv);
+    return kExitInterrupted;
+  }
   return bad ? kExitBadInput : failed ? kExitRunFailed : kExitOk;
 }
 
@@ -248,6 +319,7 @@ int main(int argc, char** argv) {
         fmt::print("{:<20} {}\n", name, reg.controller(name)->description);
       return kExitOk;
     }
+    if (*repro || *sweep || *run) install_stop_handlers();
     if (*repro) {
       // Every scenario the reproductions load must take the overrides, checked before any runs.
       if (what == "course-control" || what == "points-of-sail" || what == "all")
@@ -257,12 +329,26 @@ int main(int argc, char** argv) {
         leeway::io::load_scenario("station_keeping_4dof", repro_overrides);
       }
       int rc = kExitOk;
-      if (what == "course-control" || what == "all")
-        rc = std::max(rc, reproduce_course_control(what == "all" ? repro_out + "/course-control" : repro_out, repro_overrides));
-      if (what == "points-of-sail" || what == "all")
-        rc = std::max(rc, reproduce_points_of_sail(what == "all" ? repro_out + "/points-of-sail" : repro_out, repro_overrides));
-      if (what == "position-keeping" || what == "all")
-        rc = std::max(rc, reproduce_position_keeping(what == "all" ? repro_out + "/position-keeping" : repro_out, repro_overrides));
+      std::string current;
+      try {
+        if (what == "course-control" || what == "all") {
+          current = what == "all" ? repro_out + "/course-control" : repro_out;
+          rc = std::max(rc, reproduce_course_control(current, repro_overrides));
+        }
+        if (what == "points-of-sail" || what == "all") {
+          current = what == "all" ? repro_out + "/points-of-sail" : repro_out;
+          rc = std::max(rc, reproduce_points_of_sail(current, repro_overrides));
+        }
+        if (what == "position-keeping" || what == "all") {
+          current = what == "all" ? repro_out + "/position-keeping" : repro_out;
+          rc = std::max(rc, reproduce_position_keeping(current, repro_overrides));
+        }
+      } catch (const leeway::sim::Interrupted&) {
+        fmt::print(stderr, "leeway: reproduction interrupted: nothing written to {} (a reproduction is "
+                   "written whole or not at all){}\n", current,
+                   what == "all" && current != repro_out + "/course-control" ? "; the ones before it are complete" : "");
+        return kExitInterrupted;
+      }
       return rc;
     }
     if (*sweep) return sweep_command(sweep_scenario, sweep_overrides, sweep_vary, sweep_out, sweep_jobs);

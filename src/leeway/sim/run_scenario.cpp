@@ -6,16 +6,33 @@
 
 namespace leeway::sim {
 
-ScenarioResult run_scenario(const Scenario& sc, Observer* also) {
+ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* progress) {
   const auto sim = make_simulator(sc);
   const auto rows = static_cast<std::size_t>(std::lround(sc.run.duration_s / sc.run.record_dt_s)) + 2;
   Recorder recorder(sc.record_forces, rows);
   sim->add_observer(recorder, sc.run.record_dt_s);
   if (also) sim->add_observer(*also, sc.run.record_dt_s);
-  sim->run();
   ScenarioResult r;
+  if (!progress) {
+    sim->run();
+  } else {
+    // Step by step (the same steps as run()), asking between steps whether to stop.
+    const double t0 = sim->time(), total = sim->end_time() - t0;
+    for (long k = 0; !sim->done(); ++k) {
+      if (progress->stop_requested()) {
+        r.interrupted = true;
+        break;
+      }
+      sim->step();
+      if (k % 32 == 0) progress->tell(sim->time() - t0, total);
+    }
+    if (!r.interrupted) progress->tell(total, total);
+  }
   r.recording = recorder.take();
   r.final_observation = sim->observation();
+  // An interrupted run ends at its last recorded row: the summary's final state is the
+  // trajectory's last line.
+  if (r.interrupted && !r.recording.rows.empty()) r.final_observation = r.recording.rows.back().obs;
   r.failed = sim->status() == Status::kFailed;
   r.failure_time_s = sim->failure_time();
   r.failure = sim->failure();

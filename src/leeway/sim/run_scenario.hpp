@@ -5,6 +5,7 @@
 #include <string>
 
 #include "leeway/sim/observer.hpp"
+#include "leeway/sim/progress.hpp"
 #include "leeway/sim/recorder.hpp"
 #include "leeway/sim/scenario.hpp"
 
@@ -16,11 +17,17 @@ struct ScenarioResult {
   bool failed = false;                  // the run stopped early (NaN, divergence, capsize)
   double failure_time_s = 0.0;          // when (s)
   std::string failure;                  // why
+  bool interrupted = false;             // stopped on request (Progress::stop) before its end:
+                                        // the recording and final_observation end at the last
+                                        // recorded row
 };
 
 // Throws InputError for parameters the boat rejects; a run that goes bad returns failed = true.
 // `also`, when given, sees the same steps as the recording (at the record period), as they come:
 // e.g. a writer that streams trajectory.csv.
-ScenarioResult run_scenario(const Scenario& scenario, Observer* also = nullptr);
+// `progress`, when given, hears the simulated time reached of the run's end, and its stop flag
+// ends the run early (interrupted = true) with everything recorded up to then.
+ScenarioResult run_scenario(const Scenario& scenario, Observer* also = nullptr,
+                            const Progress* progress = nullptr);
 
 }  // namespace leeway::sim

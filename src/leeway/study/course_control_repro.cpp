@@ -132,29 +132,43 @@ CourseRunFigures course_run_figures(const std::string& name, const sim::Recordin
   return f;
 }
 
-std::vector<CourseControlRun> run_course_control(const std::vector<std::string>& overrides) {
+sim::ScenarioResult run_for_reproduction(const sim::Scenario& scenario, const sim::Progress* progress) {
+  if (!progress) return sim::run_scenario(scenario);
+  if (progress->stop_requested()) throw sim::Interrupted("interrupted between runs");
+  sim::Progress stop_only;
+  stop_only.stop = progress->stop;
+  auto result = sim::run_scenario(scenario, nullptr, &stop_only);
+  if (result.interrupted) throw sim::Interrupted("interrupted during a run");
+  return result;
+}
+
+std::vector<CourseControlRun> run_course_control(const std::vector<std::string>& overrides,
+                                                 const sim::Progress* progress) {
   io::reject_overrides_of(overrides, {"controller.mode"}, "the course-control reproduction");
   std::vector<CourseControlRun> runs;
+  const double total = static_cast<double>(std::size(kModes));
   for (const char* mode : kModes) {
     auto o = overrides;
     o.push_back(std::string("controller.mode=") + mode);
     CourseControlRun r{io::load_scenario(kScenario, o), {}, {}};
-    r.result = sim::run_scenario(r.scenario);
+    r.result = run_for_reproduction(r.scenario, progress);
     const auto& ctl = r.scenario.controller.get<control::CourseControlParams>();
     const auto& wind = std::get<env::NorsokWindParams>(r.scenario.wind);
     r.figures = course_run_figures(mode, r.result.recording, ctl.course_rad, wind.from_rad);
     r.figures.failed = r.result.failed;
     r.figures.failure = r.result.failure;
     runs.push_back(std::move(r));
+    if (progress) progress->tell(static_cast<double>(runs.size()), total);
   }
   return runs;
 }
 
 std::vector<CourseControlRun> reproduce_course_control(const std::string& out_dir,
-                                                       const std::vector<std::string>& overrides) {
+                                                       const std::vector<std::string>& overrides,
+                                                       const sim::Progress* progress) {
+  auto runs = run_course_control(overrides, progress);
   const std::string fig_dir = out_dir + "/figures";
   std::filesystem::create_directories(fig_dir);
-  auto runs = run_course_control(overrides);
 
   nlohmann::ordered_json summary;
   summary["paper"] = "Wille, Hassani, Sprenger: Modeling and Course Control of Sailboats, Table 2";

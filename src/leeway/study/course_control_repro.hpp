@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "leeway/sim/metrics.hpp"
+#include "leeway/sim/progress.hpp"
 #include "leeway/sim/run_scenario.hpp"
 #include "leeway/sim/scenario.hpp"
 
@@ -46,13 +47,20 @@ struct CourseControlRun {
 };
 
 // Runs scenarios/course_control.toml in the three modes (extra `overrides` on all three) and
-// returns the runs in the order heading, course, course_drag.
-std::vector<CourseControlRun> run_course_control(const std::vector<std::string>& overrides = {});
+// returns the runs in the order heading, course, course_drag. `progress` hears the runs done of
+// 3; its stop flag ends the work between runs or within one, with sim::Interrupted thrown.
+std::vector<CourseControlRun> run_course_control(const std::vector<std::string>& overrides = {},
+                                                 const sim::Progress* progress = nullptr);
 
 // Runs them and writes, under out_dir: heading.csv, course.csv, course_drag.csv, summary.json,
 // report.md and figures/fig3_wind.png, fig4_position.png, fig5_course.png (with their .gp and
-// .csv sources). Returns the runs.
+// .csv sources). Returns the runs. Interrupted (sim::Interrupted), it writes nothing.
 std::vector<CourseControlRun> reproduce_course_control(const std::string& out_dir,
-                                                       const std::vector<std::string>& overrides = {});
+                                                       const std::vector<std::string>& overrides = {},
+                                                       const sim::Progress* progress = nullptr);
+
+// Runs `scenario` for a reproduction: with `progress`'s stop flag only (a reproduction reports
+// runs, not seconds); throws sim::Interrupted when the flag is set before or during the run.
+sim::ScenarioResult run_for_reproduction(const sim::Scenario& scenario, const sim::Progress* progress);
 
 }  // namespace leeway::study

@@ -18,12 +18,13 @@ namespace leeway::study {
 
 namespace {
 
-CourseRunFigures run_one(const char* mode, double from_deg, const std::vector<std::string>& overrides) {
+CourseRunFigures run_one(const char* mode, double from_deg, const std::vector<std::string>& overrides,
+                         const sim::Progress* progress) {
   auto o = overrides;
   o.push_back(std::string("controller.mode=") + mode);
   o.push_back(fmt::format("wind.from_deg={}", from_deg));
   const sim::Scenario sc = io::load_scenario("course_control", o);
-  const sim::ScenarioResult r = sim::run_scenario(sc);
+  const sim::ScenarioResult r = run_for_reproduction(sc, progress);
   const auto& ctl = sc.controller.get<control::CourseControlParams>();
   auto f = course_run_figures(mode, r.recording, ctl.course_rad, core::deg2rad(from_deg));
   f.failed = r.failed;
@@ -34,26 +35,37 @@ CourseRunFigures run_one(const char* mode, double from_deg, const std::vector<st
 }  // namespace
 
 std::vector<PointOfSail> run_points_of_sail(double first_deg, double last_deg, double step_deg,
-                                            const std::vector<std::string>& overrides) {
+                                            const std::vector<std::string>& overrides,
+                                            const sim::Progress* progress) {
   io::reject_overrides_of(overrides, {"controller.mode", "wind.from_deg"}, "the points-of-sail sweep");
   std::vector<PointOfSail> out;
   const long n = std::lround((last_deg - first_deg) / step_deg);
+  const double total = 4.0 * static_cast<double>(n + 1);
+  double done = 0.0;
+  const auto one = [&](const char* mode, double from) {
+    auto f = run_one(mode, from, overrides, progress);
+    if (progress) progress->tell(++done, total);
+    return f;
+  };
   for (long i = 0; i <= n; ++i) {
     const double twa = first_deg + static_cast<double>(i) * step_deg;
     // Desired course 0 deg: wind from port comes from 360 - twa, from starboard from twa.
     for (const char* tack : {"port", "starboard"}) {
       const double from = std::string(tack) == "port" ? 360.0 - twa : twa;
-      out.push_back({twa, tack, run_one("heading", from, overrides), run_one("course", from, overrides)});
+      auto heading = one("heading", from);
+      auto course = one("course", from);
+      out.push_back({twa, tack, std::move(heading), std::move(course)});
     }
   }
   return out;
 }
 
 std::vector<PointOfSail> reproduce_points_of_sail(const std::string& out_dir,
-                                                  const std::vector<std::string>& overrides) {
+                                                  const std::vector<std::string>& overrides,
+                                                  const sim::Progress* progress) {
+  const auto points = run_points_of_sail(50, 150, 10, overrides, progress);
   const std::string fig_dir = out_dir + "/figures";
   std::filesystem::create_directories(fig_dir);
-  const auto points = run_points_of_sail(50, 150, 10, overrides);
 
   const std::string csv = out_dir + "/points_of_sail.csv";
   {

@@ -17,6 +17,7 @@
 #include "leeway/io/trajectory_csv.hpp"
 #include "leeway/report/gnuplot.hpp"
 #include "leeway/sim/run_scenario.hpp"
+#include "leeway/study/course_control_repro.hpp"
 
 namespace leeway::study {
 
@@ -209,7 +210,7 @@ KeepingFigures keeping_figures(const sim::Recording& rec, double d_T_m) {
 namespace {
 
 KeepingRun run_one(const std::string& scenario, int wind_case, const Start& s, std::vector<std::string> o,
-                   const std::vector<std::string>& overrides) {
+                   const std::vector<std::string>& overrides, const sim::Progress* progress) {
   o.push_back(fmt::format("initial.north_m={}", s.north_m));
   o.push_back(fmt::format("initial.east_m={}", s.east_m));
   // At rest, facing the target.
@@ -217,7 +218,7 @@ KeepingRun run_one(const std::string& scenario, int wind_case, const Start& s, s
   o.insert(o.end(), overrides.begin(), overrides.end());
   const sim::Scenario sc = io::load_scenario(scenario, o);
   const auto& pk = sc.controller.get<control::PositionKeepingParams>();
-  sim::ScenarioResult result = sim::run_scenario(sc);
+  sim::ScenarioResult result = run_for_reproduction(sc, progress);
   KeepingRun r{wind_case,  s.name,          s.north_m, s.east_m, pk.d_T_m, pk.d_M_m,
                sc.run.duration_s, {}, result.failed, result.failure, std::move(result.recording)};
   sim::Recording shifted = r.recording;  // distances are to the target
@@ -232,28 +233,47 @@ KeepingRun run_one(const std::string& scenario, int wind_case, const Start& s, s
 }  // namespace
 
 std::vector<KeepingRun> run_position_keeping(const std::string& scenario,
-                                             const std::vector<std::string>& overrides) {
+                                             const std::vector<std::string>& overrides,
+                                             const sim::Progress* progress) {
   io::reject_overrides_of(overrides, {"wind.", "initial.north_m", "initial.east_m", "initial.heading_deg"},
                           "the position-keeping reproduction");
   std::vector<KeepingRun> runs;
+  const double total = static_cast<double>(std::size(kPaper2Cases) * std::size(kPaper2Starts));
   for (const auto& c : kPaper2Cases)
-    for (const auto& s : kPaper2Starts) runs.push_back(run_one(scenario, c.number, s, case_overrides(c), overrides));
+    for (const auto& s : kPaper2Starts) {
+      runs.push_back(run_one(scenario, c.number, s, case_overrides(c), overrides, progress));
+      if (progress) progress->tell(static_cast<double>(runs.size()), total);
+    }
   return runs;
 }
 
-std::vector<KeepingRun> run_station_keeping_4dof(const std::vector<std::string>& overrides) {
+std::vector<KeepingRun> run_station_keeping_4dof(const std::vector<std::string>& overrides,
+                                                 const sim::Progress* progress) {
   io::reject_overrides_of(overrides, {"initial.north_m", "initial.east_m", "initial.heading_deg"},
                           "the position-keeping reproduction");
   std::vector<KeepingRun> runs;
-  for (const auto& s : kPaper2Starts) runs.push_back(run_one("station_keeping_4dof", 0, s, {}, overrides));
+  for (const auto& s : kPaper2Starts) {
+    runs.push_back(run_one("station_keeping_4dof", 0, s, {}, overrides, progress));
+    if (progress) progress->tell(static_cast<double>(runs.size()), static_cast<double>(std::size(kPaper2Starts)));
+  }
   return runs;
 }
 
 PositionKeepingReproduction reproduce_position_keeping(const std::string& out_dir,
-                                                       const std::vector<std::string>& overrides) {
+                                                       const std::vector<std::string>& overrides,
+                                                       const sim::Progress* progress) {
+  // One count over both sets of runs.
+  const double paper_runs = static_cast<double>(std::size(kPaper2Cases) * std::size(kPaper2Starts));
+  const double all_runs = paper_runs + static_cast<double>(std::size(kPaper2Starts));
+  sim::Progress first, second;
+  if (progress) {
+    first.stop = second.stop = progress->stop;
+    first.report = [&](double done, double) { progress->tell(done, all_runs); };
+    second.report = [&](double done, double) { progress->tell(paper_runs + done, all_runs); };
+  }
+  const auto runs = run_position_keeping("position_keeping", overrides, progress ? &first : nullptr);
+  const auto four_dof = run_station_keeping_4dof(overrides, progress ? &second : nullptr);
   std::filesystem::create_directories(out_dir + "/figures");
-  const auto runs = run_position_keeping("position_keeping", overrides);
-  const auto four_dof = run_station_keeping_4dof(overrides);
   nlohmann::ordered_json summary;
   summary["paper"] = "Viel, Vautier, Wan, Jaulin: Position keeping control of an autonomous sailboat, section 5";
   summary["d_T_m"] = runs.front().d_T_m;

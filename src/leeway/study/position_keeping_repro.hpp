@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "leeway/sim/progress.hpp"
 #include "leeway/sim/recorder.hpp"
 
 namespace leeway::study {
@@ -63,13 +64,16 @@ const KeepingRun* worst_run(const std::vector<KeepingRun>& runs, double KeepingF
                             bool KeepingFigures::*measured);
 
 // The built-in scenario `scenario` (position_keeping or a variant) for every case and start;
-// `overrides` apply to all runs.
+// `overrides` apply to all runs. `progress` hears the runs done of the total; its stop flag ends
+// the work with sim::Interrupted thrown (as for the 4-DOF runs below).
 std::vector<KeepingRun> run_position_keeping(const std::string& scenario = "position_keeping",
-                                             const std::vector<std::string>& overrides = {});
+                                             const std::vector<std::string>& overrides = {},
+                                             const sim::Progress* progress = nullptr);
 
 // The same strategy on paper 1's 4-DOF boat (scenarios/station_keeping_4dof.toml) from the same
 // four starts, 60 m from the target, at rest, facing it.
-std::vector<KeepingRun> run_station_keeping_4dof(const std::vector<std::string>& overrides = {});
+std::vector<KeepingRun> run_station_keeping_4dof(const std::vector<std::string>& overrides = {},
+                                                 const sim::Progress* progress = nullptr);
 
 struct PositionKeepingReproduction {
   std::vector<KeepingRun> paper;     // the 3-DOF boat in the six cases
@@ -78,8 +82,9 @@ struct PositionKeepingReproduction {
 
 // Runs both (`overrides` on every run) and writes under out_dir: case<N>_<start>.csv and
 // 4dof_<start>.csv per run, summary.json, report.md, figures/tracks_case<N>.png, tracks_4dof.png
-// and distance.png.
+// and distance.png. Interrupted (sim::Interrupted), it writes nothing.
 PositionKeepingReproduction reproduce_position_keeping(const std::string& out_dir,
-                                                       const std::vector<std::string>& overrides = {});
+                                                       const std::vector<std::string>& overrides = {},
+                                                       const sim::Progress* progress = nullptr);
 
 }  // namespace leeway::study

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <charconv>
 #include <exception>
+#include <mutex>
 #include <thread>
 #include <cmath>
 #include <ostream>
@@ -71,7 +72,8 @@ SweepAxis parse_axis(const std::string& text) {
 
 std::vector<SweepRun> run_sweep(const std::string& scenario,
                                 const std::vector<std::string>& base_overrides,
-                                const std::vector<SweepAxis>& axes, unsigned jobs) {
+                                const std::vector<SweepAxis>& axes, unsigned jobs,
+                                const sim::Progress* progress) {
   std::vector<std::vector<std::string>> combos{{}};
   for (const auto& axis : axes) {
     std::vector<std::vector<std::string>> next;
@@ -89,14 +91,21 @@ std::vector<SweepRun> run_sweep(const std::string& scenario,
     overrides.insert(overrides.end(), c.begin(), c.end());
     runs.push_back({c, io::load_scenario(scenario, overrides), {}, {}, {}});
   }
-  const auto run_one = [](SweepRun& r) {
+  // The runs see the stop flag only: the sweep reports runs, not simulated seconds.
+  sim::Progress stop_only;
+  if (progress) stop_only.stop = progress->stop;
+  std::vector<char> finished(runs.size(), 0);  // a run ended (not interrupted)
+  std::atomic<std::size_t> done{0};
+  std::mutex report_mutex;
+  const auto run_one = [&](SweepRun& r) {
     try {
-      r.result = sim::run_scenario(r.scenario);
+      r.result = sim::run_scenario(r.scenario, nullptr, progress ? &stop_only : nullptr);
     } catch (const core::InputError& e) {
       // Checks only the boat can make (actuator limits, mass matrix): this run alone is bad.
       r.bad_input = e.what();
       return;
     }
+    if (r.result.interrupted) return;
     r.metrics = sim::compute_metrics(r.result.recording, r.scenario.metrics_from_s);
     r.result.recording = {};  // a sweep keeps metrics, not trajectories
     r.scenario.text.clear();
@@ -111,7 +120,16 @@ std::vector<SweepRun> run_sweep(const std::string& scenario,
   for (unsigned w = 0; w < jobs; ++w)
     workers.emplace_back([&, w] {
       try {
-        for (std::size_t i = next++; i < runs.size(); i = next++) run_one(runs[i]);
+        for (std::size_t i = next++; i < runs.size() && !sim::stop_requested(progress); i = next++) {
+          run_one(runs[i]);
+          if (runs[i].result.interrupted) continue;
+          finished[i] = 1;
+          const std::size_t n = ++done;
+          if (progress) {
+            const std::lock_guard<std::mutex> hold(report_mutex);
+            progress->tell(static_cast<double>(n), static_cast<double>(runs.size()));
+          }
+        }
       } catch (...) {
         errors[w] = std::current_exception();
         next = runs.size();
@@ -120,6 +138,12 @@ std::vector<SweepRun> run_sweep(const std::string& scenario,
   for (auto& t : workers) t.join();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
+  if (done < runs.size()) {  // stopped: keep the runs that finished
+    std::vector<SweepRun> kept;
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      if (finished[i]) kept.push_back(std::move(runs[i]));
+    return kept;
+  }
   return runs;
 }
 

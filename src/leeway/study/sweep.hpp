@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "leeway/sim/metrics.hpp"
+#include "leeway/sim/progress.hpp"
 #include "leeway/sim/run_scenario.hpp"
 #include "leeway/sim/scenario.hpp"
 
@@ -36,9 +37,15 @@ struct SweepRun {
 // combination is loaded before the first run, so a value the scenario loader rejects fails the
 // sweep at once; one the boat rejects (actuator limits, mass matrix) marks that run bad_input.
 // The runs go to `jobs` threads (0: one per core); the results are the same for any number.
+//
+// `progress`, when given, hears the runs done of the total as each run ends; once its stop flag
+// is set no new combination starts and the runs under way stop: the sweep returns only the runs
+// that finished (in their grid order), so the caller tells an interrupted sweep by the flag and
+// by fewer runs than combinations.
 std::vector<SweepRun> run_sweep(const std::string& scenario,
                                 const std::vector<std::string>& base_overrides,
-                                const std::vector<SweepAxis>& axes, unsigned jobs = 0);
+                                const std::vector<SweepAxis>& axes, unsigned jobs = 0,
+                                const sim::Progress* progress = nullptr);
 
 // sweep.csv (through a temporary renamed into place; core::OutputError when it cannot be
 // written, a full disk at the last flush included): one row per run, the swept values, the run's status (ok, failed, bad_input), the
