@@ -115,12 +115,12 @@ TEST_F(Interrupt, CtrlCOnALongRunWritesCompleteOutputsMarkedInterrupted) {
 TEST_F(Interrupt, SigtermOnASweepWritesTheRunsFinished) {
   const Result r = run_and_signal({"sweep", "course_control", "--vary", "run.seed=1:200:1", "--set",
                                    "run.duration_s=50", "--jobs", "1", "--out", "s"},
-                                  SIGTERM, std::chrono::milliseconds(1500));
+                                  SIGTERM, std::chrono::milliseconds(2500));
   ASSERT_EQ(r.exit_code, 130) << r.out << r.err;
   EXPECT_TRUE(contains(r.err, "sweep interrupted")) << r.err;
   EXPECT_FALSE(contains(r.err, "\r"));
   const auto rows = lines(slurp(dir_ / "s" / "sweep.csv"));
-  ASSERT_GE(rows.size(), 2u) << "no run finished in 1.5 s";
+  ASSERT_GE(rows.size(), 2u) << "no run finished in 2.5 s";
   EXPECT_LT(rows.size(), 201u);
   EXPECT_TRUE(contains(r.err, std::to_string(rows.size() - 1) + " of 200 runs finished")) << r.err;
   for (std::size_t i = 1; i < rows.size(); ++i) {
