@@ -19,23 +19,19 @@
 #include <nlohmann/json.hpp>
 
 #include "support/input_error.hpp"
+#include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using leeway::testing::slurp;
+using leeway::testing::quote;
 
 // Short runs: the built-in scenario's metrics start at 100 s, so move them with the duration.
 const std::string kShort = "--set run.duration_s=20 --set run.metrics_from_s=10";
 
 using leeway::testing::Contains;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -43,12 +39,6 @@ std::vector<std::string> lines(const std::string& text) {
   std::string l;
   while (std::getline(in, l)) out.push_back(l);
   return out;
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 struct Result {

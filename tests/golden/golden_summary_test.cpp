@@ -43,11 +43,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using leeway::testing::slurp;
+using leeway::testing::quote;
 using nlohmann::json;
 
 constexpr double kRelative = 1e-6;
@@ -55,19 +58,6 @@ constexpr double kRelative = 1e-6;
 const fs::path& golden_dir() {
   static const fs::path dir = fs::path(LEEWAY_SOURCE_DIR) / "tests" / "golden" / "data";
   return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 // Runs `leeway ARGS` with stdout to `out_file` and stderr to `err_file`; returns the exit code.

@@ -20,19 +20,14 @@
 #include "leeway/io/trajectory_csv.hpp"
 #include "leeway/sim/metrics.hpp"
 #include "leeway/sim/run_scenario.hpp"
+#include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace leeway {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using leeway::testing::slurp;
 
 // The temporary this process's AtomicFile uses for `path`, made a link to /dev/full: every byte
 // written to it is refused with ENOSPC, as on a full disk.

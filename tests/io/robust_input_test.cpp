@@ -19,12 +19,14 @@
 #include "leeway/io/scenario_loader.hpp"
 #include "leeway/sim/run_settings.hpp"
 #include "support/input_error.hpp"
+#include "support/files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace leeway::io {
 namespace {
 
 namespace fs = std::filesystem;
+using leeway::testing::slurp;
 using leeway::testing::Contains;
 using leeway::testing::input_error;
 using leeway::testing::TempDir;
@@ -47,13 +49,6 @@ std::string repeat(const std::string& part, int n, const std::string& sep = "") 
   std::string out;
   for (int i = 0; i < n; ++i) out += (i ? sep : std::string()) + part;
   return out;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 struct Cli {
