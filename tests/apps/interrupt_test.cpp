@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -49,9 +50,11 @@ struct Result {
 
 class Interrupt : public ::testing::Test {
  protected:
-  // Starts `leeway ARGS...` in the temporary folder, stdout and stderr to files; after `wait`
-  // sends `sig` and waits for it to end.
-  Result run_and_signal(const std::vector<std::string>& args, int sig, std::chrono::milliseconds wait) {
+  // Starts `leeway ARGS...` in the temporary folder, stdout and stderr to files; once `ready()`
+  // holds (polled; at most a minute, so that a slow sanitizer build gets there too) and then
+  // `wait` later, sends `sig` and waits for it to end.
+  Result run_and_signal(const std::vector<std::string>& args, int sig, std::chrono::milliseconds wait,
+                        const std::function<bool()>& ready = [] { return true; }) {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
     const pid_t pid = ::fork();
     if (pid == 0) {
@@ -66,6 +69,9 @@ class Interrupt : public ::testing::Test {
       ::execv(LEEWAY_BINARY, argv.data());
       ::_exit(127);
     }
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+    while (!ready() && std::chrono::steady_clock::now() < give_up)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     std::this_thread::sleep_for(wait);
     ::kill(pid, sig);
     int status = 0;
@@ -82,8 +88,18 @@ class Interrupt : public ::testing::Test {
 };
 
 TEST_F(Interrupt, CtrlCOnALongRunWritesCompleteOutputsMarkedInterrupted) {
-  const Result r = run_and_signal({"run", "course_control", "--set", "run.duration_s=3000", "--out", "o"}, SIGINT,
-                                  std::chrono::milliseconds(1000));
+  // Signalled once the streamed trajectory holds some rows, whatever the build's speed; steady
+  // wind, so that a long run costs no gust synthesis and is still going then.
+  const auto streamed_rows = [&] {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir_ / "o", ec))
+      if (e.path().filename().string().rfind(".trajectory.csv", 0) == 0 && fs::file_size(e.path(), ec) > 20000)
+        return true;
+    return false;
+  };
+  const Result r = run_and_signal({"run", "course_control", "--set", "run.duration_s=3000", "--set", "wind.gusts=false",
+                                   "--out", "o"},
+                                  SIGINT, std::chrono::milliseconds(0), streamed_rows);
   ASSERT_EQ(r.exit_code, 130) << r.out << r.err;
   EXPECT_TRUE(contains(r.err, "interrupted at t = ")) << r.err;
   EXPECT_FALSE(contains(r.err, "\r")) << "a progress line with stderr not a terminal";
@@ -108,16 +124,17 @@ TEST_F(Interrupt, CtrlCOnALongRunWritesCompleteOutputsMarkedInterrupted) {
 }
 
 TEST_F(Interrupt, SigtermOnASweepWritesTheRunsFinished) {
-  const Result r = run_and_signal({"sweep", "course_control", "--vary", "run.seed=1:200:1", "--set",
-                                   "run.duration_s=50", "--jobs", "1", "--out", "s"},
-                                  SIGTERM, std::chrono::milliseconds(2500));
+  // 10 s: about half of the 300 runs of 200 s in a release build (70 ms each), a few in a
+  // sanitizer build.
+  const Result r = run_and_signal({"sweep", "course_control", "--vary", "run.seed=1:300:1", "--jobs", "1", "--out", "s"},
+                                  SIGTERM, std::chrono::milliseconds(10000));
   ASSERT_EQ(r.exit_code, 130) << r.out << r.err;
   EXPECT_TRUE(contains(r.err, "sweep interrupted")) << r.err;
   EXPECT_FALSE(contains(r.err, "\r"));
   const auto rows = lines(slurp(dir_ / "s" / "sweep.csv"));
-  ASSERT_GE(rows.size(), 2u) << "no run finished in 2.5 s";
-  EXPECT_LT(rows.size(), 201u);
-  EXPECT_TRUE(contains(r.err, std::to_string(rows.size() - 1) + " of 200 runs finished")) << r.err;
+  ASSERT_GE(rows.size(), 2u) << "no run finished in 10 s";
+  EXPECT_LT(rows.size(), 301u);
+  EXPECT_TRUE(contains(r.err, std::to_string(rows.size() - 1) + " of 300 runs finished")) << r.err;
   for (std::size_t i = 1; i < rows.size(); ++i) {
     EXPECT_EQ(fields(rows[i]), fields(rows[0])) << rows[i];
     EXPECT_EQ(rows[i].rfind(std::to_string(i) + ",ok,", 0), 0u) << rows[i];  // seeds 1, 2, ... in order
