@@ -5,7 +5,9 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <algorithm>
 #include <cstddef>
+#include <span>
 #include <type_traits>
 #include <utility>
 
@@ -37,6 +39,14 @@ AsArray<S> to_array(const S& s) { return std::bit_cast<AsArray<S>>(s); }
 
 template <DoubleStruct S>
 S from_array(const AsArray<S>& a) { return std::bit_cast<S>(a); }
+
+// The struct from its values in member order; `v` must hold exactly that many.
+template <DoubleStruct S>
+S from_values(std::span<const double> v) {
+  AsArray<S> a{};
+  std::copy(v.begin(), v.end(), a.begin());
+  return from_array<S>(a);
+}
 
 // y + a * x, element by element.
 template <DoubleStruct S>

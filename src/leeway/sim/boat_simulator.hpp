@@ -83,10 +83,8 @@ class BoatSimulator final : public Simulator {
     if (initial.size() != kStateSize)
       throw std::invalid_argument("reset: the state has " + std::to_string(initial.size()) +
                                   " values; the boat's has " + std::to_string(kStateSize));
-    core::AsArray<State> a;
-    std::copy(initial.begin(), initial.end(), a.begin());
     if (seed != setup_.seed) build_environment(seed);
-    reset_to(core::from_array<State>(a));
+    reset_to(core::from_values<State>(initial));
   }
 
   Status step() override {
@@ -171,9 +169,7 @@ class BoatSimulator final : public Simulator {
       throw std::invalid_argument("restore: the snapshot is of another boat or controller than this " +
                                   setup_.boat_kind + " simulator's");
     if (s.seed != setup_.seed) build_environment(s.seed);
-    core::AsArray<State> a;
-    std::copy(s.state.begin(), s.state.end(), a.begin());
-    x_ = core::from_array<State>(a);
+    x_ = core::from_values<State>(s.state);
     k_ = s.step;
     command_ = s.command;
     phase_done_ = s.phase_done_step;

@@ -13,21 +13,17 @@ ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* 
   sim->add_observer(recorder, sc.run.record_dt_s);
   if (also) sim->add_observer(*also, sc.run.record_dt_s);
   ScenarioResult r;
-  if (!progress) {
-    sim->run();
-  } else {
-    // Step by step (the same steps as run()), asking between steps whether to stop.
-    const double t0 = sim->time(), total = sim->end_time() - t0;
-    for (long k = 0; !sim->done(); ++k) {
-      if (progress->stop_requested()) {
-        r.interrupted = true;
-        break;
-      }
-      sim->step();
-      if (k % 32 == 0) progress->tell(sim->time() - t0, total);
+  // Control period by control period (the steps run() takes), asking between them whether to stop.
+  const double t0 = sim->time(), total = sim->end_time() - t0;
+  for (long k = 0; !sim->done(); ++k) {
+    if (progress && progress->stop_requested()) {
+      r.interrupted = true;
+      break;
     }
-    if (!r.interrupted) progress->tell(total, total);
+    sim->step();
+    if (progress && k % 32 == 0) progress->tell(sim->time() - t0, total);
   }
+  if (progress && !r.interrupted) progress->tell(total, total);
   r.recording = recorder.take();
   r.final_observation = sim->observation();
   // An interrupted run ends at its last recorded row: the summary's final state is the

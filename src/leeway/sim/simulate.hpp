@@ -45,10 +45,7 @@ RunResult<typename M::State> simulate(const M& model, const typename M::State& x
   sim.run();
   RunResult<typename M::State> r;
   r.recording = recorder.take();
-  const auto a = sim.state();
-  core::AsArray<typename M::State> arr;
-  std::copy(a.begin(), a.end(), arr.begin());
-  r.final_state = core::from_array<typename M::State>(arr);
+  r.final_state = core::from_values<typename M::State>(sim.state());
   r.final_observation = sim.observation();
   r.failed = sim.status() == Status::kFailed;
   r.failure_time_s = sim.failure_time();
