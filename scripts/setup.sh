@@ -14,6 +14,12 @@ packages=(
   libbenchmark-dev                   # bench/
   gnuplot-nox                        # figures
   clang libclang-rt-14-dev           # fuzz/: clang++ 14 and its libFuzzer/ASan/UBSan runtimes
+  libfftw3-dev                       # gust synthesis by inverse FFT
+  libgeographiclib-dev               # latitude/longitude of the local tangent plane
+  pybind11-dev python3-pybind11 python3-dev python3-numpy  # the Python module
+  python3-pytest python3-pandas python3-matplotlib python3-distributed  # its tests and examples
+  gpsd gpsd-clients                  # live tests: a real NMEA consumer
+  valgrind                           # bench/: instruction counts (callgrind)
 )
 
 missing=()
