@@ -28,6 +28,11 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# GeographicLib (Debian libgeographiclib-dev): src/leeway/geo's local tangent plane. Its Debian
+# package has a find module but no config file; the library is found by name so that the
+# installed targets carry its absolute path and consumers need not find it.
+find_path(LEEWAY_GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
+find_library(LEEWAY_GEOGRAPHICLIB_LIBRARY NAMES GeographicLib Geographic REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
 # The simulation checks its state for NaN itself; math functions need not set errno, which lets
@@ -104,10 +109,11 @@ leeway_library(leeway_io leeway)
 target_link_libraries(leeway_io
   PUBLIC leeway_core Threads::Threads
   PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> $<BUILD_INTERFACE:leeway_toml>
-          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> ${LEEWAY_GEOGRAPHICLIB_LIBRARY})
+target_include_directories(leeway_io PRIVATE ${LEEWAY_GEOGRAPHICLIB_INCLUDE_DIR})
 
 # --- The command line ----------------------------------------------------------------------------
-add_executable(leeway apps/leeway/main.cpp)
+add_executable(leeway apps/leeway/main.cpp apps/leeway/live_command.cpp)
 target_link_libraries(leeway PRIVATE leeway::leeway CLI11::CLI11 fmt::fmt-header-only
                                      nlohmann_json::nlohmann_json)
 

@@ -24,6 +24,7 @@
 #include "leeway/study/progress.hpp"
 #include "leeway/study/sweep.hpp"
 #include "leeway/version.hpp"
+#include "live_command.hpp"
 
 namespace {
 
@@ -302,6 +303,16 @@ int main(int argc, char** argv) {
   unsigned sweep_jobs = 0;
   sweep->add_option("--jobs", sweep_jobs, "Runs in parallel (default 0: one per core); results do not depend on it");
 
+  leeway::app::LiveOptions live_options;
+  double live_speed = 1.0;
+  auto* live = app.add_subcommand("live", "Run a scenario in real time as a boat on the network: NMEA 0183 out, "
+                                          "the helm in (docs/live.md); Ctrl-C stops and writes DIR/trajectory.csv, summary.json");
+  live->add_option("scenario", live_options.scenario, "Scenario file or built-in name (default: live_harbour)");
+  live->add_option("--set", live_options.overrides, "Override a scenario value: key=value (repeatable), e.g. live.tcp_port=0")
+      ->allow_extra_args(false);
+  live->add_option("--out", live_options.out_dir, "Output folder (default: out)");
+  auto* live_speed_opt = live->add_option("--speed", live_speed, "Multiple of real time (0: as fast as possible; default: live.speed)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -319,7 +330,11 @@ int main(int argc, char** argv) {
         fmt::print("{:<20} {}\n", name, reg.controller(name)->description);
       return kExitOk;
     }
-    if (*repro || *sweep || *run) install_stop_handlers();
+    if (*repro || *sweep || *run || *live) install_stop_handlers();
+    if (*live) {
+      if (*live_speed_opt) live_options.speed = live_speed;
+      return leeway::app::live_command(live_options, g_stop);
+    }
     if (*repro) {
       // Every scenario the reproductions load must take the overrides, checked before any runs.
       if (what == "course-control" || what == "points-of-sail" || what == "all")

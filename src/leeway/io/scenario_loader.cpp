@@ -436,8 +436,10 @@ std::string stem(const std::string& path) {
 
 }  // namespace
 
-sim::Scenario parse_scenario(std::string_view text, const std::string& source,
-                             const std::vector<std::string>& overrides) {
+namespace {
+
+sim::Scenario parse_with(std::string_view text, const std::string& source, const std::vector<std::string>& overrides,
+                         const std::vector<SectionReader>& sections) {
   toml::table root = parse_toml(text, source);
   for (const auto& o : overrides) apply_override(root, o);
 
@@ -472,8 +474,20 @@ sim::Scenario parse_scenario(std::string_view text, const std::string& source,
   sc.wind = read_wind(r.table("wind", true), sc.run.duration_s, duration_at);
   sc.current = read_current(r.table("current"));
   sc.controller = read_controller(r.table("controller", true), sc.boat);
+  for (const char* extra : kExtraSections) r.mark_read({extra});
   r.reject_unknown();
+  for (const auto& s : sections) {
+    TomlReader section = r.table(s.name);
+    s.read(section, sc);
+  }
   return sc;
+}
+
+}  // namespace
+
+sim::Scenario parse_scenario(std::string_view text, const std::string& source,
+                             const std::vector<std::string>& overrides) {
+  return parse_with(text, source, overrides, {});
 }
 
 core::AnyParams load_boat_preset(const std::string& name, const std::string& model) {
@@ -504,20 +518,25 @@ std::vector<std::string> builtin_scenarios() {
 }
 
 sim::Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  return load_scenario(path, overrides, {});
+}
+
+sim::Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides,
+                            const std::vector<SectionReader>& sections) {
   if (std::filesystem::is_directory(path))
     throw core::InputError(path + ": is a folder, not a scenario file");
   if (std::filesystem::exists(path)) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw core::InputError(path + ": cannot be read");
     const std::string text = read_bounded(in, path);
-    return parse_scenario(text, path, overrides);
+    return parse_with(text, path, overrides, sections);
   }
   const std::string name = path.ends_with(".toml") ? path.substr(0, path.size() - 5) : path;
   const std::string builtin = std::string(kScenarioDir) + name + ".toml";
   if (path.find('/') == std::string::npos) {
     for (const auto& f : core::embedded_files())
       if (f.path == builtin) {
-        sim::Scenario sc = parse_scenario(f.content, "built-in:" + name, overrides);
+        sim::Scenario sc = parse_with(f.content, "built-in:" + name, overrides, sections);
         sc.name = name;
         return sc;
       }

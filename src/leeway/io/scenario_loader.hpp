@@ -1,10 +1,12 @@
 #pragma once
 // Scenario files (TOML) to validated sim::Scenario, with --set key=value overrides.
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "leeway/core/param_reader.hpp"
 #include "leeway/sim/scenario.hpp"
 
 namespace leeway::io {
@@ -18,6 +20,18 @@ sim::Scenario load_scenario(const std::string& path, const std::vector<std::stri
 // Parses scenario text; `source` names it in messages.
 sim::Scenario parse_scenario(std::string_view text, const std::string& source,
                              const std::vector<std::string>& overrides = {});
+
+// Sections of a scenario outside the physics, read by the part of Leeway that uses them ([geo]
+// and [live] by `leeway live`). The loaders above accept these tables unread; given a reader
+// here, each is read (an empty table when absent) after the rest of the scenario, with the same
+// messages (file, line, key, value, range).
+inline constexpr const char* kExtraSections[] = {"geo", "live"};
+struct SectionReader {
+  std::string name;  // one of kExtraSections
+  std::function<void(core::ParamReader& section, const sim::Scenario& scenario)> read;
+};
+sim::Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides,
+                            const std::vector<SectionReader>& sections);
 
 // The parameters of a boat preset (data/boats/NAME.toml, or a .toml file) for the registered
 // boat model `model` ("wille4dof", "melin3dof", ...), validated.

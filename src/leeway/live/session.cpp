@@ -1,0 +1,127 @@
+#include "leeway/live/session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include <fmt/format.h>
+
+namespace leeway::live {
+
+LiveSession::LiveSession(sim::Simulator& sim, const LiveSettings& s, const geo::GeoSettings& g, std::uint64_t seed)
+    : sim_(sim), s_(s), g_(g), tcp_(s.bind, s.tcp_port),
+      instruments_(s, g, seed, sim.settings().control_dt_s), helm_(s) {
+  if (s.command_udp_port >= 0) commands_ = std::make_unique<UdpReceiver>(s.bind, s.command_udp_port);
+  if (!s.udp_host.empty()) udp_out_ = std::make_unique<UdpSender>(s.udp_host, s.udp_port);
+}
+
+LiveSession::~LiveSession() = default;
+
+std::optional<int> LiveSession::command_udp_port() const {
+  if (!commands_) return std::nullopt;
+  return commands_->port();
+}
+
+std::string LiveSession::udp_destination() const { return udp_out_ ? udp_out_->destination() : std::string(); }
+
+void LiveSession::wait_and_service(Pacer::Clock::time_point until, const std::atomic<bool>* stop,
+                                   std::vector<IncomingLine>& in, LogLines& log) {
+  // At least one look at the sockets per step; then sleep in poll() until the step is due, waking
+  // for traffic and at least every 100 ms to see the stop flag.
+  for (int round = 0;; ++round) {
+    const auto now = Pacer::Clock::now();
+    long long wait_ms = 0;
+    if (until > now)
+      wait_ms = std::chrono::duration_cast<std::chrono::milliseconds>(until - now).count();
+    if (round > 0 && until <= now) return;
+    fds_.clear();
+    tcp_.collect(fds_);
+    if (commands_) commands_->collect(fds_);
+    // Sub-millisecond remainders are slept after poll, so that steps are not a millisecond late.
+    const int ms = static_cast<int>(std::min<long long>(wait_ms, 100));
+    const int ready = ::poll(fds_.data(), fds_.size(), ms);
+    if (ready > 0) {
+      tcp_.service(fds_, in, log);
+      if (commands_) commands_->service(fds_, in, log);
+    }
+    if (stop && stop->load(std::memory_order_relaxed)) return;
+    if (ms == wait_ms && ready <= 0) {
+      if (until > Pacer::Clock::now()) std::this_thread::sleep_until(until);
+      return;
+    }
+    if (round > 100000) return;  // bounded whatever the clock does
+  }
+}
+
+LiveReport LiveSession::run(const std::atomic<bool>* stop, const std::function<void(const std::string&)>& log) {
+  LiveReport rep;
+  const double dt = sim_.settings().control_dt_s;
+  const double t0 = sim_.time();
+  Pacer pacer(s_.speed, t0, s_.max_lag_s);
+  std::array<long, kSentenceCount> emitted{};  // n: kind k is next due at t0 + n / rate
+  std::vector<IncomingLine> in;
+  LogLines net_log;
+  std::string batch, line;
+  const auto say = [&](const std::string& text) { log(fmt::format("[t = {:.1f} s] {}", sim_.time(), text)); };
+
+  while (!sim_.done()) {
+    if (stop && stop->load(std::memory_order_relaxed)) {
+      rep.interrupted = true;
+      break;
+    }
+    const double t = sim_.time();
+    in.clear();
+    net_log.clear();
+    wait_and_service(pacer.due(t), stop, in, net_log);
+    if (const std::string m = pacer.arrived(t, Pacer::Clock::now()); !m.empty()) say(m);
+    for (const auto& l : net_log) say(l);
+    rep.max_clients = std::max(rep.max_clients, tcp_.clients());
+    for (const auto& l : in) say(helm_.take(l.from, l.text, t, sim_.command()));
+
+    // The instruments at t, the sentences due at t.
+    const Readings& r = instruments_.update(sim_.observation());
+    batch.clear();
+    for (Sentence k : kAllSentences) {
+      const auto i = static_cast<std::size_t>(k);
+      const double rate = s_.rate_hz[i];
+      if (rate <= 0.0) continue;
+      if (t + 1e-9 * std::max(1.0, std::abs(t)) < t0 + static_cast<double>(emitted[i]) / rate) continue;
+      // Due: sent, and the next one is the first multiple of the period after t.
+      emitted[i] = static_cast<long>(std::floor((t - t0) * rate + 1e-6)) + 1;
+      std::string sentence = build(k, r);
+      if (sentence.empty()) continue;
+      ++rep.sent[i];
+      if (udp_out_) udp_out_->send(sentence);
+      batch += sentence;
+    }
+    if (!batch.empty()) {
+      net_log.clear();
+      tcp_.broadcast(batch, net_log);
+      for (const auto& l : net_log) say(l);
+    }
+
+    line.clear();
+    const auto cmd = helm_.command(sim_.observation(), t, dt, line);
+    if (!line.empty()) say(line);
+    if (cmd) sim_.step(*cmd);
+    else if (sim_.has_controller()) sim_.step();
+    else sim_.step(sim_.command());
+  }
+  if (sim_.status() == sim::Status::kFailed) say(fmt::format("the run failed: {}", sim_.failure()));
+  const auto end = Pacer::Clock::now();
+  if (const std::string m = pacer.finish(end); !m.empty()) say(m);
+  rep.wall_s = pacer.wall_s(end);
+  rep.simulated_s = sim_.time() - t0;
+  rep.lag_minutes = pacer.minutes();
+  rep.mean_lag_s = pacer.mean_s();
+  rep.worst_lag_s = pacer.worst_s();
+  rep.slipped_s = pacer.slipped_s();
+  rep.tcp_bytes = tcp_.bytes_sent();
+  rep.commands_accepted = helm_.accepted();
+  rep.commands_refused = helm_.refused();
+  rep.watchdog_trips = helm_.watchdog_trips();
+  rep.udp_failures = udp_out_ ? udp_out_->failures() : 0;
+  return rep;
+}
+
+}  // namespace leeway::live
