@@ -41,8 +41,16 @@ LatLon LocalFrame::to_geodetic(double north_m, double east_m) const {
 }
 
 NorthEast LocalFrame::to_local(double lat_deg, double lon_deg) const {
-  double x = 0.0, y = 0.0, z = 0.0;
-  impl_->lc.Forward(lat_deg, lon_deg, 0.0, x, y, z);
+  // The inverse of to_geodetic: the point of the plane whose normal to the ellipsoid goes through
+  // (lat, lon). It lies at the height h above the ellipsoid that to_geodetic drops, so a few fixed
+  // point steps find it (h is quadratic in the distance: each step gains ~d^2 / R^2, 1e-5 at 20 km).
+  double x = 0.0, y = 0.0, z = 0.0, h = 0.0;
+  impl_->lc.Forward(lat_deg, lon_deg, h, x, y, z);
+  for (int i = 0; i < 4; ++i) {
+    double lat = 0.0, lon = 0.0;
+    impl_->lc.Reverse(x, y, 0.0, lat, lon, h);
+    impl_->lc.Forward(lat_deg, lon_deg, h, x, y, z);
+  }
   return {y, x};
 }
 
