@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <thread>
 
 #include <fmt/format.h>
@@ -62,6 +63,8 @@ LiveReport LiveSession::run(const std::atomic<bool>* stop, const std::function<v
   std::vector<IncomingLine> in;
   LogLines net_log;
   std::string batch, line;
+  constexpr long kLoggedRefusals = 10;
+  std::map<std::string, long> refusals_by_source;
   const auto say = [&](const std::string& text) { log(fmt::format("[t = {:.1f} s] {}", sim_.time(), text)); };
 
   while (!sim_.done()) {
@@ -76,7 +79,20 @@ LiveReport LiveSession::run(const std::atomic<bool>* stop, const std::function<v
     if (const std::string m = pacer.arrived(t, Pacer::Clock::now()); !m.empty()) say(m);
     for (const auto& l : net_log) say(l);
     rep.max_clients = std::max(rep.max_clients, tcp_.clients());
-    for (const auto& l : in) say(helm_.take(l.from, l.text, t, sim_.command()));
+    for (const auto& l : in) {
+      const long refused_before = helm_.refused();
+      const std::string result = helm_.take(l.from, l.text, t, sim_.command());
+      if (helm_.refused() == refused_before) {
+        say(result);
+        continue;
+      }
+      // Refusals are logged, but a chatty source (gpsd probes a new device with proprietary
+      // sentences and binary) only up to kLoggedRefusals times; the rest are counted.
+      const long n = ++refusals_by_source[l.from];
+      if (n <= kLoggedRefusals) say(result);
+      if (n == kLoggedRefusals)
+        say(fmt::format("{}: {} lines refused; further refusals from it are counted, not logged", l.from, n));
+    }
 
     // The instruments at t, the sentences due at t.
     const Readings& r = instruments_.update(sim_.observation());
