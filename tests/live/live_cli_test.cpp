@@ -78,9 +78,19 @@ magnetic_variation_deg = 2.0
 watchdog_s = )" + std::to_string(watchdog_s) + "\n";
 }
 
-bool have(const char* program) {
-  return std::system((std::string("command -v ") + program + " >/dev/null 2>&1").c_str()) == 0;
+// The program's path: on PATH, or in /usr/sbin or /sbin (gpsd's home, not on every user's PATH);
+// empty when absent.
+std::string find_program(const std::string& name) {
+  if (const char* path = std::getenv("PATH")) {
+    std::stringstream dirs(path);
+    for (std::string d; std::getline(dirs, d, ':');)
+      if (!d.empty() && ::access((d + "/" + name).c_str(), X_OK) == 0) return d + "/" + name;
+  }
+  for (const char* d : {"/usr/sbin/", "/sbin/", "/usr/bin/"})
+    if (::access((d + name).c_str(), X_OK) == 0) return d + name;
+  return {};
 }
+bool have(const char* program) { return !find_program(program).empty(); }
 
 // .ci/run sets LEEWAY_REQUIRE_GPSD=1: there a missing gpsd fails the test instead of skipping it.
 bool gpsd_required() {
@@ -298,11 +308,11 @@ TEST(LiveCli, GpsdReportsFixesMatchingTheTrajectory) {
   ASSERT_GT(l.tcp_port, 0) << l.child->out() << l.child->err();
   // gpsd reads Leeway's stream as a TCP device; gpspipe reads gpsd.
   const int gpsd_port = free_port();
-  Child gpsd({"gpsd", "-N", "-n", "-S", std::to_string(gpsd_port), "-F", (dir.path() / "gpsd.sock").string(),
+  Child gpsd({find_program("gpsd"), "-N", "-n", "-S", std::to_string(gpsd_port), "-F", (dir.path() / "gpsd.sock").string(),
               "tcp://127.0.0.1:" + std::to_string(l.tcp_port)},
              dir.path(), "gpsd");
   std::this_thread::sleep_for(500ms);
-  Child pipe({"timeout", "60", "gpspipe", "-w", "-n", "400", "127.0.0.1:" + std::to_string(gpsd_port)}, dir.path(),
+  Child pipe({"timeout", "60", find_program("gpspipe"), "-w", "-n", "400", "127.0.0.1:" + std::to_string(gpsd_port)}, dir.path(),
              "gpspipe");
   // gpspipe ends by itself after 400 reports (about 3 s at 20 x: 20 fixes and 100 headings a second).
   const auto give_up = Clock::now() + 70s;
@@ -362,7 +372,7 @@ TEST(LiveCli, GpsdecodeAcceptsEverySentenceType) {
   const std::string whole = stream.substr(0, last + 2);
   const std::string input = dir.write("stream.nmea", whole);
   const std::string log = (dir.path() / "gpsdecode.log").string();
-  ASSERT_EQ(std::system(("gpsdecode -D 6 < " + input + " > /dev/null 2> " + log).c_str()), 0);
+  ASSERT_EQ(std::system((find_program("gpsdecode") + " -D 6 < " + input + " > /dev/null 2> " + log).c_str()), 0);
   const std::string decoded = slurp(log);
   std::map<std::string, int> sent, taken;
   for (const auto& s : lines_of(whole)) ++sent[s.substr(3, 3)];
@@ -434,6 +444,44 @@ TEST(LiveCli, AChartPlotterSteersOverTcpWithApb) {
   const auto rows = stop_and_check(l, dir);
   ASSERT_FALSE(rows.empty());
   EXPECT_NEAR(rows.back().at("heading_deg"), 92.0, 3.0) << l.child->out();
+}
+
+TEST(LiveCli, SendsNmeaOverUdpToTheGivenAddress) {
+  leeway::testing::TempDir dir;
+  // A UDP socket of the test's, on a free port, as the destination.
+  const int rx = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(rx, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  socklen_t len = sizeof a;
+  ::getsockname(rx, reinterpret_cast<sockaddr*>(&a), &len);
+  const std::string path = dir.write("live.toml", scenario() + "udp_host = \"127.0.0.1\"\nudp_port = " +
+                                                      std::to_string(ntohs(a.sin_port)) + "\n");
+  Child child({LEEWAY_BINARY, "live", path, "--out", (dir.path() / "out").string(), "--speed", "20"}, dir.path(),
+              "leeway");
+  std::string got;
+  int datagrams = 0;
+  for (auto until = Clock::now() + 60s; Clock::now() < until && datagrams < 100;) {
+    pollfd p{rx, POLLIN, 0};
+    if (::poll(&p, 1, 100) <= 0) continue;
+    char buf[2048];
+    const ssize_t n = ::recv(rx, buf, sizeof buf, 0);
+    if (n <= 0) continue;
+    ++datagrams;
+    const std::string d(buf, static_cast<std::size_t>(n));
+    // One sentence per datagram, whole, with its checksum.
+    std::string why;
+    EXPECT_TRUE(d.ends_with("\r\n") && std::count(d.begin(), d.end(), '$') == 1) << d;
+    EXPECT_TRUE(leeway::live::parse_sentence(d, why)) << d << ": " << why;
+    got += d;
+  }
+  ::close(rx);
+  EXPECT_EQ(child.stop(SIGINT), 130);
+  EXPECT_EQ(datagrams, 100) << child.out() << child.err();
+  EXPECT_NE(got.find("$GPRMC,"), std::string::npos);
+  EXPECT_NE(child.out().find("NMEA 0183 by udp to 127.0.0.1:" + std::to_string(ntohs(a.sin_port))), std::string::npos)
+      << child.out();
 }
 
 TEST(LiveCli, SigintEndsALiveRunWithCompleteFiles) {
