@@ -51,6 +51,7 @@ nlohmann::ordered_json report_json(const live::LiveReport& r, const live::LiveSe
   j["sentences_sent"] = sent;
   j["tcp_bytes_sent"] = r.tcp_bytes;
   j["most_tcp_clients"] = r.max_clients;
+  if (s.sitl_port >= 0) j["sitl_frames"] = r.sitl_frames;
   j["commands"] = {{"accepted", r.commands_accepted}, {"refused", r.commands_refused},
                    {"watchdog_trips", r.watchdog_trips}};
   return j;
@@ -99,10 +100,14 @@ int live_command(const LiveOptions& o, const std::atomic<bool>& stop) {
                                    session->tcp_port());
   if (const auto p = session->command_udp_port()) served += fmt::format(", helm commands on udp://{}:{}", live_settings.bind, *p);
   if (const auto d = session->udp_destination(); !d.empty()) served += ", NMEA 0183 by udp to " + d;
+  if (const auto p = session->sitl_port())
+    served += fmt::format(", ArduPilot SITL JSON physics on udp://{}:{} (lockstep: ArduPilot sets the pace)",
+                          live_settings.bind, *p);
   fmt::print("leeway live: {} ({}), seed {}, from {} at {:.5f} {:.5f}; {}; {}; Ctrl-C stops and writes {}\n", sc.name,
              sc.source, sc.seed, geo::iso_utc(geo_settings.start_epoch_s), geo_settings.origin_lat_deg,
              geo_settings.origin_lon_deg, served,
-             live_settings.speed > 0.0 ? fmt::format("{:g} x real time", live_settings.speed)
+             live_settings.sitl_port >= 0 ? std::string("paced by ArduPilot")
+             : live_settings.speed > 0.0 ? fmt::format("{:g} x real time", live_settings.speed)
                                        : std::string("as fast as possible"),
              o.out_dir);
   std::fflush(stdout);

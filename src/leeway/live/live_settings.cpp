@@ -61,6 +61,9 @@ LiveSettings read_live_settings(core::ParamReader& r, double control_dt_s) {
   s.heading_kd_s = r.number("heading_kd_s", 0.0, 100.0, "s", 1.0);
   s.heading_sail_rad = r.degrees("heading_sail_deg", 0.0, 90.0, 30.0);
   s.max_lag_s = r.number("max_lag_s", 0.001, 60.0, "s", 1.0);
+  s.sitl_port = port(r, "sitl_port", -1, -1);
+  s.sitl_rudder_channel = static_cast<int>(r.integer("sitl_rudder_channel", 1, 32, 1));
+  s.sitl_sail_channel = static_cast<int>(r.integer("sitl_sail_channel", 1, 32, 4));
 
   s.rate_hz = default_rates();
   const double max_rate = 1.0 / control_dt_s;

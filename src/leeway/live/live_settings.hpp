@@ -45,6 +45,9 @@ struct LiveSettings {
   std::array<double, kSentenceCount> rate_hz{};  // per Sentence; 0: not sent
   InstrumentError gps, compass, wind, wind_speed, log, attitude, rudder;
   double max_lag_s = 1.0;            // behind real time by more than this: the run says it cannot keep up
+  int sitl_port = -1;                // ArduPilot SITL JSON physics on this UDP port (9002); -1: off
+  int sitl_rudder_channel = 1;       // servo channels (1-based) of the steering and the main sail
+  int sitl_sail_channel = 4;
 };
 
 // The defaults of rate_hz: 1 Hz for position, motion, wind and speed, 5 Hz heading, 2 Hz heel and

@@ -14,6 +14,37 @@ LiveSession::LiveSession(sim::Simulator& sim, const LiveSettings& s, const geo::
       instruments_(s, g, seed, sim.settings().control_dt_s), helm_(s) {
   if (s.command_udp_port >= 0) commands_ = std::make_unique<UdpReceiver>(s.bind, s.command_udp_port);
   if (!s.udp_host.empty()) udp_out_ = std::make_unique<UdpSender>(s.udp_host, s.udp_port);
+  if (s.sitl_port >= 0) sitl_ = std::make_unique<UdpResponder>(s.bind, s.sitl_port);
+}
+
+std::optional<int> LiveSession::sitl_port() const {
+  if (!sitl_) return std::nullopt;
+  return sitl_->port();
+}
+
+bool LiveSession::wait_for_servo_frame(const std::atomic<bool>* stop, std::vector<IncomingLine>& in, LogLines& log,
+                                       ServoFrame& frame) {
+  std::vector<unsigned char> data;
+  std::string from, why;
+  // Until ArduPilot sends (it paces the lockstep), waking every 100 ms for the stop flag.
+  while (!(stop && stop->load(std::memory_order_relaxed))) {
+    fds_.clear();
+    tcp_.collect(fds_);
+    if (commands_) commands_->collect(fds_);
+    sitl_->collect(fds_);
+    if (::poll(fds_.data(), fds_.size(), 100) <= 0) continue;
+    tcp_.service(fds_, in, log);
+    if (commands_) commands_->service(fds_, in, log);
+    for (int round = 0; round < 64 && sitl_->receive(data, from); ++round) {
+      if (const auto f = parse_servo_frame(data.data(), data.size(), why)) {
+        frame = *f;
+        return true;
+      }
+      log.push_back(fmt::format("{}: packet refused: {}", from, why));
+    }
+    if (!in.empty()) return false;  // command lines to log (refused in lockstep) before waiting on
+  }
+  return false;
 }
 
 LiveSession::~LiveSession() = default;
@@ -65,6 +96,13 @@ LiveReport LiveSession::run(const std::atomic<bool>* stop, const std::function<v
   std::string batch, line;
   constexpr long kLoggedRefusals = 10;
   std::map<std::string, long> refusals_by_source;
+  bool have_frame = false;
+  std::uint32_t last_frame = 0;
+  SitlMapping sitl_map;
+  sitl_map.rudder_channel = s_.sitl_rudder_channel;
+  sitl_map.sail_channel = s_.sitl_sail_channel;
+  sitl_map.max_rudder_rad = s_.max_rudder_rad;
+  sitl_map.max_sail_rad = s_.max_sail_rad;
   const auto say = [&](const std::string& text) { log(fmt::format("[t = {:.1f} s] {}", sim_.time(), text)); };
 
   while (!sim_.done()) {
@@ -75,9 +113,38 @@ LiveReport LiveSession::run(const std::atomic<bool>* stop, const std::function<v
     const double t = sim_.time();
     in.clear();
     net_log.clear();
-    wait_and_service(pacer.due(t), stop, in, net_log);
-    if (const std::string m = pacer.arrived(t, Pacer::Clock::now()); !m.empty()) say(m);
-    for (const auto& l : net_log) say(l);
+    std::optional<boat::Command> sitl_command;
+    if (sitl_) {
+      // Lockstep with ArduPilot: one control step per servo frame, the state as the reply.
+      ServoFrame f;
+      const bool got = wait_for_servo_frame(stop, in, net_log, f);
+      for (const auto& l : net_log) say(l);
+      for (const auto& l : in) say(fmt::format("{}: ignored: the helm is ArduPilot's (live.sitl_port)", l.from));
+      if (!got) continue;
+      if (have_frame && f.frame_count == last_frame) {  // a resend: the same state again, no step
+        sitl_->reply(sitl_state_json(sim_.observation()));
+        continue;
+      }
+      if (!have_frame && f.frame_rate_hz > 0 && std::abs(1.0 / f.frame_rate_hz - dt) > 1e-9)
+        say(fmt::format("SITL runs at {} Hz; Leeway steps run.control_dt_s = {:g} s per frame (set SIM_RATE_HZ = "
+                        "{:g} for ArduPilot's clock to match)", f.frame_rate_hz, dt, 1.0 / dt));
+      if (!have_frame) say(fmt::format("SITL connected: lockstep, {} servo channels", f.pwm_us.size()));
+      if (have_frame && f.frame_count < last_frame)
+        say(fmt::format("SITL restarted (frame {} after {}); the run goes on", f.frame_count, last_frame));
+      have_frame = true;
+      last_frame = f.frame_count;
+      std::string why;
+      sitl_command = command_from_servos(f, sitl_map, sim_.observation(), why);
+      if (!sitl_command) {
+        say("servo frame refused: " + why + "; the command in force holds");
+        sitl_command = sim_.command();
+      }
+      in.clear();
+    } else {
+      wait_and_service(pacer.due(t), stop, in, net_log);
+      if (const std::string m = pacer.arrived(t, Pacer::Clock::now()); !m.empty()) say(m);
+      for (const auto& l : net_log) say(l);
+    }
     rep.max_clients = std::max(rep.max_clients, tcp_.clients());
     for (const auto& l : in) {
       const long refused_before = helm_.refused();
@@ -116,6 +183,12 @@ LiveReport LiveSession::run(const std::atomic<bool>* stop, const std::function<v
       for (const auto& l : net_log) say(l);
     }
 
+    if (sitl_command) {
+      sim_.step(*sitl_command);
+      sitl_->reply(sitl_state_json(sim_.observation()));
+      ++rep.sitl_frames;
+      continue;
+    }
     line.clear();
     const auto cmd = helm_.command(sim_.observation(), t, dt, line);
     if (!line.empty()) say(line);

@@ -18,6 +18,7 @@
 #include "leeway/live/instruments.hpp"
 #include "leeway/live/live_settings.hpp"
 #include "leeway/live/pacer.hpp"
+#include "leeway/live/sitl_json.hpp"
 #include "leeway/live/sockets.hpp"
 #include "leeway/sim/simulator.hpp"
 
@@ -34,6 +35,7 @@ struct LiveReport {
   std::size_t max_clients = 0;
   long commands_accepted = 0, commands_refused = 0, watchdog_trips = 0;
   std::size_t udp_failures = 0;
+  long sitl_frames = 0;                      // SITL servo frames stepped (lockstep mode)
 };
 
 class LiveSession {
@@ -45,6 +47,7 @@ class LiveSession {
   int tcp_port() const { return tcp_.port(); }
   std::optional<int> command_udp_port() const;
   std::string udp_destination() const;  // "" without UDP output
+  std::optional<int> sitl_port() const;    // ArduPilot SITL's JSON physics port, when on
 
   // Every log line goes to `log` (prefixed with the simulated time by the session).
   LiveReport run(const std::atomic<bool>* stop, const std::function<void(const std::string&)>& log);
@@ -52,6 +55,9 @@ class LiveSession {
  private:
   void wait_and_service(Pacer::Clock::time_point until, const std::atomic<bool>* stop,
                         std::vector<IncomingLine>& in, LogLines& log);
+  // SITL lockstep: serves the sockets until a servo frame arrives (true) or the stop flag is set.
+  bool wait_for_servo_frame(const std::atomic<bool>* stop, std::vector<IncomingLine>& in, LogLines& log,
+                            ServoFrame& frame);
 
   sim::Simulator& sim_;
   LiveSettings s_;
@@ -59,6 +65,7 @@ class LiveSession {
   TcpServer tcp_;
   std::unique_ptr<UdpReceiver> commands_;
   std::unique_ptr<UdpSender> udp_out_;
+  std::unique_ptr<UdpResponder> sitl_;
   Instruments instruments_;
   Helm helm_;
   std::vector<pollfd> fds_;

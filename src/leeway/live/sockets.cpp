@@ -225,4 +225,45 @@ void UdpReceiver::service(const std::vector<pollfd>& fds, std::vector<IncomingLi
   }
 }
 
+UdpResponder::UdpResponder(const std::string& bind, int port) {
+  const sockaddr_in a = ipv4(bind, port, "live.bind");
+  fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd_ < 0) throw std::runtime_error(fmt::format("socket(): {}", std::strerror(errno)));
+  if (::bind(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0) {
+    const std::string why = std::strerror(errno);
+    ::close(fd_);
+    throw std::runtime_error(fmt::format("cannot listen on udp {}:{} ({})", bind, port, why));
+  }
+  set_nonblocking(fd_);
+  port_ = bound_port(fd_);
+  static_assert(sizeof(peer_) >= sizeof(sockaddr_in));
+}
+
+UdpResponder::~UdpResponder() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void UdpResponder::collect(std::vector<pollfd>& fds) {
+  index_ = fds.size();
+  fds.push_back({fd_, POLLIN, 0});
+}
+
+bool UdpResponder::receive(std::vector<unsigned char>& data, std::string& from) {
+  data.resize(2048);
+  sockaddr_in a{};
+  socklen_t len = sizeof a;
+  const ssize_t n = ::recvfrom(fd_, data.data(), data.size(), 0, reinterpret_cast<sockaddr*>(&a), &len);
+  if (n < 0) return false;
+  data.resize(static_cast<std::size_t>(n));
+  std::memcpy(peer_, &a, sizeof a);
+  have_peer_ = true;
+  from = "sitl " + peer_name(a);
+  return true;
+}
+
+void UdpResponder::reply(std::string_view data) {
+  if (!have_peer_) return;
+  ::sendto(fd_, data.data(), data.size(), MSG_NOSIGNAL, reinterpret_cast<const sockaddr*>(peer_), sizeof(sockaddr_in));
+}
+
 }  // namespace leeway::live

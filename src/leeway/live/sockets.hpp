@@ -100,4 +100,26 @@ class UdpReceiver {
   std::size_t index_ = 0;
 };
 
+// A UDP socket that answers whoever sent it the last datagram (ArduPilot SITL's JSON link).
+class UdpResponder {
+ public:
+  UdpResponder(const std::string& bind, int port);
+  ~UdpResponder();
+  UdpResponder(const UdpResponder&) = delete;
+  UdpResponder& operator=(const UdpResponder&) = delete;
+  int port() const { return port_; }
+  void collect(std::vector<pollfd>& fds);
+  bool readable(const std::vector<pollfd>& fds) const { return (fds[index_].revents & POLLIN) != 0; }
+  // The next datagram (false when none waits); its sender becomes the one reply() answers.
+  bool receive(std::vector<unsigned char>& data, std::string& from);
+  void reply(std::string_view data);
+
+ private:
+  int fd_ = -1;
+  int port_ = 0;
+  std::size_t index_ = 0;
+  bool have_peer_ = false;
+  unsigned char peer_[16] = {};  // a sockaddr_in
+};
+
 }  // namespace leeway::live
