@@ -484,6 +484,32 @@ TEST(LiveCli, SendsNmeaOverUdpToTheGivenAddress) {
       << child.out();
 }
 
+TEST(LiveCli, BadSettingsAndABusyPortAreBadInput) {
+  leeway::testing::TempDir dir;
+  const std::string path = dir.write("live.toml", scenario());
+  {
+    Child c({LEEWAY_BINARY, "live", path, "--set", "live.rates.gga_hz=50"}, dir.path(), "bad");
+    EXPECT_EQ(c.stop(0), 2);  // signal 0: only waits
+    EXPECT_NE(c.err().find("live.rates.gga_hz = 50 is outside the allowed range [0, 10] Hz"), std::string::npos)
+        << c.err();
+  }
+  // A port another program holds: refused before the run starts, naming it.
+  const int busy = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(busy, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  ASSERT_EQ(::listen(busy, 1), 0);
+  socklen_t len = sizeof a;
+  ::getsockname(busy, reinterpret_cast<sockaddr*>(&a), &len);
+  const std::string port = std::to_string(ntohs(a.sin_port));
+  Child c({LEEWAY_BINARY, "live", path, "--set", "live.tcp_port=" + port, "--out", (dir.path() / "o").string()},
+          dir.path(), "busy");
+  EXPECT_EQ(c.stop(0), 2);
+  ::close(busy);
+  EXPECT_NE(c.err().find("cannot listen on tcp 127.0.0.1:" + port), std::string::npos) << c.err();
+}
+
 TEST(LiveCli, SigintEndsALiveRunWithCompleteFiles) {
   leeway::testing::TempDir dir;
   Live l = start_live(dir, 20.0);
