@@ -37,11 +37,14 @@ TEST(Pacer, SlipsAndSaysSoWhenItFallsBehind) {
   Pacer p(2.0, 0.0, 0.5);
   const auto base = p.due(0.0);
   p.arrived(0.0, base);
-  p.arrived(1.0, p.due(1.0) + 2s);  // 2 s late, more than 0.5 s
+  const std::string now = p.arrived(1.0, p.due(1.0) + 2s);  // 2 s late, more than 0.5 s
+  EXPECT_NE(now.find("cannot keep up: 2.000 s behind"), std::string::npos) << now;  // said at once
+  EXPECT_EQ(p.arrived(1.5, p.due(1.5) + 1s), "");  // and once a minute, not every step
   EXPECT_FALSE(p.kept_up());
-  EXPECT_NEAR(p.slipped_s(), 2.0, 1e-9);
-  // The time base moved: the next step is due 0.5 s (1 s simulated at 2 x) after the late one.
-  EXPECT_EQ(p.due(2.0) - (base + 500ms + 2s), 500ms);
+  EXPECT_NEAR(p.slipped_s(), 3.0, 1e-9);
+  // The time base moved by both slips: step 2.0 is due 0.25 s (0.5 s simulated at 2 x) after the
+  // second late one.
+  EXPECT_EQ(p.due(2.0) - (base + 750ms + 3s), 250ms);
   const std::string line = p.finish(base + 3s);
   EXPECT_NE(line.find("CANNOT KEEP UP"), std::string::npos) << line;
 }

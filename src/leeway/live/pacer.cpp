@@ -45,7 +45,11 @@ std::string Pacer::arrived(double t_s, Clock::time_point now) {
   sum_ += lag;
   worst_ = std::max(worst_, lag);
   if (lag > max_lag_) {
-    // Slip: this step becomes on time, and the ones after it are due from here.
+    // Slip: this step becomes on time, and the ones after it are due from here. Said at once the
+    // first time in a minute, and in the minute's line.
+    if (current_.slipped_s == 0.0)
+      line += fmt::format("{}cannot keep up: {:.3f} s behind real time x {:g} (more than live.max_lag_s = {:g} s); "
+                          "slipping", line.empty() ? "" : "\n", lag, speed_, max_lag_);
     base_ += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(lag));
     current_.slipped_s += lag;
     slipped_ += lag;

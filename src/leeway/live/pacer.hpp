@@ -27,8 +27,9 @@ class Pacer {
   bool paced() const { return speed_ > 0.0; }
   // When simulated time t_s is due.
   Clock::time_point due(double t_s) const;
-  // The step of t_s ran its control at `now`: records the lag, slips past a late one. Returns a
-  // log line when a minute closed (its statistics, and whether the loop kept up), else "".
+  // The step of t_s ran its control at `now`: records the lag, slips past a late one. Returns
+  // log lines ('\n' between two): a minute that closed (its statistics, and whether the loop kept
+  // up), the first slip of a minute; else "".
   std::string arrived(double t_s, Clock::time_point now);
   // Closes the last, partial minute (its log line, or "").
   std::string finish(Clock::time_point now);

@@ -142,7 +142,11 @@ LiveReport LiveSession::run(const std::atomic<bool>* stop, const std::function<v
       in.clear();
     } else {
       wait_and_service(pacer.due(t), stop, in, net_log);
-      if (const std::string m = pacer.arrived(t, Pacer::Clock::now()); !m.empty()) say(m);
+      if (const std::string m = pacer.arrived(t, Pacer::Clock::now()); !m.empty()) {
+        std::size_t from = 0;
+        for (std::size_t nl; (nl = m.find('\n', from)) != std::string::npos; from = nl + 1) say(m.substr(from, nl - from));
+        say(m.substr(from));
+      }
       for (const auto& l : net_log) say(l);
     }
     rep.max_clients = std::max(rep.max_clients, tcp_.clients());
