@@ -159,6 +159,16 @@ py::dict forces_to_python(const boat::ForceBreakdown& f) {
 
 // --- A controller written in Python ---------------------------------------------------------------
 
+double command_number(const py::handle& h, const char* what) {
+  try {
+    if (py::isinstance<py::str>(h) || py::isinstance<py::bytes>(h)) throw py::cast_error();
+    return h.cast<double>();
+  } catch (const py::cast_error&) {
+    throw py::value_error(fmt::format("the controller returned {} = {}: give a number (rad)", what,
+                                      py::repr(h).cast<std::string>()));
+  }
+}
+
 boat::Command to_command(const py::object& r) {
   double rudder = 0, sail = 0;
   if (py::isinstance<boat::Command>(r)) {
@@ -169,15 +179,15 @@ boat::Command to_command(const py::object& r) {
     const auto d = r.cast<py::dict>();
     if (!d.contains("rudder") || !d.contains("sail") || d.size() != 2)
       throw py::value_error("the controller returned a dict: it must have exactly the keys 'rudder' and 'sail' (rad)");
-    rudder = d["rudder"].cast<double>();
-    sail = d["sail"].cast<double>();
+    rudder = command_number(d["rudder"], "rudder");
+    sail = command_number(d["sail"], "sail");
   } else {
-    const auto seq = py::reinterpret_borrow<py::sequence>(r);
-    if (!py::isinstance<py::sequence>(r) || py::len(seq) != 2)
+    if (!py::isinstance<py::sequence>(r) || py::isinstance<py::str>(r) || py::len(r) != 2)
       throw py::value_error(fmt::format("the controller returned {}: give (rudder, sail) in rad, a dict or a "
                                         "leeway.Command", py::repr(r).cast<std::string>()));
-    rudder = seq[0].cast<double>();
-    sail = seq[1].cast<double>();
+    const auto seq = py::reinterpret_borrow<py::sequence>(r);
+    rudder = command_number(seq[0], "rudder");
+    sail = command_number(seq[1], "sail");
   }
   if (!std::isfinite(rudder) || !std::isfinite(sail))
     throw py::value_error(fmt::format("the controller returned rudder = {}, sail = {}: commands must be finite (rad)",

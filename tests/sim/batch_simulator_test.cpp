@@ -40,6 +40,9 @@ model = "norsok"
 speed_10m_mps = 6.0
 from_deg = 270.0
 gusts = true
+[controller]
+type = "open_loop"
+sail_deg = 30.0
 )";
 
 // A short scenario with gusts on either boat, so the seed matters.
@@ -111,7 +114,10 @@ TEST(BatchSimulator, BoatKIsTheSingleRunOfItsSeed3Dof) { expect_batch_equals_sin
 
 TEST(BatchSimulator, BuiltInControllerMatchesSingleRun) {
   const Scenario sc = short_run("course_control");
-  BatchSimulator batch(sc, {BatchBoat{3}, BatchBoat{5}});
+  std::vector<BatchBoat> boats(2);
+  boats[0].seed = 3;
+  boats[1].seed = 5;
+  BatchSimulator batch(sc, boats);
   Scenario one = sc;
   one.seed = 5;
   auto single = make_simulator(one);
