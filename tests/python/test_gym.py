@@ -1,0 +1,104 @@
+"""leeway.gym: every task on either boat passes the environment checker (spaces, dtypes, bounds,
+determinism under a seed, reset after the end); terminated and truncated mean what they say;
+the vectorised environment autoresets; bad actions raise."""
+
+import numpy as np
+import pytest
+
+import leeway
+import leeway.gym as lg
+from envcheck import check_env
+
+
+@pytest.mark.parametrize("boat", ["3dof", "4dof"])
+@pytest.mark.parametrize("env_id", list(lg.ENV_IDS))
+def test_every_task_passes_the_checker(env_id, boat):
+    env = lg.make(env_id, boat=boat, duration_s=4.0)
+    check_env(env, steps=10)
+
+
+def test_spaces_are_leeways_own_without_gymnasium():
+    env = lg.LeewayEnv(task="course", boat="4dof", duration_s=2.0)
+    try:
+        import gymnasium  # noqa: F401
+    except ImportError:
+        assert isinstance(env.action_space, leeway.spaces.Box)
+    assert env.action_space.shape == (2,) and env.action_space.dtype == np.float32
+    assert env.observation_space.shape == (lg.OBS_SIZE,)
+    assert np.all(env.observation_space.low == -1) and np.all(env.observation_space.high == 1)
+
+
+def test_truncated_at_the_duration_and_reset_after_it():
+    env = lg.LeewayEnv(task="course", boat="4dof", duration_s=2.0, dt_env=0.5)
+    env.reset(seed=0)
+    flags = [env.step(np.array([0.0, 0.0], dtype=np.float32))[2:4] for _ in range(4)]
+    assert flags[:3] == [(False, False)] * 3 and flags[3] == (False, True)
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step(np.zeros(2, dtype=np.float32))
+    env.reset()
+    assert env.sim.time == 0.0
+
+
+def test_waypoint_terminates_when_reached():
+    env = lg.LeewayEnv(task="waypoint", boat="3dof", duration_s=100.0)
+    env.reset(seed=1)
+    # put the waypoint 3 m ahead of the boat: the first step reaches it
+    o = env.sim.observation
+    env._p["target"][0] = [o.north_m, o.east_m]
+    _, reward, terminated, truncated, _ = env.step(np.zeros(2, dtype=np.float32))
+    assert terminated and not truncated and reward > 99.0
+
+
+def test_station_reward_is_one_inside_the_target_area():
+    env = lg.LeewayEnv(task="station", boat="3dof")
+    env.reset(seed=2)
+    o = env.sim.observation
+    env._p["target"][0] = [o.north_m, o.east_m]
+    _, reward, *_ = env.step(np.array([0.0, -1.0], dtype=np.float32))
+    assert reward == 1.0
+
+
+def test_bad_actions_raise():
+    env = lg.LeewayEnv(task="course", boat="3dof", duration_s=2.0)
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=r"\(2,\) needed"):
+        env.step(np.zeros(3))
+    with pytest.raises(ValueError, match="NaN"):
+        env.step(np.array([np.nan, 0.0]))
+    with pytest.raises(ValueError, match="task"):
+        lg.LeewayEnv(task="fly")
+    with pytest.raises(ValueError, match="boat"):
+        lg.LeewayEnv(boat="5dof")
+    with pytest.raises(ValueError, match="unknown id"):
+        lg.make("Leeway/Nothing-v0")
+
+
+def test_render_is_an_rgb_track():
+    env = lg.make("Leeway/StationKeeping-v0", boat="3dof", duration_s=6.0)
+    env.reset(seed=0)
+    for _ in range(30):
+        env.step(env.action_space.sample())
+    img = env.render()
+    assert img.shape == (480, 480, 3) and img.dtype == np.uint8
+    assert img.std() > 5  # not a blank canvas
+
+
+def test_vector_env_autoresets_and_matches_single_envs_in_shape():
+    v = lg.LeewayVectorEnv(num_envs=6, task="course", boat="4dof", duration_s=1.0, dt_env=0.5)
+    obs, info = v.reset(seed=0)
+    assert obs.shape == (6, lg.OBS_SIZE) and obs.dtype == np.float32
+    assert v.single_observation_space.contains(obs[0])
+    for i in range(2):
+        obs, r, term, trunc, infos = v.step(np.zeros((6, 2), dtype=np.float32))
+    assert np.all(trunc) and not np.any(term)
+    assert infos["_final_observation"].all() and infos["final_observation"].shape == obs.shape
+    assert np.all(v.batch.times() == 0.0)  # every boat started its next episode
+    obs, r, term, trunc, _ = v.step(np.zeros((6, 2)))
+    assert not np.any(trunc) and np.all(v.batch.times() == 0.5)
+    with pytest.raises(ValueError, match=r"\(6, 2\) needed"):
+        v.step(np.zeros((5, 2)))
+    # the same seed, the same episodes
+    w = lg.LeewayVectorEnv(num_envs=6, task="course", boat="4dof", duration_s=1.0, dt_env=0.5)
+    a, _ = v.reset(seed=3)
+    b, _ = w.reset(seed=3)
+    assert np.array_equal(a, b)
