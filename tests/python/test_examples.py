@@ -8,13 +8,16 @@ import sys
 
 import pytest
 
+import leeway
 from conftest import SOURCE_DIR
 
 EXAMPLES = SOURCE_DIR / "examples" / "python"
 
 
 def run(name, *args, cwd):
-    env = dict(os.environ, MPLBACKEND="Agg")
+    # the package the tests import, wherever the example runs from
+    package_root = os.path.dirname(os.path.dirname(os.path.abspath(leeway.__file__)))
+    env = dict(os.environ, MPLBACKEND="Agg", PYTHONPATH=package_root)
     p = subprocess.run([sys.executable, str(EXAMPLES / name), *args], cwd=cwd, env=env, capture_output=True,
                        text=True, timeout=120)
     assert p.returncode == 0, p.stdout + p.stderr
