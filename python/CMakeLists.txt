@@ -19,7 +19,9 @@ find_package(pybind11 CONFIG REQUIRED)
 
 set(LEEWAY_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/leeway)
 
-pybind11_add_module(_leeway MODULE src/leeway_module.cpp)
+# NO_EXTRAS: no link-time optimisation of the one binding file (it made the build a minute
+# longer for no measurable gain; the physics comes from the static libraries).
+pybind11_add_module(_leeway MODULE NO_EXTRAS src/leeway_module.cpp)
 target_link_libraries(_leeway PRIVATE leeway::leeway fmt::fmt-header-only)
 set_target_properties(_leeway PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LEEWAY_PYTHON_PACKAGE_DIR})
 
@@ -37,13 +39,19 @@ endforeach()
 add_custom_target(leeway_python_files ALL DEPENDS ${LEEWAY_PYTHON_COPIES})
 add_dependencies(_leeway leeway_python_files)
 
-# site-packages under the install prefix: the interpreter's platlib with its own prefix
-# replaced by ours (e.g. lib/python3/dist-packages on Debian, lib/python3.11/site-packages
-# elsewhere), so --prefix installs stay under the prefix.
+# site-packages under the install prefix, relative to it: the interpreter's own platlib when it
+# lies under CMAKE_INSTALL_PREFIX (Debian: /usr/local/lib/python3.X/dist-packages, which its
+# python3 searches), else the posix_prefix scheme's (lib/python3.X/site-packages). `cmake
+# --install --prefix P` puts the package in P/<that>; PYTHONPATH=P/<that> imports it.
 if(NOT DEFINED LEEWAY_PYTHON_INSTALL_DIR)
   execute_process(
-    COMMAND ${Python_EXECUTABLE} -c
-      "import sysconfig; print(sysconfig.get_path('platlib', vars={'base': '', 'platbase': ''}).lstrip('/'))"
+    COMMAND ${Python_EXECUTABLE} -c "import os, sys, sysconfig
+p, prefix = sysconfig.get_path('platlib'), os.path.abspath(sys.argv[1])
+if p.startswith(prefix + os.sep):
+    print(os.path.relpath(p, prefix))
+else:
+    print(os.path.relpath(sysconfig.get_path('platlib', 'posix_prefix', vars={'base': prefix, 'platbase': prefix}), prefix))"
+      ${CMAKE_INSTALL_PREFIX}
     OUTPUT_VARIABLE LEEWAY_PYTHON_INSTALL_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
 endif()
 set(LEEWAY_PYTHON_INSTALL_DIR ${LEEWAY_PYTHON_INSTALL_DIR} CACHE STRING
