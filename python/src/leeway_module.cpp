@@ -382,6 +382,7 @@ class PySimulator {
 // --- The batch -----------------------------------------------------------------------------------
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+constexpr std::size_t kMaxBatch = 1000000;
 
 Array as_array(const py::object& o, const char* what) {
   auto a = Array::ensure(o);
@@ -408,6 +409,9 @@ class PyBatch {
       count = seed_list.size();
     }
     if (count == 0) throw py::value_error("BatchSimulator: give n >= 1 or a list of seeds");
+    // Each boat holds its own model and gust record (tens of kB): a million is already gigabytes.
+    if (count > kMaxBatch)
+      throw py::value_error(fmt::format("BatchSimulator: n = {} boats, more than the {} allowed", count, kMaxBatch));
     std::vector<sim::BatchBoat> boats(count);
     for (std::size_t k = 0; k < count; ++k) boats[k].seed = seed_list.empty() ? sc.seed + k : seed_list[k];
     fill_column(wind_speed_mps, "wind_speed_mps", boats, 1.0, &sim::BatchBoat::wind_speed_mps);
@@ -561,6 +565,32 @@ std::vector<std::string> sweep_lines(const std::vector<study::SweepAxis>& axes, 
   return rows;
 }
 
+// A snapshot as a tuple and back, for pickling (what comes back is checked by restore()).
+py::tuple snapshot_state(const sim::Snapshot& s) {
+  return py::make_tuple(s.step, s.state, s.command.rudder_rad, s.command.sail_rad, s.phase_done_step,
+                        py::bytes(reinterpret_cast<const char*>(s.controller.data()), s.controller.size()), s.seed,
+                        static_cast<int>(s.status), s.failure_time_s, s.failure);
+}
+
+sim::Snapshot snapshot_from_state(const py::tuple& t) {
+  if (t.size() != 10) throw py::value_error("Snapshot: not a pickled leeway.Snapshot");
+  sim::Snapshot s;
+  s.step = t[0].cast<long>();
+  s.state = t[1].cast<std::vector<double>>();
+  s.command = {t[2].cast<double>(), t[3].cast<double>()};
+  s.phase_done_step = t[4].cast<long>();
+  const std::string b = t[5].cast<std::string>();
+  s.controller.resize(b.size());
+  std::memcpy(s.controller.data(), b.data(), b.size());
+  s.seed = t[6].cast<std::uint64_t>();
+  const int st = t[7].cast<int>();
+  if (st < 0 || st > 2) throw py::value_error("Snapshot: bad status");
+  s.status = static_cast<sim::Status>(st);
+  s.failure_time_s = t[8].cast<double>();
+  s.failure = t[9].cast<std::string>();
+  return s;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_leeway, m) {
@@ -586,7 +616,10 @@ PYBIND11_MODULE(_leeway, m) {
            py::arg("sail") = 0.0, "Command(rudder=0.0, sail=0.0): setpoints in rad.")
       .def_readwrite("rudder", &boat::Command::rudder_rad, "desired rudder angle (rad)")
       .def_readwrite("sail", &boat::Command::sail_rad, "desired boom angle (rad)")
-      .def("__repr__", [](const boat::Command& c) { return fmt::format("Command(rudder={}, sail={})", c.rudder_rad, c.sail_rad); });
+      .def("__repr__", [](const boat::Command& c) { return fmt::format("Command(rudder={}, sail={})", c.rudder_rad, c.sail_rad); })
+      .def("__reduce__", [m](const boat::Command& c) {
+        return py::make_tuple(m.attr("Command"), py::make_tuple(c.rudder_rad, c.sail_rad));
+      });
 
   auto obs = py::class_<boat::Observation>(
       m, "Observation",
@@ -614,6 +647,22 @@ PYBIND11_MODULE(_leeway, m) {
   LEEWAY_OBS(rudder_rad, "rudder position (rad)");
   LEEWAY_OBS(sail_rad, "boom position (rad)");
 #undef LEEWAY_OBS
+  obs.def("__reduce__", [](const boat::Observation& o) {
+    return py::make_tuple(py::module_::import("leeway._rebuild").attr("observation"), py::make_tuple(observation_array(o)));
+  });
+  m.def("_observation_from_values", [](const Array& a) {
+    if (a.ndim() != 1 || a.size() != static_cast<py::ssize_t>(sim::kObservationSize))
+      throw py::value_error("Observation: 20 values needed");
+    const double* v = a.data();
+    boat::Observation o;
+    double* fields[] = {&o.t_s, &o.north_m, &o.east_m, &o.heading_rad, &o.course_rad, &o.speed_over_ground_mps,
+                        &o.surge_mps, &o.surge_accel_mps2, &o.sway_mps, &o.surge_water_mps, &o.sway_water_mps,
+                        &o.roll_rad, &o.roll_rate_rps, &o.yaw_rate_rps, &o.apparent_wind_speed_mps,
+                        &o.apparent_wind_angle_rad, &o.true_wind_speed_mps, &o.true_wind_from_rad, &o.rudder_rad,
+                        &o.sail_rad};  // the order of observation_to_values
+    for (std::size_t i = 0; i < sim::kObservationSize; ++i) *fields[i] = v[i];
+    return o;
+  });
   obs.def("to_numpy", &observation_array, "The values as a float64 array in the order of OBSERVATION_FIELDS.")
       .def("__array__", [](const boat::Observation& o, py::object, py::object) { return observation_array(o); },
            py::arg("dtype") = py::none(), py::arg("copy") = py::none())
@@ -649,12 +698,14 @@ PYBIND11_MODULE(_leeway, m) {
       .def_property_readonly("dt_s", [](const sim::Scenario& s) { return s.run.dt_s; })
       .def_property_readonly("control_dt_s", [](const sim::Scenario& s) { return s.run.control_dt_s; })
       .def_property_readonly("record_dt_s", [](const sim::Scenario& s) { return s.run.record_dt_s; })
-      .def(py::pickle([](const sim::Scenario& s) { return py::make_tuple(s.source, s.overrides); },
-                      [](py::tuple t) {
-                        std::string src = t[0].cast<std::string>();
-                        if (src.rfind("built-in:", 0) == 0) src = src.substr(9);
-                        return io::load_scenario(src, t[1].cast<std::vector<std::string>>());
-                      }));
+      .def("__reduce__", [](const sim::Scenario& s) {
+        // Built-in names and files load again; a scenario parsed from text is parsed again.
+        return py::make_tuple(py::module_::import("leeway._rebuild").attr("scenario"), py::make_tuple(s.source, s.text, s.overrides));
+      });
+  m.def("_scenario_again", [](const std::string& source, const std::string& text, const std::vector<std::string>& o) {
+    if (source.rfind("built-in:", 0) == 0) return io::load_scenario(source.substr(9), o);
+    return io::parse_scenario(text, source, o);
+  });
 
   m.def("_load", [](const std::string& path, const py::object& overrides) {
     return io::load_scenario(path, to_overrides(overrides));
@@ -670,30 +721,10 @@ PYBIND11_MODULE(_leeway, m) {
   py::class_<sim::Snapshot>(m, "Snapshot", "Everything that decides the rest of a run (Simulator.snapshot()); picklable.")
       .def_readonly("step", &sim::Snapshot::step, "the step index k (t = t0 + k dt)")
       .def_readonly("seed", &sim::Snapshot::seed)
-      .def(py::pickle(
-          [](const sim::Snapshot& s) {
-            return py::make_tuple(s.step, s.state, s.command.rudder_rad, s.command.sail_rad, s.phase_done_step,
-                                  py::bytes(reinterpret_cast<const char*>(s.controller.data()), s.controller.size()),
-                                  s.seed, static_cast<int>(s.status), s.failure_time_s, s.failure);
-          },
-          [](py::tuple t) {
-            if (t.size() != 10) throw py::value_error("Snapshot: not a pickled leeway.Snapshot");
-            sim::Snapshot s;
-            s.step = t[0].cast<long>();
-            s.state = t[1].cast<std::vector<double>>();
-            s.command = {t[2].cast<double>(), t[3].cast<double>()};
-            s.phase_done_step = t[4].cast<long>();
-            const std::string b = t[5].cast<std::string>();
-            s.controller.resize(b.size());
-            std::memcpy(s.controller.data(), b.data(), b.size());
-            s.seed = t[6].cast<std::uint64_t>();
-            const int st = t[7].cast<int>();
-            if (st < 0 || st > 2) throw py::value_error("Snapshot: bad status");
-            s.status = static_cast<sim::Status>(st);
-            s.failure_time_s = t[8].cast<double>();
-            s.failure = t[9].cast<std::string>();
-            return s;
-          }));
+      .def("__reduce__", [](const sim::Snapshot& s) {
+        return py::make_tuple(py::module_::import("leeway._rebuild").attr("snapshot"), py::make_tuple(snapshot_state(s)));
+      });
+  m.def("_snapshot_from_state", &snapshot_from_state);
 
   py::class_<PySimulator>(m, "Simulator", R"doc(
 One boat of a scenario, stepped from Python (the C++ stepping simulator underneath).
@@ -736,7 +767,16 @@ run(record_dt_s=None, forces=False) -> leeway.Trajectory
 )doc")
       .def("snapshot", [](const PySimulator& s) { return s.sim().snapshot(); },
            "snapshot() -> Snapshot: all that decides the rest of the run (a Python controller's own memory excepted).")
-      .def("restore", [](PySimulator& s, const sim::Snapshot& snap) { s.sim().restore(snap); }, py::arg("snapshot"),
+      .def("restore", [](PySimulator& s, const sim::Snapshot& snap) {
+        // A snapshot from a pickle may be anything: a step outside the run would never finish.
+        const auto& run = s.sim().settings();
+        const long last = std::lround(run.duration_s / run.dt_s);
+        if (snap.step < 0 || snap.step > last || snap.phase_done_step < -1 || snap.phase_done_step > last)
+          throw py::value_error(fmt::format("restore: the snapshot's step {} is outside this run's [0, {}]", snap.step, last));
+        for (double v : snap.state)
+          if (!std::isfinite(v)) throw py::value_error("restore: the snapshot's state is not finite");
+        s.sim().restore(snap);
+      }, py::arg("snapshot"),
            "restore(snapshot): back to a snapshot of this simulator; the run continues with the same bytes.")
       .def("forces", [](const PySimulator& s) { return forces_to_python(s.sim().forces()); },
            "forces() -> {PART_DOF_UNIT: value}: the forces now, part by part in the body frame (N, N_m), as trajectory.csv's force columns.")
@@ -850,4 +890,16 @@ step(commands=None): one control period for every boat still running.
     if (rows.size() != 2) throw std::runtime_error("_sweep_row: expected one row");
     return rows[1];
   });
+
+  // pybind11 2.10 aborts the interpreter on the default protocol-0/1 reduction of its objects
+  // (copyreg._reduce_ex: pickle.dumps(obj, 0), obj.__reduce__()): the classes above define their
+  // own __reduce__; these two cannot be pickled and say so.
+  for (const char* name : {"Simulator", "BatchSimulator"}) {
+    py::object cls = m.attr(name);
+    cls.attr("__reduce__") = py::cpp_function(
+        [name](const py::object&) -> py::object {
+          throw py::type_error(fmt::format("cannot pickle leeway.{}: it holds a running simulation (pickle a snapshot())", name));
+        },
+        py::is_method(cls), py::name("__reduce__"));
+  }
 }

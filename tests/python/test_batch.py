@@ -113,6 +113,8 @@ def test_bad_arrays_raise_before_any_boat_moves():
         leeway.BatchSimulator("position_keeping", n=0)
     with pytest.raises(IndexError):
         b.reset_boat(9)
+    with pytest.raises(ValueError, match="more than"):
+        leeway.BatchSimulator("position_keeping", n=10**7)
     with pytest.raises(ValueError, match="negative"):
         leeway.BatchSimulator("position_keeping", seeds=[1, -2])
     b.step(np.zeros((4, 2)))

@@ -143,6 +143,32 @@ def test_snapshot_restore_replays_to_the_byte_and_pickles():
     assert np.array_equal(first, sim.state)
 
 
+def test_restore_refuses_a_snapshot_of_another_boat_or_outside_the_run():
+    four, three = short(), short("position_keeping")
+    with pytest.raises(ValueError, match="another boat"):
+        three.restore(four.snapshot())
+    rebuild, (state,) = four.snapshot().__reduce__()
+    state = list(state)
+    state[0] = 10**9  # a step far past the run's end: the run would never finish
+    bad = rebuild(tuple(state))
+    with pytest.raises(ValueError, match="outside this run"):
+        four.restore(bad)
+    assert four.step_index == 0
+
+
+@pytest.mark.parametrize("protocol", [0, 2, pickle.HIGHEST_PROTOCOL])
+def test_every_object_pickles_or_refuses_with_type_error(protocol):
+    sim = short()
+    sim.step(rudder=0.1, sail=0.2)
+    for obj in (sim.snapshot(), sim.observation, sim.command, sim.scenario, leeway.load_scenario("course_control")):
+        back = pickle.loads(pickle.dumps(obj, protocol))
+        assert type(back) is type(obj)
+    assert pickle.loads(pickle.dumps(sim.observation, protocol)).to_dict() == sim.observation.to_dict()
+    for obj in (sim, leeway.BatchSimulator("course_control", n=1)):
+        with pytest.raises(TypeError, match="cannot pickle"):
+            pickle.dumps(obj, protocol)
+
+
 def test_forces_add_up_per_degree_of_freedom():
     sim = short()
     sim.step(rudder=0.1, sail=0.5)
