@@ -305,11 +305,16 @@ class PySimulator {
     sim::Recorder rec(forces, rows < 1e7 ? static_cast<std::size_t>(rows) : 0);
     sim_->add_observer(rec, period);  // std::invalid_argument (ValueError) for a bad period
     try {
-      if (py_controller_) {
-        sim_->run();
-      } else {
-        py::gil_scoped_release nogil;
-        sim_->run();
+      // step() until the end is what Simulator::run() does; in chunks, so that Ctrl-C (a signal
+      // Python must see with its lock held) stops a long run between chunks.
+      while (!sim_->done()) {
+        if (py_controller_) {
+          for (int i = 0; i < 2000 && !sim_->done(); ++i) sim_->step();
+        } else {
+          py::gil_scoped_release nogil;
+          for (int i = 0; i < 2000 && !sim_->done(); ++i) sim_->step();
+        }
+        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
       }
     } catch (...) {
       sim_->remove_observer(rec);
@@ -399,8 +404,14 @@ class PyBatch {
     std::size_t count = n.value_or(0);
     std::vector<std::uint64_t> seed_list;
     if (!seeds.is_none()) {
+      if (py::isinstance<py::str>(seeds)) throw py::value_error("seeds: give a list of integers, not a string");
       for (auto s : seeds) {
-        const long long v = s.cast<long long>();
+        long long v = 0;
+        try {
+          v = s.cast<long long>();
+        } catch (const py::cast_error&) {
+          throw py::value_error(fmt::format("seeds: {} is not an integer", py::repr(s).cast<std::string>()));
+        }
         if (v < 0) throw py::value_error(fmt::format("seeds: {} is negative; seeds are in [0, 2^63)", v));
         seed_list.push_back(static_cast<std::uint64_t>(v));
       }
@@ -497,6 +508,8 @@ class PyBatch {
                   std::optional<double> wind_speed_mps, std::optional<double> wind_from_deg) {
     if (k >= batch_->size()) throw py::index_error(fmt::format("reset_boat: boat {} of a batch of {}", k, batch_->size()));
     sim::BatchBoat b = batch_->setup(k);
+    if ((wind_speed_mps && !std::isfinite(*wind_speed_mps)) || (wind_from_deg && !std::isfinite(*wind_from_deg)))
+      throw py::value_error("reset_boat: the wind's speed (m/s) and direction (deg) must be finite");
     if (seed) b.seed = *seed;
     if (wind_speed_mps) b.wind_speed_mps = *wind_speed_mps;
     if (wind_from_deg) b.wind_from_rad = *wind_from_deg * M_PI / 180.0;

@@ -113,6 +113,12 @@ def test_bad_arrays_raise_before_any_boat_moves():
         leeway.BatchSimulator("position_keeping", n=0)
     with pytest.raises(IndexError):
         b.reset_boat(9)
+    with pytest.raises(ValueError, match="not a string"):
+        leeway.BatchSimulator("position_keeping", seeds="ab")
+    with pytest.raises(ValueError, match="not an integer"):
+        leeway.BatchSimulator("position_keeping", seeds=[1, "x"])
+    with pytest.raises(ValueError, match="finite"):
+        b.reset_boat(0, wind_speed_mps=float("nan"))
     with pytest.raises(ValueError, match="more than"):
         leeway.BatchSimulator("position_keeping", n=10**7)
     with pytest.raises(ValueError, match="negative"):

@@ -3,9 +3,12 @@ trajectory.csv, snapshots, Python controllers, and bad input raising clear excep
 
 import csv
 import math
+import os
 import pickle
 import pydoc
+import signal
 import subprocess
+import threading
 
 import numpy as np
 import pytest
@@ -274,6 +277,17 @@ def test_a_failing_run_reports_why_and_keeps_what_was_recorded():
     traj = sim.run()
     assert sim.status == "failed" and sim.failure
     assert traj.n_rows >= 1
+
+
+def test_ctrl_c_stops_a_long_run():
+    # scripted wind: no gust record to synthesise for the long run
+    sim = leeway.Simulator("position_keeping", {"run.duration_s": 100000})
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        sim.run(record_dt_s=10)
+    timer.join()
+    assert 0 < sim.time < 100000
 
 
 def test_help_explains_each_argument_with_its_unit():
