@@ -12,7 +12,7 @@ Gymnasium is absent); leeway.sweep() runs parameter sweeps on any concurrent.fut
 See docs/python.md.
 """
 
-from . import _leeway
+from . import _leeway, spaces
 from ._errors import InputError
 from ._leeway import (
     OBSERVATION_FIELDS,
