@@ -28,6 +28,11 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# FFTW (libfftw3-dev) synthesises the gusts; a C library without a CMake package, so found by
+# hand. Linked PRIVATE to the static leeway_core, it reaches installed consumers as the plain
+# library path in leeway::core's link interface.
+find_path(LEEWAY_FFTW3_INCLUDE_DIR fftw3.h REQUIRED)
+find_library(LEEWAY_FFTW3_LIBRARY NAMES fftw3 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
 # The simulation checks its state for NaN itself; math functions need not set errno, which lets
@@ -97,7 +102,8 @@ add_library(leeway_core STATIC ${LEEWAY_CORE_SOURCES} ${LEEWAY_EMBEDDED_CPP})
 leeway_library(leeway_core core)
 target_link_libraries(leeway_core
   PUBLIC Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only>)
+  PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> ${LEEWAY_FFTW3_LIBRARY})
+target_include_directories(leeway_core PRIVATE ${LEEWAY_FFTW3_INCLUDE_DIR})
 
 add_library(leeway_io STATIC ${LEEWAY_IO_SOURCES} ${CMAKE_SOURCE_DIR}/cmake/toml_implementation.cpp)
 leeway_library(leeway_io leeway)

@@ -175,8 +175,11 @@ TEST(GustField, MatchesDirectSumOfEq39) {
   // The series at grid nodes is sum_i sqrt(2 S(f_i) df) cos(2 pi f_i t + phase_i) with
   // f_i = (i + 1/2) df and phase_i = 2 pi uniform01, one draw per line in order from the rng it
   // is given. Recomputing it term by term checks eq 39, the midpoint frequencies and the
-  // phasor recurrence (re-anchored every 256 steps): 1e-9 covers the recurrence's rounding drift
-  // (~1e-14 per line) summed over 1000 lines.
+  // inverse transform (DCT-II/DST-II of length 25 000, unpacked in place; k = 12 500 and 25 000
+  // are the unpacking's seams, 50 000 the first sample of the second period, where the series
+  // changes sign). The transform's rounding is ~1e-15 x log2(L) x sum |A_i| ~ 1e-13; the direct
+  // sum's own cos() of phases up to 2e3 rad loses ~1e-13 per line in the argument, summed over
+  // 1000 lines of amplitude <= 0.03 m/s: 1e-11 bounds both.
   const GustSynthesis s = synthesis(2500.0, {5.2});
   const GustField g = make_field(s, 77);
   auto rng = make_rng(77, 1);
@@ -186,12 +189,83 @@ TEST(GustField, MatchesDirectSumOfEq39) {
     phase[i] = 2.0 * kPi * leeway::core::uniform01(rng);
     amp[i] = std::sqrt(2.0 * norsok_spectrum((i + 0.5) * df, 5.2, s.U_m10) * df);
   }
-  for (int k : {0, 1, 2, 255, 256, 257, 511, 1000, 12345, 49999, 50000}) {
+  for (int k : {0, 1, 2, 255, 256, 257, 511, 1000, 12345, 12500, 12501, 24999, 25000, 25001, 37500,
+                49999, 50000, 50001}) {
     const double t = k * s.grid_dt_s;
     double direct = 0.0;
     for (int i = 0; i < s.n_frequencies; ++i)
       direct += amp[i] * std::cos(2.0 * kPi * (i + 0.5) * df * t + phase[i]);
-    EXPECT_NEAR(g(t, 5.2), direct, 1e-9) << "k = " << k;
+    EXPECT_NEAR(g(t, 5.2), direct, 1e-11) << "k = " << k;
+  }
+}
+
+TEST(GustField, GridRefinedWhenLinesAndStepDoNotMakeAnIntegerPeriod) {
+  // f_max = 0.37 Hz, 1000 lines, 0.05 s: 1 / (df dt) = 54 054.05 steps is not an integer, so
+  // the synthesis samples at the next integer period, L = 54 056 (M = 27 028), and its nodes are
+  // still exact line sums: between them the lookup interpolates linearly as always.
+  GustSynthesis s = synthesis(300.0, {10.0});
+  s.f_max_hz = 0.37;
+  const GustField g = make_field(s, 5);
+  auto rng = make_rng(5, 1);
+  const double df = s.f_max_hz / s.n_frequencies, dt = 0.5 / (df * 27028.0);
+  EXPECT_LT(dt, s.grid_dt_s);
+  EXPECT_GT(dt, 0.9999 * s.grid_dt_s);
+  std::vector<double> phase(s.n_frequencies);
+  for (auto& p : phase) p = 2.0 * kPi * leeway::core::uniform01(rng);
+  for (int k : {0, 1, 777, 5000, 6000}) {
+    double direct = 0.0;
+    for (int i = 0; i < s.n_frequencies; ++i)
+      direct += std::sqrt(2.0 * norsok_spectrum((i + 0.5) * df, 10.0, s.U_m10) * df) *
+                std::cos(2.0 * kPi * (i + 0.5) * df * (k * dt) + phase[i]);
+    EXPECT_NEAR(g(k * dt, 10.0), direct, 1e-11) << "k = " << k;
+  }
+}
+
+TEST(GustField, PowerSpectrumOfTheRecordFollowsEq38) {
+  // The statistical check of the synthesis: the power spectral density estimated from one
+  // realisation (Welch: Hann-windowed segments of 200 s, half overlapping, 39 of them over
+  // 4000 s) against eq 38's S(f) at 5.2 m, U_m10 = 8 m/s, averaged over five bands of 0.02 to
+  // 0.38 Hz. Each band averages B bins of 39 segments; with half overlap and a Hann window about
+  // 0.5 x 39 of the segments count as independent, so the band's relative standard error is
+  // 1 / sqrt(B x 19.5) (4.5 % for the narrowest, B = 8 bins). The tolerance is 4 of those plus
+  // 5 % for the window's leakage where S is steepest (one bin of 0.005 Hz each side of the main
+  // lobe changes S by up to 10 % at 0.02 Hz, and the lobe's side weights are 1/4).
+  // 2000 lines (df = 2e-4 Hz): the record changes sign after 1 / df = 5000 s, beyond its 4000 s.
+  GustSynthesis s = synthesis(4000.0, {5.2}, 8.0);
+  s.n_frequencies = 2000;
+  const GustField g = make_field(s, 2024);
+  const double dt = s.grid_dt_s, seg_s = 200.0;
+  const int seg = static_cast<int>(seg_s / dt), hop = seg / 2, n = static_cast<int>(4000.0 / dt);
+  std::vector<double> x(n), w(seg);
+  for (int k = 0; k < n; ++k) x[k] = g(k * dt, 5.2);
+  double w2 = 0.0;
+  for (int k = 0; k < seg; ++k) {
+    w[k] = 0.5 - 0.5 * std::cos(2.0 * kPi * k / seg);
+    w2 += w[k] * w[k];
+  }
+  std::vector<std::complex<double>> twiddle(seg);
+  for (int k = 0; k < seg; ++k) twiddle[k] = std::polar(1.0, -2.0 * kPi * k / seg);
+  const int first_bin = 4, last_bin = 76;  // 0.02 to 0.38 Hz in steps of 1 / 200 s
+  std::vector<double> psd(last_bin + 1, 0.0);
+  int segments = 0;
+  for (int start = 0; start + seg <= n; start += hop, ++segments)
+    for (int b = first_bin; b <= last_bin; ++b) {
+      std::complex<double> sum = 0.0;
+      for (int k = 0; k < seg; ++k) sum += w[k] * x[start + k] * twiddle[(static_cast<long>(b) * k) % seg];
+      psd[b] += 2.0 * dt / w2 * std::norm(sum);  // one-sided density (m^2/s^2/Hz)
+    }
+  ASSERT_EQ(segments, 39);
+  const int edges[] = {4, 12, 24, 40, 60, 77};
+  for (int band = 0; band < 5; ++band) {
+    double estimated = 0.0, expected = 0.0;
+    const int bins = edges[band + 1] - edges[band];
+    for (int b = edges[band]; b < edges[band + 1]; ++b) {
+      estimated += psd[b] / segments;
+      expected += norsok_spectrum(b / seg_s, 5.2, 8.0);
+    }
+    const double tolerance = 0.05 + 4.0 / std::sqrt(bins * 0.5 * segments);
+    EXPECT_NEAR(estimated / expected, 1.0, tolerance)
+        << "band " << edges[band] / seg_s << " to " << edges[band + 1] / seg_s << " Hz";
   }
 }
 

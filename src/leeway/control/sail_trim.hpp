@@ -5,6 +5,8 @@
 // leeward side, then eases the sheet in proportion to heel beyond a limit.
 
 #include <numbers>
+#include <vector>
+
 #include "leeway/boat/observation.hpp"
 #include "leeway/foil/foil.hpp"
 
@@ -32,6 +34,12 @@ class SailTrim {
   foil::Foil sail_;
   double lambda_sat_;
   SailTrimParams p_;
+  // The search's candidate angles of attack a >= 0 and the polar at +a and -a.
+  struct Candidate {
+    double a;
+    foil::Coefficients plus, minus;
+  };
+  std::vector<Candidate> candidates_;
 };
 
 }  // namespace leeway::control

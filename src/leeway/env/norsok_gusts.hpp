@@ -1,7 +1,8 @@
 #pragma once
 // Wind gusts from the NORSOK N-003 spectrum (paper 1, eqs 37-39), synthesised once per run on a
 // time grid at a few heights and then looked up, so integration stages cost two interpolations
-// instead of a sum over hundreds of cosines.
+// instead of a sum over hundreds of cosines. The evenly spaced lines make the synthesis a DFT:
+// it costs O(L log L) per height for a period of L grid steps (FFTW), not lines x steps.
 
 #include <cstdint>
 #include <vector>
@@ -25,7 +26,9 @@ struct GustSynthesis {
 };
 
 // U_g(t, h) = sum_i sqrt(2 S(f_i, h) df) cos(2 pi f_i t + phase_i) (paper 1, eq 39), one uniform
-// phase per frequency drawn from the run's seed and shared by all heights.
+// phase per frequency drawn from the run's seed and shared by all heights. The grid is
+// grid_dt_s when 1 / (df grid_dt_s) is an integer (the defaults: 50 n_frequencies), else the
+// largest step below it that makes it one.
 class GustField {
  public:
   GustField() = default;
@@ -44,7 +47,7 @@ class GustField {
   core::Grid heights_;  // synthesis_.heights_m, for constant-time lookup (when more than one)
   double inv_grid_dt_ = 0.0;  // 1 / grid_dt_s: the lookup multiplies
   std::size_t n_times_ = 0;
-  std::vector<double> values_;  // values_[k * n_heights + j]: time k, height j
+  std::vector<double> values_;  // values_[j * n_times_ + k]: height j, time k
 };
 
 }  // namespace leeway::env

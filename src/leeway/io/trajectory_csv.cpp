@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iterator>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "leeway/core/angles.hpp"
@@ -15,13 +16,15 @@ using core::rad2deg;
 
 namespace {
 
-// One row, newline included, appended to `line`.
+// One row, newline included, appended to `line`. FMT_COMPILE parses the format strings when
+// this file is compiled, not for every row; the bytes are fmt's own fixed-point formatting,
+// unchanged.
 void append_row(std::string& line, const boat::Observation& o, const boat::Command& command,
                 const boat::ForceBreakdown* f) {
   auto it = std::back_inserter(line);
   fmt::format_to(it,
-                 "{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{:.4f},{:.4f},"
-                 "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}",
+                 FMT_COMPILE("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{:.4f},{:.4f},"
+                 "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}"),
                  o.t_s, o.north_m, o.east_m, core::compass_deg(o.heading_rad, 4), core::compass_deg(o.course_rad, 4),
                  rad2deg(boat::drift_angle(o)), o.speed_over_ground_mps, o.surge_mps, o.sway_mps,
                  std::hypot(o.surge_water_mps, o.sway_water_mps), rad2deg(o.roll_rad),
@@ -31,7 +34,7 @@ void append_row(std::string& line, const boat::Observation& o, const boat::Comma
                  o.true_wind_speed_mps, core::compass_deg(o.true_wind_from_rad, 4));
   if (f)
     for (std::size_t i = 0; i < f->n_parts; ++i)
-      for (std::size_t d = 0; d < f->n_dof; ++d) fmt::format_to(it, ",{:.3f}", f->values[i][d] + 0.0);  // no -0
+      for (std::size_t d = 0; d < f->n_dof; ++d) fmt::format_to(it, FMT_COMPILE(",{:.3f}"), f->values[i][d] + 0.0);  // no -0
   line += '\n';
 }
 
