@@ -5,3 +5,8 @@ foreach(src ${LEEWAY_BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE leeway::leeway benchmark::benchmark_main fmt::fmt-header-only)
 endforeach()
+# The benchmarks that run scenario files of bench/ find them from the source tree.
+foreach(src ${LEEWAY_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  target_compile_definitions(${name} PRIVATE LEEWAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()

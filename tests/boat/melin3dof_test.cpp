@@ -246,6 +246,49 @@ std::vector<RandomCase> random_cases(unsigned seed, int n) {
   return out;
 }
 
+// deriv() takes every angle's sine and cosine from the vector it comes from (no atan2, one
+// sincos); eqs 1-9 written with the angles, on forces() (atan2 for psi_tw and psi_aw, eq 12 on
+// psi_aw, sin(delta_s - psi_aw)), must give the same rates. Random states with currents, both
+// signs of every speed, sheets beyond the limit and inside the wind's, commands repeated and
+// changed (deriv keeps the sine and cosine of a held command). 1e-12 relative to the terms'
+// scale (forces of order 1e3 N over p9 = 300 kg) covers the two forms' different roundings.
+TEST(Melin3Dof, VectorFormOfTheDerivativeEqualsTheAngleForm) {
+  const auto& m = viel_boat();
+  const m3::Params& P = m.params();
+  int luffing = 0, sheeted = 0;
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (const auto& k0 : random_cases(11, 4000)) {
+    auto k = k0;
+    k.e.current_n = {0.5 * U(rng), 0.5 * U(rng)};
+    for (int repeat = 0; repeat < 2; ++repeat) {
+      const m3::Forces f = m3::forces(m, k.s, k.c, k.e);
+      const double wind = P.p1 * f.a_tw * f.a_tw;
+      const double th = k.s.theta;
+      const double v = (f.g_s * std::sin(f.delta_s) - f.g_rv * P.p11 * std::sin(f.delta_r) -
+                        P.p2 * k.s.v * std::abs(k.s.v) + wind * std::cos(f.psi_tw - th)) / P.p9;
+      const double u = (-f.g_ru * P.p11 * std::cos(f.delta_r) - P.p2 * k.s.u * std::abs(k.s.u) +
+                        wind * std::sin(f.psi_tw - th)) / P.p9;
+      const double om = (f.g_s * (P.p6 - P.p7 * std::cos(f.delta_s)) - f.g_rv * P.p8 * std::cos(f.delta_r) -
+                         P.p3 * k.s.omega * std::abs(k.s.v)) / P.p10;
+      const m3::StateDot d = m3::deriv(m, k.s, k.c, k.e);
+      const double scale = 1e-12 * 10.0;  // rates of order 1-10
+      EXPECT_NEAR(d.x, k.s.v * std::cos(th) - k.s.u * std::sin(th) + k.e.current_n.x(), scale);
+      EXPECT_NEAR(d.y, k.s.v * std::sin(th) + k.s.u * std::cos(th) + k.e.current_n.y(), scale);
+      EXPECT_EQ(d.theta, k.s.omega);
+      EXPECT_NEAR(d.v, v, scale) << "case " << luffing + sheeted;
+      EXPECT_NEAR(d.u, u, scale);
+      EXPECT_NEAR(d.omega, om, scale);
+      const double open = std::min(std::abs(k.c.sail_rad), P.sail_max);
+      (std::abs(f.delta_s) < open - 1e-9 ? luffing : sheeted)++;
+      k.c.rudder_rad = -k.c.rudder_rad;  // a changed command, then back in the next case
+    }
+  }
+  // Both branches of eq 12 were exercised.
+  EXPECT_GT(luffing, 500);
+  EXPECT_GT(sheeted, 500);
+}
+
 // Port/starboard mirror, pointwise: with east, heading, lateral speed, yaw rate, rudder and the
 // wind's east component negated, eqs 1-9 give the mirrored rates (east, heading, lateral and
 // yaw rates negated, the rest unchanged). Guards the sign of every odd term (the rudder's, the

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -76,22 +78,68 @@ Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSa
   return f;
 }
 
+namespace {
+
+// sin and cos of an angle that stays the same over many calls (a command is held for a whole
+// control period, four RK4 stages at least): recomputed only when the angle's bits change, one
+// cache per thread so that parallel runs share nothing.
+struct HeldSinCos {
+  std::uint64_t bits = 0;  // +0.0
+  double sin = 0.0, cos = 1.0;
+  void at(double a) {
+    const auto b = std::bit_cast<std::uint64_t>(a);
+    if (b == bits) return;
+    bits = b;
+    sin = std::sin(a);
+    cos = std::cos(a);
+  }
+};
+thread_local HeldSinCos held_rudder, held_sheet;
+
+}  // namespace
+
+// Eqs 1-9 as forces() and apparent_wind() write them, with every angle that only enters through
+// its sine and cosine taken from the vector it comes from (docs/performance.md): the true wind's
+// direction psi_tw only as a_tw cos(psi_tw - theta), a_tw sin(psi_tw - theta), the body-frame
+// wind; psi_aw only through its sign, the comparison of eq 12 and sin/cos of delta_s - psi_aw,
+// which the apparent wind vector (Wx, Wy) = a_aw (cos psi_aw, sin psi_aw) gives. One sincos (of
+// theta) per call instead of six, and no atan2; equal to the angle form to rounding (checked
+// against it in tests/boat/melin3dof_test.cpp).
 StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
   const Params& P = m.params();
-  const Forces f = forces(m, s, c, e);
   const double ct = std::cos(s.theta), st = std::sin(s.theta);
-  const double wind = P.p1 * f.a_tw * f.a_tw;
+  const double wx = e.wind_n.x(), wy = e.wind_n.y(), cx = e.current_n.x(), cy = e.current_n.y();
+  const double a_tw = std::sqrt(wx * wx + wy * wy);
+  const double tw_fwd = ct * wx + st * wy, tw_lat = ct * wy - st * wx;  // a_tw cos, sin(psi_tw - theta)
+  // Section 2.3: the apparent wind, less the current's body-frame components.
+  const double Wx = tw_fwd - std::abs(s.v) - (ct * cx + st * cy);
+  const double Wy = tw_lat - (ct * cy - st * cx);
+  const double a_aw = std::sqrt(Wx * Wx + Wy * Wy);
+  // sail_angle(): opening = min(|sheet|, sail_max, pi - |psi_aw|), leeward (-) when psi_aw > 0.
+  // pi - |psi_aw| < o  <=>  cos |psi_aw| < -cos o  <=>  Wx < -a_aw cos o; then the sail lies
+  // along the wind: sin(opening) = |Wy| / a_aw, cos(opening) = -Wx / a_aw.
+  const bool psi_aw_positive = Wy > 0.0 || (Wy == 0.0 && !std::signbit(Wy) && Wx < 0.0);
+  held_sheet.at(std::min(std::abs(c.sail_rad), P.sail_max));
+  double sin_open = held_sheet.sin, cos_open = held_sheet.cos;
+  if (Wx < -a_aw * cos_open) {
+    sin_open = std::abs(Wy) / a_aw;
+    cos_open = -Wx / a_aw;
+  }
+  const double sin_ds = psi_aw_positive ? -sin_open : sin_open, cos_ds = cos_open;
+  held_rudder.at(std::clamp(c.rudder_rad, -P.rudder_max, P.rudder_max));
+  const double sin_dr = held_rudder.sin, cos_dr = held_rudder.cos;
+  const double g_rv = P.p5 * s.v * s.v * sin_dr;            // eq 7
+  const double g_ru = P.p5 * s.u * std::abs(s.u) * cos_dr;  // eq 8
+  const double g_s = P.p4 * (sin_ds * Wx - cos_ds * Wy);    // eq 9: p4 a_aw sin(delta_s - psi_aw)
+  const double wind = P.p1 * a_tw;                          // p1 a_tw^2, one a_tw in tw_fwd/lat
   StateDot d;
-  d.x = s.v * ct - s.u * st + e.current_n.x();  // eq 1
-  d.y = s.v * st + s.u * ct + e.current_n.y();  // eq 2
-  d.theta = s.omega;                             // eq 3
-  d.v = (f.g_s * std::sin(f.delta_s) - f.g_rv * P.p11 * std::sin(f.delta_r) -
-         P.p2 * s.v * std::abs(s.v) + wind * std::cos(f.psi_tw - s.theta)) / P.p9;  // eq 4
-  d.u = (-f.g_ru * P.p11 * std::cos(f.delta_r) - P.p2 * s.u * std::abs(s.u) +
-         wind * std::sin(f.psi_tw - s.theta)) / P.p9;  // eq 5
+  d.x = s.v * ct - s.u * st + cx;  // eq 1
+  d.y = s.v * st + s.u * ct + cy;  // eq 2
+  d.theta = s.omega;               // eq 3
+  d.v = (g_s * sin_ds - g_rv * P.p11 * sin_dr - P.p2 * s.v * std::abs(s.v) + wind * tw_fwd) / P.p9;  // eq 4
+  d.u = (-g_ru * P.p11 * cos_dr - P.p2 * s.u * std::abs(s.u) + wind * tw_lat) / P.p9;              // eq 5
   // eq 6, read with |v|: the angular friction damps the yaw whichever way the boat moves
-  d.omega = (f.g_s * (P.p6 - P.p7 * std::cos(f.delta_s)) - f.g_rv * P.p8 * std::cos(f.delta_r) -
-             P.p3 * s.omega * std::abs(s.v)) / P.p10;
+  d.omega = (g_s * (P.p6 - P.p7 * cos_ds) - g_rv * P.p8 * cos_dr - P.p3 * s.omega * std::abs(s.v)) / P.p10;
   return d;
 }
 

@@ -31,6 +31,11 @@ Wind::Wind(const WindParams& params, double duration_s, std::vector<double> heig
       core::Rng rng = core::make_rng(seed, kDirectionStream);
       flux_ = DirectionFlux({p->direction_noise, p->direction_limit_rad, grid_dt_s, duration_s}, rng);
     }
+  } else if (const auto& sc = std::get<ScriptedWindParams>(params_);
+             sc.speed_amplitude == 0.0 && sc.from_amplitude_rad == 0.0) {
+    // speed_mean + 0 sin(.) and from_mean + 0 sin(.) are the means exactly (sin is finite).
+    steady_ = core::polar_toward(sc.speed_mean + 0.0, sc.from_mean_rad + 0.0 + core::kPi);
+    steady_scripted_ = true;
   }
 }
 
@@ -53,6 +58,7 @@ core::Vec2 Wind::at(double t_s, double height_m) const {
     if (flux_.empty()) return speed * toward_;  // eq 42, steady direction
     return core::polar_toward(speed, p->from_rad + core::kPi + flux_(t_s));  // eqs 42-43
   }
+  if (steady_scripted_) return steady_;
   const auto& s = std::get<ScriptedWindParams>(params_);
   const double speed = s.speed_mean + s.speed_amplitude *
                                           std::sin(2.0 * core::kPi * s.speed_frequency_hz * t_s);

@@ -60,6 +60,10 @@ class Wind {
   core::Vec2 toward_{1.0, 0.0};  // unit vector of the mean direction the wind blows toward
   GustField gusts_;
   DirectionFlux flux_;
+  // A scripted wind without sinusoids is one vector for the whole run: computed once (the same
+  // arithmetic as at(), so the same bits), instead of two sines and a sincos every sample.
+  bool steady_scripted_ = false;
+  core::Vec2 steady_{0.0, 0.0};
 };
 
 }  // namespace leeway::env

@@ -3,12 +3,12 @@
 #include <cmath>
 #include <iterator>
 
-#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
 #include "leeway/io/atomic_file.hpp"
+#include "leeway/io/fixed_format.hpp"
 
 namespace leeway::io {
 
@@ -16,25 +16,47 @@ using core::rad2deg;
 
 namespace {
 
-// One row, newline included, appended to `line`. FMT_COMPILE parses the format strings when
-// this file is compiled, not for every row; the bytes are fmt's own fixed-point formatting,
-// unchanged.
+// One row, newline included, appended to `line`: the bytes of the format string
+// "{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{:.4f},...,{:.4f}" (and
+// ",{:.3f}" per force) that fmt parsed at run time for every row, from append_fixed.
 void append_row(std::string& line, const boat::Observation& o, const boat::Command& command,
                 const boat::ForceBreakdown* f) {
-  auto it = std::back_inserter(line);
-  fmt::format_to(it,
-                 FMT_COMPILE("{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{:.4f},{:.4f},"
-                 "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}"),
-                 o.t_s, o.north_m, o.east_m, core::compass_deg(o.heading_rad, 4), core::compass_deg(o.course_rad, 4),
-                 rad2deg(boat::drift_angle(o)), o.speed_over_ground_mps, o.surge_mps, o.sway_mps,
-                 std::hypot(o.surge_water_mps, o.sway_water_mps), rad2deg(o.roll_rad),
-                 rad2deg(o.roll_rate_rps), rad2deg(o.yaw_rate_rps), rad2deg(o.rudder_rad),
-                 rad2deg(o.sail_rad), rad2deg(command.rudder_rad), rad2deg(command.sail_rad),
-                 o.apparent_wind_speed_mps, rad2deg(o.apparent_wind_angle_rad),
-                 o.true_wind_speed_mps, core::compass_deg(o.true_wind_from_rad, 4));
+  const auto put3 = [&](double v) { append_fixed<3>(line, v); };
+  const auto put4 = [&](double v) {
+    line += ',';
+    append_fixed<4>(line, v);
+  };
+  const auto put5 = [&](double v) {
+    line += ',';
+    append_fixed<5>(line, v);
+  };
+  put3(o.t_s);
+  put4(o.north_m);
+  put4(o.east_m);
+  put4(core::compass_deg(o.heading_rad, 4));
+  put4(core::compass_deg(o.course_rad, 4));
+  put4(rad2deg(boat::drift_angle(o)));
+  put5(o.speed_over_ground_mps);
+  put5(o.surge_mps);
+  put5(o.sway_mps);
+  put5(std::hypot(o.surge_water_mps, o.sway_water_mps));
+  put4(rad2deg(o.roll_rad));
+  put4(rad2deg(o.roll_rate_rps));
+  put4(rad2deg(o.yaw_rate_rps));
+  put4(rad2deg(o.rudder_rad));
+  put4(rad2deg(o.sail_rad));
+  put4(rad2deg(command.rudder_rad));
+  put4(rad2deg(command.sail_rad));
+  put4(o.apparent_wind_speed_mps);
+  put4(rad2deg(o.apparent_wind_angle_rad));
+  put4(o.true_wind_speed_mps);
+  put4(core::compass_deg(o.true_wind_from_rad, 4));
   if (f)
     for (std::size_t i = 0; i < f->n_parts; ++i)
-      for (std::size_t d = 0; d < f->n_dof; ++d) fmt::format_to(it, FMT_COMPILE(",{:.3f}"), f->values[i][d] + 0.0);  // no -0
+      for (std::size_t d = 0; d < f->n_dof; ++d) {
+        line += ',';
+        append_fixed<3>(line, f->values[i][d] + 0.0);  // no -0
+      }
   line += '\n';
 }
 

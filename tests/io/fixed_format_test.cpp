@@ -1,0 +1,68 @@
+// Tests for leeway/io/fixed_format.hpp: append_fixed<N> gives fmt's "{:.Nf}" bytes.
+
+#include "leeway/io/fixed_format.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+namespace {
+
+using leeway::io::append_fixed;
+
+template <int N>
+std::string fixed(double x) {
+  std::string s;
+  append_fixed<N>(s, x);
+  return s;
+}
+
+template <int N>
+void expect_as_fmt(double x) {
+  ASSERT_EQ(fixed<N>(x), fmt::format("{:.{}f}", x, N)) << fmt::format("{:.17g}", x);
+}
+
+TEST(AppendFixed, EdgeCases) {
+  for (double x : {0.0, -0.0, 1.0, -1.0, 0.5, 0.05, 0.0005, 0.00005, 0.00015, 0.125, 0.0625,
+                   1e-300, -1e-300, -0.00001, 359.99995, 359.99994999, 999.99995, 2147.4836475,
+                   214748.3647, 214748.36475, 1e9, -1e9, 1e20, 123456789012.5,
+                   std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                   std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::max(),
+                   std::numeric_limits<double>::denorm_min()}) {
+    expect_as_fmt<3>(x);
+    expect_as_fmt<4>(x);
+    expect_as_fmt<5>(x);
+  }
+  EXPECT_EQ(fixed<4>(-0.0), "-0.0000");  // fmt keeps the sign of zero
+  EXPECT_EQ(fixed<3>(12.3456), "12.346");
+}
+
+TEST(AppendFixed, RandomValuesOfEveryMagnitudeMatchFmt) {
+  // Values as trajectory.csv holds them (positions up to 1e5 m, angles, speeds, forces up to
+  // 1e7 N), uniformly in log scale and sign, plus exact decimal ties k / 2^j and values one ulp
+  // either side of them, where the rounding is decided by the last bit.
+  std::mt19937_64 rng(10);
+  std::uniform_real_distribution<double> exponent(-8.0, 8.0), unit(0.0, 1.0);
+  for (int i = 0; i < 300000; ++i) {
+    const double x = (unit(rng) < 0.5 ? -1.0 : 1.0) * std::pow(10.0, exponent(rng));
+    expect_as_fmt<3>(x);
+    expect_as_fmt<4>(x);
+    expect_as_fmt<5>(x);
+  }
+  for (int i = 0; i < 100000; ++i) {
+    const double tie = static_cast<double>(rng() % 20000000) / 32.0 + 0.5 / 1e4;
+    for (double x : {tie, std::nextafter(tie, 0.0), std::nextafter(tie, 1e300), -tie,
+                     static_cast<double>(rng() % 2000000) / 16.0}) {
+      expect_as_fmt<3>(x);
+      expect_as_fmt<4>(x);
+      expect_as_fmt<5>(x);
+    }
+  }
+}
+
+}  // namespace
