@@ -19,7 +19,7 @@ using namespace leeway;
 namespace m3 = boat::melin3dof;
 
 const m3::Model& model() {
-  static const m3::Model m(io::load_boat_preset("viel2018").get<m3::Params>());
+  static const m3::Model m(io::load_boat_preset("viel2018", "melin3dof").get<m3::Params>());
   return m;
 }
 
