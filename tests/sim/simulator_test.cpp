@@ -476,8 +476,13 @@ TEST(Simulator, ThreeDofForcePartsOverTheMassAreTheAcceleration) {
     const StateDot d = deriv(bs->model(), s, sim->command(), bs->environment(), sim->time());
     const double expected[3] = {d.v * P.p9, d.u * P.p9, d.omega * P.p10};
     const double mass[3] = {P.p9, P.p9, P.p10};
+    // deriv() projects the wind with vectors, the breakdown with angles (atan2, sin, cos): at
+    // rest, facing the wind, the sway parts are the rounding of a projection of the hull's wind
+    // force p1 a_tw^2 onto a perpendicular axis (~1e-16 of it, either sign), so that force
+    // joins the scale the tolerance is relative to.
+    const double a_tw = bs->environment().sample(sim->time(), wind_height(bs->model(), s)).wind_n.norm();
     for (std::size_t dof = 0; dof < 3; ++dof) {
-      double scale = std::abs(expected[dof]);
+      double scale = std::abs(expected[dof]) + P.p1 * a_tw * a_tw;
       for (std::size_t i = 0; i < f.n_parts; ++i) scale += std::abs(f.values[i][dof]);
       EXPECT_NEAR(f.total(dof) / mass[dof], expected[dof] / mass[dof], 1e-9 * scale / mass[dof]) << f.dofs[dof].name;
     }
