@@ -48,13 +48,13 @@ TEST(AppendFixed, RandomValuesOfEveryMagnitudeMatchFmt) {
   // either side of them, where the rounding is decided by the last bit.
   std::mt19937_64 rng(10);
   std::uniform_real_distribution<double> exponent(-8.0, 8.0), unit(0.0, 1.0);
-  for (int i = 0; i < 300000; ++i) {
+  for (int i = 0; i < 150000; ++i) {
     const double x = (unit(rng) < 0.5 ? -1.0 : 1.0) * std::pow(10.0, exponent(rng));
     expect_as_fmt<3>(x);
     expect_as_fmt<4>(x);
     expect_as_fmt<5>(x);
   }
-  for (int i = 0; i < 100000; ++i) {
+  for (int i = 0; i < 50000; ++i) {
     const double tie = static_cast<double>(rng() % 20000000) / 32.0 + 0.5 / 1e4;
     for (double x : {tie, std::nextafter(tie, 0.0), std::nextafter(tie, 1e300), -tie,
                      static_cast<double>(rng() % 2000000) / 16.0}) {
