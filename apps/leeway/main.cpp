@@ -22,7 +22,9 @@
 #include "leeway/study/points_of_sail.hpp"
 #include "leeway/study/position_keeping_repro.hpp"
 #include "leeway/study/progress.hpp"
+#include "leeway/report/gnuplot.hpp"
 #include "leeway/study/sweep.hpp"
+#include "leeway/study/sweep_shards.hpp"
 #include "leeway/version.hpp"
 
 namespace {
@@ -132,9 +134,10 @@ auto with_progress(F&& reproduce) {
   return result;
 }
 
-int reproduce_course_control(const std::string& out_dir, const std::vector<std::string>& overrides) {
+int reproduce_course_control(const std::string& out_dir, const std::vector<std::string>& overrides,
+                             const leeway::study::ReproductionOptions& options) {
   const auto runs = with_progress(
-      [&](const leeway::sim::Progress* p) { return leeway::study::reproduce_course_control(out_dir, overrides, p); });
+      [&](const leeway::sim::Progress* p) { return leeway::study::reproduce_course_control(out_dir, overrides, p, options); });
   fmt::print("paper 1, Table 2 (wind from 310 deg, U_m10 = 5 m/s, 200 s, desired course 0 deg):\n");
   fmt::print("  {:<12} {:>9} {:>9} {:>10} {:>10}   paper\n", "run", "north_m", "east_m", "error_deg", "speed_mps");
   bool failed = false;
@@ -147,13 +150,15 @@ int reproduce_course_control(const std::string& out_dir, const std::vector<std::
                f.drift_error_deg, f.mean_speed_mps, paper, f.failed ? "  FAILED: " + f.failure : "");
     failed = failed || f.failed;
   }
-  fmt::print("  wrote {}/{{heading,course,course_drag}}.csv, summary.json, report.md, figures/\n", out_dir);
+  fmt::print("  wrote {}/{{heading,course,course_drag}}.csv, summary.json, report.md{}\n", out_dir,
+             options.figures ? ", figures/" : "");
   return failed ? kExitRunFailed : kExitOk;
 }
 
-int reproduce_points_of_sail(const std::string& out_dir, const std::vector<std::string>& overrides) {
+int reproduce_points_of_sail(const std::string& out_dir, const std::vector<std::string>& overrides,
+                             const leeway::study::ReproductionOptions& options) {
   const auto points = with_progress(
-      [&](const leeway::sim::Progress* p) { return leeway::study::reproduce_points_of_sail(out_dir, overrides, p); });
+      [&](const leeway::sim::Progress* p) { return leeway::study::reproduce_points_of_sail(out_dir, overrides, p, options); });
   double worst = 0.0;
   bool failed = false;
   for (const auto& p : points) {
@@ -162,13 +167,15 @@ int reproduce_points_of_sail(const std::string& out_dir, const std::vector<std::
   }
   fmt::print("points of sail: {} runs per controller; worst course-controller drift {:.3f} deg\n",
              points.size(), worst);
-  fmt::print("  wrote {}/points_of_sail.csv, points_of_sail.md, figures/points_of_sail.png\n", out_dir);
+  fmt::print("  wrote {}/points_of_sail.csv, points_of_sail.md{}\n", out_dir,
+             options.figures ? ", figures/points_of_sail.png" : "");
   return failed ? kExitRunFailed : kExitOk;
 }
 
-int reproduce_position_keeping(const std::string& out_dir, const std::vector<std::string>& overrides) {
+int reproduce_position_keeping(const std::string& out_dir, const std::vector<std::string>& overrides,
+                               const leeway::study::ReproductionOptions& options) {
   const auto repro = with_progress(
-      [&](const leeway::sim::Progress* p) { return leeway::study::reproduce_position_keeping(out_dir, overrides, p); });
+      [&](const leeway::sim::Progress* p) { return leeway::study::reproduce_position_keeping(out_dir, overrides, p, options); });
   bool failed = false;
   for (const auto* set : {&repro.paper, &repro.four_dof}) {
     using leeway::study::KeepingFigures;
@@ -190,44 +197,69 @@ int reproduce_position_keeping(const std::string& out_dir, const std::vector<std
                  settled->figures.max_distance_settled_m,
                  settled->wind_case ? fmt::format("case {}, ", settled->wind_case) : std::string(), settled->start);
   }
-  fmt::print("  wrote {}/case*.csv, 4dof_*.csv, summary.json, report.md, figures/\n", out_dir);
+  fmt::print("  wrote {}/case*.csv, 4dof_*.csv, summary.json, report.md{}\n", out_dir,
+             options.figures ? ", figures/" : "");
   return failed ? kExitRunFailed : kExitOk;
 }
 
 int sweep_command(const std::string& scenario, const std::vector<std::string>& overrides,
-                  const std::vector<std::string>& vary, const std::string& out_dir, unsigned jobs) {
+                  const std::vector<std::string>& vary, const std::string& out_dir, unsigned jobs,
+                  const std::string& shard) {
   std::vector<leeway::study::SweepAxis> axes;
   for (const auto& v : vary) axes.push_back(leeway::study::parse_axis(v));
+  leeway::study::SweepOptions options;
+  options.jobs = jobs;
+  if (!shard.empty()) std::tie(options.shard, options.shards) = leeway::study::parse_shard(shard);
   std::filesystem::create_directories(out_dir);
   const leeway::io::FolderLock lock(out_dir);  // one sweep or run at a time per folder
   leeway::io::remove_stale_temporaries(out_dir, "sweep.csv");
-  std::size_t combinations = 1;
-  for (const auto& a : axes) combinations *= a.values.size();
+  leeway::io::remove_stale_temporaries(out_dir, leeway::study::kShardManifest);
   leeway::study::ProgressLine line("runs");
   const leeway::sim::Progress progress = progress_to(line);
-  const auto runs = leeway::study::run_sweep(scenario, overrides, axes, jobs, &progress);
-  line.clear();
-  const bool interrupted = runs.size() < combinations;
+  options.progress = &progress;
   const std::string csv = out_dir + "/sweep.csv";
-  leeway::study::write_sweep_csv(csv, axes, runs);
-  int failed = 0, bad = 0;
-  const leeway::study::SweepRun* first_bad = nullptr;
-  for (const auto& r : runs) {
-    failed += r.result.failed ? 1 : 0;
-    bad += r.bad_input.empty() ? 0 : 1;
-    if (!r.bad_input.empty() && !first_bad) first_bad = &r;
+  // The rows stream into sweep.csv's temporary as the runs end; it is renamed into place at the end.
+  const auto out = leeway::study::sweep_to_csv(csv, scenario, overrides, axes, options);
+  line.clear();
+  if (!shard.empty()) {
+    const auto sc = leeway::io::load_scenario(scenario, overrides);
+    leeway::study::ShardManifest m;
+    m.shard = options.shard;
+    m.shards = options.shards;
+    m.combinations = out.combinations;
+    m.runs = out.selected;
+    m.finished = out.finished;
+    m.complete = !out.interrupted;
+    m.grid = leeway::study::grid_fingerprint(sc.text, sc.source, overrides, axes);
+    m.scenario = scenario;
+    m.overrides = overrides;
+    m.vary = vary;
+    leeway::study::write_shard_manifest(out_dir, m);
   }
-  fmt::print("sweep of {}: {} runs, {} failed, {} refused as bad input; wrote {}\n", scenario, runs.size(),
-             failed, bad, csv);
-  if (first_bad)
+  fmt::print("sweep of {}{}: {} runs, {} failed, {} refused as bad input; wrote {}{}\n", scenario,
+             shard.empty() ? std::string() : fmt::format(", shard {} of {} ({} of {} combinations)", options.shard,
+                                                         options.shards, out.selected, out.combinations),
+             out.finished, out.failed, out.bad_input, csv,
+             shard.empty() ? std::string() : " and " + out_dir + "/" + leeway::study::kShardManifest);
+  if (out.bad_input)
     fmt::print(stderr, "leeway: {} of {} combinations refused as bad input (their rows in {}); the first, {}: {}\n",
-               bad, runs.size(), csv, fmt::join(first_bad->overrides, " "), first_bad->bad_input);
-  if (interrupted) {
+               out.bad_input, out.finished, csv, fmt::join(out.first_bad_overrides, " "), out.first_bad_message);
+  if (out.interrupted) {
     fmt::print(stderr, "leeway: sweep interrupted: {} of {} runs finished, their rows written to {} "
-               "(the runs not finished are omitted)\n", runs.size(), combinations, csv);
+               "(the runs not finished are omitted)\n", out.finished, out.selected, csv);
     return kExitInterrupted;
   }
-  return bad ? kExitBadInput : failed ? kExitRunFailed : kExitOk;
+  return out.bad_input ? kExitBadInput : out.failed ? kExitRunFailed : kExitOk;
+}
+
+int sweep_merge_command(const std::string& out_dir, const std::vector<std::string>& shard_dirs) {
+  std::filesystem::create_directories(out_dir);
+  const leeway::io::FolderLock lock(out_dir);
+  leeway::io::remove_stale_temporaries(out_dir, "sweep.csv");
+  const std::string csv = out_dir + "/sweep.csv";
+  const std::size_t rows = leeway::study::merge_sweep_shards(csv, shard_dirs);
+  fmt::print("sweep merge: {} shards, {} rows; wrote {}\n", shard_dirs.size(), rows, csv);
+  return kExitOk;
 }
 
 int boats_command(const std::string& model) {
@@ -287,20 +319,34 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   repro->add_option("--out", repro_out,
                     "Output folder (default: out); `all` writes one subfolder per reproduction");
+  unsigned repro_jobs = 0;
+  repro->add_option("--jobs", repro_jobs, "Runs in parallel (default 0: one per core); results do not depend on it");
+  bool repro_no_figures = false;
+  repro->add_flag("--no-figures", repro_no_figures, "Write the tables and data only: no figures/ (no gnuplot)");
 
   std::string sweep_scenario;
   std::vector<std::string> sweep_overrides, sweep_vary;
   std::string sweep_out = "out";
   auto* sweep = app.add_subcommand("sweep", "Run a scenario over a grid of values and tabulate its metrics");
-  sweep->add_option("scenario", sweep_scenario, "Scenario file or built-in name")->required();
+  // Required unless `sweep merge` is given (checked after parsing).
+  sweep->add_option("scenario", sweep_scenario, "Scenario file or built-in name");
   sweep->add_option("--vary", sweep_vary, "key=v1,v2,... or key=start:stop:step (repeatable: the grid is their product)")
-      ->allow_extra_args(false)
-      ->required();
+      ->allow_extra_args(false);
   sweep->add_option("--set", sweep_overrides, "Override a value in every run: key=value (repeatable)")
       ->allow_extra_args(false);
   sweep->add_option("--out", sweep_out, "Output folder (default: out); writes sweep.csv");
   unsigned sweep_jobs = 0;
   sweep->add_option("--jobs", sweep_jobs, "Runs in parallel (default 0: one per core); results do not depend on it");
+  std::string sweep_shard;
+  sweep->add_option("--shard", sweep_shard,
+                    "K/N: run only shard K of N (the combinations whose index mod N is K, 0 <= K < N) and write "
+                    "its sweep.csv and shard.json; `leeway sweep merge` joins the N shards");
+  std::string merge_out;
+  std::vector<std::string> merge_dirs;
+  auto* merge = sweep->add_subcommand(
+      "merge", "Join the --out folders of the N shards of a sweep into OUT/sweep.csv, the same as one unsharded run");
+  merge->add_option("out", merge_out, "Output folder: writes OUT/sweep.csv")->required();
+  merge->add_option("shards", merge_dirs, "The shards' --out folders, all N of them, in any order")->required();
 
   try {
     app.parse(argc, argv);
@@ -330,28 +376,43 @@ int main(int argc, char** argv) {
       }
       int rc = kExitOk;
       std::string current;
+      // Every figure of the command drawn by one gnuplot process, at the end (or when interrupted:
+      // those of the reproductions already complete).
+      leeway::report::FigureBatch figures;
+      leeway::study::ReproductionOptions options;
+      options.jobs = repro_jobs;
+      options.figures = !repro_no_figures;
+      options.batch = &figures;
       try {
         if (what == "course-control" || what == "all") {
           current = what == "all" ? repro_out + "/course-control" : repro_out;
-          rc = std::max(rc, reproduce_course_control(current, repro_overrides));
+          rc = std::max(rc, reproduce_course_control(current, repro_overrides, options));
         }
         if (what == "points-of-sail" || what == "all") {
           current = what == "all" ? repro_out + "/points-of-sail" : repro_out;
-          rc = std::max(rc, reproduce_points_of_sail(current, repro_overrides));
+          rc = std::max(rc, reproduce_points_of_sail(current, repro_overrides, options));
         }
         if (what == "position-keeping" || what == "all") {
           current = what == "all" ? repro_out + "/position-keeping" : repro_out;
-          rc = std::max(rc, reproduce_position_keeping(current, repro_overrides));
+          rc = std::max(rc, reproduce_position_keeping(current, repro_overrides, options));
         }
       } catch (const leeway::sim::Interrupted&) {
+        figures.draw();
         fmt::print(stderr, "leeway: reproduction interrupted: nothing written to {} (a reproduction is "
                    "written whole or not at all){}\n", current,
                    what == "all" && current != repro_out + "/course-control" ? "; the ones before it are complete" : "");
         return kExitInterrupted;
       }
+      figures.draw();
       return rc;
     }
-    if (*sweep) return sweep_command(sweep_scenario, sweep_overrides, sweep_vary, sweep_out, sweep_jobs);
+    if (*merge) return sweep_merge_command(merge_out, merge_dirs);
+    if (*sweep) {
+      if (sweep_scenario.empty() || sweep_vary.empty())
+        throw leeway::core::InputError("leeway sweep: a scenario and at least one --vary are required "
+                                       "(or `leeway sweep merge OUT SHARD_DIRS...`)");
+      return sweep_command(sweep_scenario, sweep_overrides, sweep_vary, sweep_out, sweep_jobs, sweep_shard);
+    }
     return run_command(scenario, overrides, out_dir);
   } catch (const leeway::core::InputError& e) {
     fmt::print(stderr, "leeway: {}\n", e.what());

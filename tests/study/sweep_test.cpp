@@ -39,7 +39,8 @@ TEST(Sweep, RunsTheProductAndTabulatesEachRun) {
   const auto runs = study::run_sweep("course_control", {"run.duration_s=5"}, axes);
   ASSERT_EQ(runs.size(), 4u);
   EXPECT_EQ(runs[1].overrides, (std::vector<std::string>{"run.seed=1", "wind.speed_10m_mps=6"}));
-  EXPECT_EQ(runs[2].scenario.seed, 2u);
+  EXPECT_EQ(runs[2].seed, 2u);
+  for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(runs[i].index, i);
   for (const auto& r : runs) EXPECT_FALSE(r.result.failed) << r.result.failure;
   // more wind, more speed
   EXPECT_GT(runs[1].metrics.distance_north_m, runs[0].metrics.distance_north_m);

@@ -2,8 +2,8 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <iterator>
 #include <fstream>
+#include <iterator>
 
 #include <fmt/format.h>
 
@@ -42,25 +42,45 @@ std::string png_preamble(const std::string& png_path, int width_px, int height_p
       width_px, height_px, gp_quote(png_path));
 }
 
-void run_gnuplot(const std::string& script_path, const std::string& script) {
+void FigureBatch::add(const std::string& script_path, const std::string& script) {
   {
     std::ofstream out(script_path, std::ios::binary);
     if (!out) throw core::OutputError(script_path + ": cannot be written");
     out << script;
+    out.close();
+    if (!out) throw core::OutputError(script_path + ": cannot be written");
   }
-  // gnuplot's own messages go to a log beside the script, quoted here if it fails.
-  const std::string log = script_path + ".log";
-  const std::string cmd = "gnuplot " + shell_quote(script_path) + " > " + shell_quote(log) + " 2>&1";
+  scripts_.push_back(script_path);
+}
+
+void FigureBatch::draw() {
+  if (scripts_.empty()) return;
+  const std::vector<std::string> scripts = std::move(scripts_);
+  scripts_.clear();
+  // gnuplot runs its arguments in order, `-e` commands and files alike, and stops at the first
+  // error with a message naming the file and line. Its messages go to a log beside the first
+  // script, quoted here if it fails.
+  std::string cmd = "gnuplot";
+  for (const auto& s : scripts) cmd += " -e reset " + shell_quote(s);
+  const std::string log = scripts.front() + ".log";
+  cmd += " > " + shell_quote(log) + " 2>&1";
   const int status = std::system(cmd.c_str());
   if (status != 0) {
     std::ifstream in(log);
     std::string said((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (said.size() > 600) said = "..." + said.substr(said.size() - 600);
     throw core::OutputError(fmt::format(
-        "gnuplot failed on {} (status {}); is gnuplot installed? scripts/setup.sh installs it. gnuplot said: {}",
-        script_path, status, said));
+        "gnuplot failed on {}{} (status {}); is gnuplot installed? scripts/setup.sh installs it. gnuplot said: {}",
+        scripts.front(), scripts.size() > 1 ? fmt::format(" and {} more scripts", scripts.size() - 1) : "",
+        status, said));
   }
   std::filesystem::remove(log);
+}
+
+void run_gnuplot(const std::string& script_path, const std::string& script) {
+  FigureBatch batch;
+  batch.add(script_path, script);
+  batch.draw();
 }
 
 }  // namespace leeway::report

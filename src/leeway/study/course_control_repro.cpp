@@ -16,6 +16,7 @@
 #include "leeway/io/summary_json.hpp"
 #include "leeway/io/trajectory_csv.hpp"
 #include "leeway/report/gnuplot.hpp"
+#include "leeway/study/parallel.hpp"
 
 namespace leeway::study {
 
@@ -30,7 +31,7 @@ constexpr const char* kLabels[] = {"heading controller (beta_b = 0)",
 // Fig. 3 of paper 1: the wind at h1 over 100 s for U_m10 = 10 m/s.
 constexpr double kFig3Speed = 10.0, kFig3Duration = 100.0, kFig3Step = 0.05;
 
-void write_fig3(const std::string& dir, const sim::Scenario& sc) {
+void write_fig3(const std::string& dir, const sim::Scenario& sc, report::FigureBatch& batch) {
   const auto& boat = sc.boat.get<boat::wille4dof::Params>();
   auto wind = std::get<env::NorsokWindParams>(sc.wind);
   wind.U_m10 = kFig3Speed;
@@ -44,7 +45,8 @@ void write_fig3(const std::string& dir, const sim::Scenario& sc) {
     fmt::print(out, "{:.2f},{:.5f},{:.5f}\n", t, w.at(t, boat.h1).norm(), w.mean_speed(boat.h1));
   }
   out.close();
-  report::run_gnuplot(dir + "/fig3_wind.gp",
+  if (!out) throw core::OutputError(csv + ": cannot be written");
+  batch.add(dir + "/fig3_wind.gp",
                       report::png_preamble(dir + "/fig3_wind.png", 1000, 550) +
                           fmt::format("set title 'Wind speed at the sail, h_1 = {:.1f} m, U_{{m10}} = {:.0f} m/s (NORSOK gusts, seed {})'\n"
                                       "set xlabel 'time (s)'\nset ylabel 'wind speed (m/s)'\n"
@@ -54,7 +56,7 @@ void write_fig3(const std::string& dir, const sim::Scenario& sc) {
                                       boat.h1, kFig3Speed, sc.seed, kFig3Duration, report::gp_quote(csv)));
 }
 
-void write_fig4_fig5(const std::string& dir, const std::string& out_dir) {
+void write_fig4_fig5(const std::string& dir, const std::string& out_dir, report::FigureBatch& batch) {
   std::string tracks, courses;
   const char* colours[] = {"#d62728", "#1f77b4", "#2ca02c"};
   for (int i = 0; i < 3; ++i) {
@@ -66,14 +68,14 @@ void write_fig4_fig5(const std::string& dir, const std::string& out_dir) {
     courses += fmt::format("{} using 1:(($5 > 180) ? $5 - 360 : $5) every ::1 with lines lw 1.2 lc rgb '{}' title '{}'{}",
                            csv, colours[i], kLabels[i], i < 2 ? ", \\\n     " : "");
   }
-  report::run_gnuplot(dir + "/fig4_position.gp",
+  batch.add(dir + "/fig4_position.gp",
                       report::png_preamble(dir + "/fig4_position.png", 800, 900) +
                           "set title 'Tracks over 200 s, wind from 310 deg (dashed: the desired track, course 0 deg)'\n"
                           "set xlabel 'east (m)'\nset ylabel 'north (m)'\n"
                           "set key top left\nset xrange [-40:60]\nset yrange [0:*]\n"
                           "set arrow from first 0, graph 0 to first 0, graph 1 nohead dt 2 lc rgb '#444444'\n"
                           "plot " + tracks);
-  report::run_gnuplot(dir + "/fig5_course.gp",
+  batch.add(dir + "/fig5_course.gp",
                       report::png_preamble(dir + "/fig5_course.png", 1000, 600) +
                           "set title 'Course over ground against time'\n"
                           "set xlabel 'time (s)'\nset ylabel 'course over ground (deg)'\n"
@@ -143,32 +145,34 @@ sim::ScenarioResult run_for_reproduction(const sim::Scenario& scenario, const si
 }
 
 std::vector<CourseControlRun> run_course_control(const std::vector<std::string>& overrides,
-                                                 const sim::Progress* progress) {
+                                                 const sim::Progress* progress, unsigned jobs) {
   io::reject_overrides_of(overrides, {"controller.mode"}, "the course-control reproduction");
-  std::vector<CourseControlRun> runs;
-  const double total = static_cast<double>(std::size(kModes));
-  for (const char* mode : kModes) {
-    auto o = overrides;
-    o.push_back(std::string("controller.mode=") + mode);
-    CourseControlRun r{io::load_scenario(kScenario, o), {}, {}};
-    r.result = run_for_reproduction(r.scenario, progress);
-    const auto& ctl = r.scenario.controller.get<control::CourseControlParams>();
-    const auto& wind = std::get<env::NorsokWindParams>(r.scenario.wind);
-    r.figures = course_run_figures(mode, r.result.recording, ctl.course_rad, wind.from_rad);
-    r.figures.failed = r.result.failed;
-    r.figures.failure = r.result.failure;
-    runs.push_back(std::move(r));
-    if (progress) progress->tell(static_cast<double>(runs.size()), total);
-  }
+  std::vector<CourseControlRun> runs(std::size(kModes));
+  parallel_for(
+      runs.size(), jobs,
+      [&](std::size_t i) {
+        const char* mode = kModes[i];
+        auto o = overrides;
+        o.push_back(std::string("controller.mode=") + mode);
+        CourseControlRun r{io::load_scenario(kScenario, o), {}, {}};
+        r.result = run_for_reproduction(r.scenario, progress);
+        const auto& ctl = r.scenario.controller.get<control::CourseControlParams>();
+        const auto& wind = std::get<env::NorsokWindParams>(r.scenario.wind);
+        r.figures = course_run_figures(mode, r.result.recording, ctl.course_rad, wind.from_rad);
+        r.figures.failed = r.result.failed;
+        r.figures.failure = r.result.failure;
+        runs[i] = std::move(r);
+      },
+      progress);
   return runs;
 }
 
 std::vector<CourseControlRun> reproduce_course_control(const std::string& out_dir,
                                                        const std::vector<std::string>& overrides,
-                                                       const sim::Progress* progress) {
-  auto runs = run_course_control(overrides, progress);
-  const std::string fig_dir = out_dir + "/figures";
-  std::filesystem::create_directories(fig_dir);
+                                                       const sim::Progress* progress,
+                                                       const ReproductionOptions& options) {
+  auto runs = run_course_control(overrides, progress, options.jobs);
+  std::filesystem::create_directories(out_dir);
 
   nlohmann::ordered_json summary;
   summary["paper"] = "Wille, Hassani, Sprenger: Modeling and Course Control of Sailboats, Table 2";
@@ -190,8 +194,15 @@ std::vector<CourseControlRun> reproduce_course_control(const std::string& out_di
   summary["reduction_percent"] = h > 0.0 ? nlohmann::ordered_json(100.0 * (1.0 - c / h)) : nlohmann::ordered_json();
   io::write_json(out_dir + "/summary.json", summary);
   write_report(out_dir + "/report.md", runs);
-  write_fig3(fig_dir, runs.front().scenario);
-  write_fig4_fig5(fig_dir, out_dir);
+  if (options.figures) {
+    const std::string fig_dir = out_dir + "/figures";
+    std::filesystem::create_directories(fig_dir);
+    report::FigureBatch own;
+    report::FigureBatch& batch = options.batch ? *options.batch : own;
+    write_fig3(fig_dir, runs.front().scenario, batch);
+    write_fig4_fig5(fig_dir, out_dir, batch);
+    own.draw();
+  }
   return runs;
 }
 

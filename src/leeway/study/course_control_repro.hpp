@@ -9,6 +9,7 @@
 #include "leeway/sim/progress.hpp"
 #include "leeway/sim/run_scenario.hpp"
 #include "leeway/sim/scenario.hpp"
+#include "leeway/study/reproduction_options.hpp"
 
 namespace leeway::study {
 
@@ -46,18 +47,22 @@ struct CourseControlRun {
   CourseRunFigures figures;
 };
 
-// Runs scenarios/course_control.toml in the three modes (extra `overrides` on all three) and
-// returns the runs in the order heading, course, course_drag. `progress` hears the runs done of
-// 3; its stop flag ends the work between runs or within one, with sim::Interrupted thrown.
+// Runs scenarios/course_control.toml in the three modes (extra `overrides` on all three), on
+// `jobs` threads (0: one per core), and returns the runs in the order heading, course,
+// course_drag. `progress` hears the runs done of 3; its stop flag ends the work between runs or
+// within one, with sim::Interrupted thrown.
 std::vector<CourseControlRun> run_course_control(const std::vector<std::string>& overrides = {},
-                                                 const sim::Progress* progress = nullptr);
+                                                 const sim::Progress* progress = nullptr,
+                                                 unsigned jobs = 0);
 
 // Runs them and writes, under out_dir: heading.csv, course.csv, course_drag.csv, summary.json,
 // report.md and figures/fig3_wind.png, fig4_position.png, fig5_course.png (with their .gp and
-// .csv sources). Returns the runs. Interrupted (sim::Interrupted), it writes nothing.
+// .csv sources; none of figures/ when options.figures is false). Returns the runs. Interrupted
+// (sim::Interrupted), it writes nothing.
 std::vector<CourseControlRun> reproduce_course_control(const std::string& out_dir,
                                                        const std::vector<std::string>& overrides = {},
-                                                       const sim::Progress* progress = nullptr);
+                                                       const sim::Progress* progress = nullptr,
+                                                       const ReproductionOptions& options = {});
 
 // Runs `scenario` for a reproduction: with `progress`'s stop flag only (a reproduction reports
 // runs, not seconds); throws sim::Interrupted when the flag is set before or during the run.

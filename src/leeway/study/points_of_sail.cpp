@@ -13,6 +13,7 @@
 #include "leeway/io/scenario_loader.hpp"
 #include "leeway/report/gnuplot.hpp"
 #include "leeway/sim/run_scenario.hpp"
+#include "leeway/study/parallel.hpp"
 
 namespace leeway::study {
 
@@ -36,36 +37,37 @@ CourseRunFigures run_one(const char* mode, double from_deg, const std::vector<st
 
 std::vector<PointOfSail> run_points_of_sail(double first_deg, double last_deg, double step_deg,
                                             const std::vector<std::string>& overrides,
-                                            const sim::Progress* progress) {
+                                            const sim::Progress* progress, unsigned jobs) {
   io::reject_overrides_of(overrides, {"controller.mode", "wind.from_deg"}, "the points-of-sail sweep");
-  std::vector<PointOfSail> out;
   const long n = std::lround((last_deg - first_deg) / step_deg);
-  const double total = 4.0 * static_cast<double>(n + 1);
-  double done = 0.0;
-  const auto one = [&](const char* mode, double from) {
-    auto f = run_one(mode, from, overrides, progress);
-    if (progress) progress->tell(++done, total);
-    return f;
-  };
-  for (long i = 0; i <= n; ++i) {
-    const double twa = first_deg + static_cast<double>(i) * step_deg;
+  // Point k = 2 i + tack (port, then starboard); its runs 2 k (heading) and 2 k + 1 (course).
+  std::vector<PointOfSail> out(2 * static_cast<std::size_t>(n + 1));
+  const auto from_deg = [&](std::size_t k) {
+    const double twa = first_deg + static_cast<double>(k / 2) * step_deg;
     // Desired course 0 deg: wind from port comes from 360 - twa, from starboard from twa.
-    for (const char* tack : {"port", "starboard"}) {
-      const double from = std::string(tack) == "port" ? 360.0 - twa : twa;
-      auto heading = one("heading", from);
-      auto course = one("course", from);
-      out.push_back({twa, tack, std::move(heading), std::move(course)});
-    }
-  }
+    return k % 2 == 0 ? 360.0 - twa : twa;
+  };
+  for (std::size_t k = 0; k < out.size(); ++k)
+    out[k] = {first_deg + static_cast<double>(k / 2) * step_deg, k % 2 == 0 ? "port" : "starboard", {}, {}};
+  parallel_for(
+      2 * out.size(), jobs,
+      [&](std::size_t j) {
+        auto& p = out[j / 2];
+        if (j % 2 == 0)
+          p.heading = run_one("heading", from_deg(j / 2), overrides, progress);
+        else
+          p.course = run_one("course", from_deg(j / 2), overrides, progress);
+      },
+      progress);
   return out;
 }
 
 std::vector<PointOfSail> reproduce_points_of_sail(const std::string& out_dir,
                                                   const std::vector<std::string>& overrides,
-                                                  const sim::Progress* progress) {
-  const auto points = run_points_of_sail(50, 150, 10, overrides, progress);
-  const std::string fig_dir = out_dir + "/figures";
-  std::filesystem::create_directories(fig_dir);
+                                                  const sim::Progress* progress,
+                                                  const ReproductionOptions& options) {
+  const auto points = run_points_of_sail(50, 150, 10, overrides, progress, options.jobs);
+  std::filesystem::create_directories(out_dir);
 
   const std::string csv = out_dir + "/points_of_sail.csv";
   {
@@ -89,6 +91,9 @@ std::vector<PointOfSail> reproduce_points_of_sail(const std::string& out_dir,
                  p.heading.signed_drift_deg, p.course.signed_drift_deg, p.course.mean_speed_mps,
                  p.course.mean_roll_deg, p.heading.failed || p.course.failed ? " FAILED" : "");
   }
+  if (!options.figures) return points;
+  const std::string fig_dir = out_dir + "/figures";
+  std::filesystem::create_directories(fig_dir);
   // The plot reads one block per tack (gnuplot's index), so each tack's points join up.
   const std::string dat = fig_dir + "/points_of_sail.dat";
   {
@@ -103,7 +108,8 @@ std::vector<PointOfSail> reproduce_points_of_sail(const std::string& out_dir,
     }
   }
   const std::string q = report::gp_quote(dat);
-  report::run_gnuplot(
+  report::FigureBatch own;
+  (options.batch ? *options.batch : own).add(
       fig_dir + "/points_of_sail.gp",
       report::png_preamble(fig_dir + "/points_of_sail.png", 1000, 650) +
           "set title 'Drift over 200 s against the true wind angle (U_{m10} = 5 m/s, NORSOK gusts)'\n"
@@ -117,6 +123,7 @@ std::vector<PointOfSail> reproduce_points_of_sail(const std::string& out_dir,
           "     " + q + " index 1 using 1:2 with linespoints pt 5 dt 2 lc rgb '#ff7f0e' title 'heading controller, starboard tack', \\\n"
           "     " + q + " index 0 using 1:3 with linespoints pt 7 lc rgb '#1f77b4' title 'course controller, port tack', \\\n"
           "     " + q + " index 1 using 1:3 with linespoints pt 5 dt 2 lc rgb '#17becf' title 'course controller, starboard tack'\n");
+  own.draw();
   return points;
 }
 

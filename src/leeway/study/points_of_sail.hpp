@@ -16,18 +16,21 @@ struct PointOfSail {
   CourseRunFigures course;     // under the course controller
 };
 
-// Runs every angle of [first, last] in `step` on both tacks; extra overrides apply to all runs.
-// `progress` hears the runs done of the total (two per point); its stop flag ends the work with
-// sim::Interrupted thrown.
+// Runs every angle of [first, last] in `step` on both tacks, on `jobs` threads (0: one per core);
+// extra overrides apply to all runs. `progress` hears the runs done of the total (two per
+// point); its stop flag ends the work with sim::Interrupted thrown.
 std::vector<PointOfSail> run_points_of_sail(double first_deg = 50, double last_deg = 150,
                                             double step_deg = 10,
                                             const std::vector<std::string>& overrides = {},
-                                            const sim::Progress* progress = nullptr);
+                                            const sim::Progress* progress = nullptr,
+                                            unsigned jobs = 0);
 
 // Runs them and writes points_of_sail.csv, points_of_sail.md and figures/points_of_sail.png under
-// out_dir. Interrupted (sim::Interrupted), it writes nothing.
+// out_dir (not the figure when options.figures is false). Interrupted (sim::Interrupted), it
+// writes nothing.
 std::vector<PointOfSail> reproduce_points_of_sail(const std::string& out_dir,
                                                   const std::vector<std::string>& overrides = {},
-                                                  const sim::Progress* progress = nullptr);
+                                                  const sim::Progress* progress = nullptr,
+                                                  const ReproductionOptions& options = {});
 
 }  // namespace leeway::study

@@ -18,6 +18,7 @@
 #include "leeway/report/gnuplot.hpp"
 #include "leeway/sim/run_scenario.hpp"
 #include "leeway/study/course_control_repro.hpp"
+#include "leeway/study/parallel.hpp"
 
 namespace leeway::study {
 
@@ -44,8 +45,9 @@ const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
 
 // The tracks of `runs` with the target and pre-arrival circles and a wind arrow (Fig. 3 of
 // paper 2). The wind comes from the west in every run here.
-void plot_tracks(const std::string& out_dir, const std::string& name, const std::string& title,
-                 const std::vector<const KeepingRun*>& runs, double d_T, double d_M, double half_width) {
+void plot_tracks(report::FigureBatch& batch, const std::string& out_dir, const std::string& name,
+                 const std::string& title, const std::vector<const KeepingRun*>& runs, double d_T, double d_M,
+                 double half_width) {
   std::string plot;
   for (std::size_t i = 0; i < runs.size(); ++i)
     plot += fmt::format("{}{} using 3:2 every ::1 with lines lw 1.6 lc rgb '{}' title 'start {}: north {:.0f} m, east {:.0f} m'",
@@ -53,7 +55,7 @@ void plot_tracks(const std::string& out_dir, const std::string& name, const std:
                         report::gp_quote(out_dir + "/" + run_name(*runs[i]) + ".csv"), kColours[i % 4],
                         runs[i]->start, runs[i]->start_north_m, runs[i]->start_east_m);
   const std::string fig = out_dir + "/figures/" + name;
-  report::run_gnuplot(
+  batch.add(
       fig + ".gp",
       report::png_preamble(fig + ".png", 850, 850) +
           fmt::format("set title '{}'\nset xlabel 'east (m)'\nset ylabel 'north (m)'\n"
@@ -69,7 +71,7 @@ void plot_tracks(const std::string& out_dir, const std::string& name, const std:
                       fmt::arg("plot", plot)));
 }
 
-void write_figures(const std::string& out_dir, const std::vector<KeepingRun>& runs,
+void write_figures(report::FigureBatch& batch, const std::string& out_dir, const std::vector<KeepingRun>& runs,
                    const std::vector<KeepingRun>& four_dof) {
   for (const auto& c : kPaper2Cases) {
     std::vector<const KeepingRun*> subset;
@@ -79,13 +81,13 @@ void write_figures(const std::string& out_dir, const std::vector<KeepingRun>& ru
         "Case {}: a_{{tw}} = {:g}{} m/s, wind from 270{} deg", c.number, c.speed_mps,
         c.speed_amplitude_mps > 0 ? fmt::format(" + {:g} sin(2{{/Symbol p}}t)", c.speed_amplitude_mps) : "",
         c.direction_amplitude_deg > 0 ? fmt::format(" + {:g} sin(2{{/Symbol p}}t)", c.direction_amplitude_deg) : "");
-    plot_tracks(out_dir, fmt::format("tracks_case{}", c.number), title, subset, subset.front()->d_T_m,
+    plot_tracks(batch, out_dir, fmt::format("tracks_case{}", c.number), title, subset, subset.front()->d_T_m,
                 subset.front()->d_M_m, kFigureHalfWidth);
   }
   if (!four_dof.empty()) {
     std::vector<const KeepingRun*> subset;
     for (const auto& r : four_dof) subset.push_back(&r);
-    plot_tracks(out_dir, "tracks_4dof", "Paper 1 boat (4-DOF), NORSOK gusts, U_{m10} = 5 m/s from 270 deg",
+    plot_tracks(batch, out_dir, "tracks_4dof", "Paper 1 boat (4-DOF), NORSOK gusts, U_{m10} = 5 m/s from 270 deg",
                 subset, subset.front()->d_T_m, subset.front()->d_M_m, 150.0);
   }
   // Distance to the target against time, one panel per case.
@@ -110,7 +112,7 @@ void write_figures(const std::string& out_dir, const std::vector<KeepingRun>& ru
                           c.number, plot, d_T, kPaperBound);
   }
   script += "unset multiplot\n";
-  report::run_gnuplot(out_dir + "/figures/distance.gp", script);
+  batch.add(out_dir + "/figures/distance.gp", script);
 }
 
 void write_table(std::ostream& out, const std::vector<KeepingRun>& runs, double bound) {
@@ -232,48 +234,79 @@ KeepingRun run_one(const std::string& scenario, int wind_case, const Start& s, s
 
 }  // namespace
 
-std::vector<KeepingRun> run_position_keeping(const std::string& scenario,
-                                             const std::vector<std::string>& overrides,
-                                             const sim::Progress* progress) {
-  io::reject_overrides_of(overrides, {"wind.", "initial.north_m", "initial.east_m", "initial.heading_deg"},
-                          "the position-keeping reproduction");
-  std::vector<KeepingRun> runs;
-  const double total = static_cast<double>(std::size(kPaper2Cases) * std::size(kPaper2Starts));
+namespace {
+
+// One run of the position-keeping study: its scenario, wind case and start.
+struct KeepingJob {
+  std::string scenario;
+  int wind_case;
+  Start start;
+  std::vector<std::string> case_overrides;
+};
+
+std::vector<KeepingJob> paper_jobs(const std::string& scenario) {
+  std::vector<KeepingJob> jobs;
   for (const auto& c : kPaper2Cases)
-    for (const auto& s : kPaper2Starts) {
-      runs.push_back(run_one(scenario, c.number, s, case_overrides(c), overrides, progress));
-      if (progress) progress->tell(static_cast<double>(runs.size()), total);
-    }
+    for (const auto& s : kPaper2Starts) jobs.push_back({scenario, c.number, s, case_overrides(c)});
+  return jobs;
+}
+
+std::vector<KeepingJob> four_dof_jobs() {
+  std::vector<KeepingJob> jobs;
+  for (const auto& s : kPaper2Starts) jobs.push_back({"station_keeping_4dof", 0, s, {}});
+  return jobs;
+}
+
+std::vector<KeepingRun> run_jobs(const std::vector<KeepingJob>& jobs, const std::vector<std::string>& overrides,
+                                 const sim::Progress* progress, unsigned threads) {
+  std::vector<KeepingRun> runs(jobs.size());
+  parallel_for(
+      jobs.size(), threads,
+      [&](std::size_t i) {
+        const auto& j = jobs[i];
+        runs[i] = run_one(j.scenario, j.wind_case, j.start, j.case_overrides, overrides, progress);
+      },
+      progress);
   return runs;
 }
 
+void reject_position_overrides(const std::vector<std::string>& overrides, bool wind_too) {
+  std::vector<std::string> owned = {"initial.north_m", "initial.east_m", "initial.heading_deg"};
+  if (wind_too) owned.insert(owned.begin(), "wind.");
+  io::reject_overrides_of(overrides, owned, "the position-keeping reproduction");
+}
+
+}  // namespace
+
+std::vector<KeepingRun> run_position_keeping(const std::string& scenario,
+                                             const std::vector<std::string>& overrides,
+                                             const sim::Progress* progress, unsigned jobs) {
+  reject_position_overrides(overrides, true);
+  return run_jobs(paper_jobs(scenario), overrides, progress, jobs);
+}
+
 std::vector<KeepingRun> run_station_keeping_4dof(const std::vector<std::string>& overrides,
-                                                 const sim::Progress* progress) {
-  io::reject_overrides_of(overrides, {"initial.north_m", "initial.east_m", "initial.heading_deg"},
-                          "the position-keeping reproduction");
-  std::vector<KeepingRun> runs;
-  for (const auto& s : kPaper2Starts) {
-    runs.push_back(run_one("station_keeping_4dof", 0, s, {}, overrides, progress));
-    if (progress) progress->tell(static_cast<double>(runs.size()), static_cast<double>(std::size(kPaper2Starts)));
-  }
-  return runs;
+                                                 const sim::Progress* progress, unsigned jobs) {
+  reject_position_overrides(overrides, false);
+  return run_jobs(four_dof_jobs(), overrides, progress, jobs);
 }
 
 PositionKeepingReproduction reproduce_position_keeping(const std::string& out_dir,
                                                        const std::vector<std::string>& overrides,
-                                                       const sim::Progress* progress) {
-  // One count over both sets of runs.
-  const double paper_runs = static_cast<double>(std::size(kPaper2Cases) * std::size(kPaper2Starts));
-  const double all_runs = paper_runs + static_cast<double>(std::size(kPaper2Starts));
-  sim::Progress first, second;
-  if (progress) {
-    first.stop = second.stop = progress->stop;
-    first.report = [&](double done, double) { progress->tell(done, all_runs); };
-    second.report = [&](double done, double) { progress->tell(paper_runs + done, all_runs); };
-  }
-  const auto runs = run_position_keeping("position_keeping", overrides, progress ? &first : nullptr);
-  const auto four_dof = run_station_keeping_4dof(overrides, progress ? &second : nullptr);
-  std::filesystem::create_directories(out_dir + "/figures");
+                                                       const sim::Progress* progress,
+                                                       const ReproductionOptions& options) {
+  reject_position_overrides(overrides, true);
+  // Both sets of runs in one pool (and one count): the 4-DOF runs are the longest, and a pool per
+  // set would leave cores idle at the end of each.
+  auto jobs = paper_jobs("position_keeping");
+  const std::size_t paper_runs = jobs.size();
+  for (auto& j : four_dof_jobs()) jobs.push_back(std::move(j));
+  auto all = run_jobs(jobs, overrides, progress, options.jobs);
+  const std::vector<KeepingRun> four_dof(std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(paper_runs)),
+                                         std::make_move_iterator(all.end()));
+  all.resize(paper_runs);
+  const std::vector<KeepingRun>& runs = all;
+  std::filesystem::create_directories(out_dir);
   nlohmann::ordered_json summary;
   summary["paper"] = "Viel, Vautier, Wan, Jaulin: Position keeping control of an autonomous sailboat, section 5";
   summary["d_T_m"] = runs.front().d_T_m;
@@ -298,7 +331,12 @@ PositionKeepingReproduction reproduce_position_keeping(const std::string& out_di
   }
   io::write_json(out_dir + "/summary.json", summary);
   write_report(out_dir + "/report.md", runs, four_dof);
-  write_figures(out_dir, runs, four_dof);
+  if (options.figures) {
+    std::filesystem::create_directories(out_dir + "/figures");
+    report::FigureBatch own;
+    write_figures(options.batch ? *options.batch : own, out_dir, runs, four_dof);
+    own.draw();
+  }
   return {runs, four_dof};
 }
 

@@ -7,6 +7,7 @@
 
 #include "leeway/sim/progress.hpp"
 #include "leeway/sim/recorder.hpp"
+#include "leeway/study/reproduction_options.hpp"
 
 namespace leeway::study {
 
@@ -65,15 +66,18 @@ const KeepingRun* worst_run(const std::vector<KeepingRun>& runs, double KeepingF
 
 // The built-in scenario `scenario` (position_keeping or a variant) for every case and start;
 // `overrides` apply to all runs. `progress` hears the runs done of the total; its stop flag ends
-// the work with sim::Interrupted thrown (as for the 4-DOF runs below).
+// the work with sim::Interrupted thrown (as for the 4-DOF runs below). The runs go to `jobs`
+// threads (0: one per core).
 std::vector<KeepingRun> run_position_keeping(const std::string& scenario = "position_keeping",
                                              const std::vector<std::string>& overrides = {},
-                                             const sim::Progress* progress = nullptr);
+                                             const sim::Progress* progress = nullptr,
+                                             unsigned jobs = 0);
 
 // The same strategy on paper 1's 4-DOF boat (scenarios/station_keeping_4dof.toml) from the same
 // four starts, 60 m from the target, at rest, facing it.
 std::vector<KeepingRun> run_station_keeping_4dof(const std::vector<std::string>& overrides = {},
-                                                 const sim::Progress* progress = nullptr);
+                                                 const sim::Progress* progress = nullptr,
+                                                 unsigned jobs = 0);
 
 struct PositionKeepingReproduction {
   std::vector<KeepingRun> paper;     // the 3-DOF boat in the six cases
@@ -82,9 +86,11 @@ struct PositionKeepingReproduction {
 
 // Runs both (`overrides` on every run) and writes under out_dir: case<N>_<start>.csv and
 // 4dof_<start>.csv per run, summary.json, report.md, figures/tracks_case<N>.png, tracks_4dof.png
-// and distance.png. Interrupted (sim::Interrupted), it writes nothing.
+// and distance.png (not figures/ when options.figures is false). The 3-DOF and 4-DOF runs share
+// one pool of options.jobs threads. Interrupted (sim::Interrupted), it writes nothing.
 PositionKeepingReproduction reproduce_position_keeping(const std::string& out_dir,
                                                        const std::vector<std::string>& overrides = {},
-                                                       const sim::Progress* progress = nullptr);
+                                                       const sim::Progress* progress = nullptr,
+                                                       const ReproductionOptions& options = {});
 
 }  // namespace leeway::study

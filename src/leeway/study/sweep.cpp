@@ -1,13 +1,15 @@
 #include "leeway/study/sweep.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
-#include <exception>
-#include <mutex>
-#include <thread>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <map>
+#include <mutex>
 #include <ostream>
+#include <thread>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -15,6 +17,7 @@
 #include "leeway/core/error.hpp"
 #include "leeway/io/atomic_file.hpp"
 #include "leeway/io/scenario_loader.hpp"
+#include "leeway/study/parallel.hpp"
 
 namespace leeway::study {
 
@@ -70,112 +73,227 @@ SweepAxis parse_axis(const std::string& text) {
   return axis;
 }
 
+std::size_t sweep_combinations(const std::vector<SweepAxis>& axes) {
+  std::size_t n = 1;
+  for (const auto& a : axes) n *= a.values.size();
+  return n;
+}
+
+std::vector<std::string> sweep_overrides(const std::vector<SweepAxis>& axes, std::size_t index) {
+  std::vector<std::string> o(axes.size());
+  for (std::size_t k = axes.size(); k-- > 0;) {
+    const auto& values = axes[k].values;
+    o[k] = axes[k].key + "=" + values[index % values.size()];
+    index /= values.size();
+  }
+  return o;
+}
+
+namespace {
+
+// The scenario text read once; each combination parses it with its overrides (what
+// io::load_scenario does after reading the file, without reading it again).
+struct BaseScenario {
+  std::string text, source, name;
+  std::vector<std::string> overrides;
+
+  sim::Scenario load(const std::vector<std::string>& combination) const {
+    auto o = overrides;
+    o.insert(o.end(), combination.begin(), combination.end());
+    sim::Scenario sc = io::parse_scenario(text, source, o);
+    sc.name = name;
+    return sc;
+  }
+};
+
+// The run of one combination. The runs see the stop flag only: the sweep reports runs, not
+// simulated seconds.
+SweepRun run_combination(const BaseScenario& base, const std::vector<SweepAxis>& axes, std::size_t index,
+                         const sim::Progress* stop_only) {
+  SweepRun r;
+  r.index = index;
+  r.overrides = sweep_overrides(axes, index);
+  try {
+    const sim::Scenario sc = base.load(r.overrides);
+    r.seed = sc.seed;
+    r.result = sim::run_scenario(sc, nullptr, stop_only);
+    if (r.result.interrupted) return r;
+    r.metrics = sim::compute_metrics(r.result.recording, sc.metrics_from_s);
+  } catch (const core::InputError& e) {
+    // Checks only the boat can make (actuator limits, mass matrix): this run alone is bad.
+    r.bad_input = e.what();
+  }
+  r.result.recording = {};  // a sweep keeps metrics, not trajectories
+  return r;
+}
+
+}  // namespace
+
+SweepOutcome stream_sweep(const std::string& scenario, const std::vector<std::string>& base_overrides,
+                          const std::vector<SweepAxis>& axes, const SweepOptions& options,
+                          const std::function<void(SweepRun&&)>& sink) {
+  if (options.shards == 0 || options.shard >= options.shards)
+    throw core::InputError(fmt::format("--shard {}/{}: needs 0 <= K < N", options.shard, options.shards));
+  const sim::Progress* progress = options.progress;
+  BaseScenario base;
+  {
+    const sim::Scenario sc = io::load_scenario(scenario, base_overrides);
+    base = {sc.text, sc.source, sc.name, base_overrides};
+  }
+  SweepOutcome out;
+  out.combinations = sweep_combinations(axes);
+  // This shard's combinations: index = shard + k * shards.
+  const std::size_t first = options.shard, step = options.shards;
+  out.selected = out.combinations > first ? (out.combinations - first - 1) / step + 1 : 0;
+  const auto index_of = [&](std::size_t k) { return first + k * step; };
+  const unsigned jobs =
+      static_cast<unsigned>(std::min<std::size_t>(resolve_jobs(options.jobs), std::max<std::size_t>(out.selected, 1)));
+
+  // Every combination loaded before the first run and dropped at once: a value the loader
+  // rejects fails the sweep now, before hours of runs, and memory stays flat. The whole grid is
+  // checked, not only this shard, so that every shard of a study refuses it alike.
+  parallel_for(out.combinations, jobs, [&](std::size_t i) { (void)base.load(sweep_overrides(axes, i)); });
+
+  sim::Progress stop_only;
+  if (progress) stop_only.stop = progress->stop;
+  const std::size_t window = 2 * static_cast<std::size_t>(jobs);  // finished runs held at most
+  std::mutex mutex;  // guards everything below, and the sink and progress calls
+  std::condition_variable slot_free;
+  std::size_t next = 0, written = 0, done = 0;
+  std::map<std::size_t, SweepRun> held;  // finished, waiting for an earlier run (by k)
+  std::exception_ptr error;
+  const auto hand_over = [&](SweepRun&& r) {
+    if (!r.bad_input.empty()) {
+      if (out.bad_input++ == 0) {
+        out.first_bad_overrides = r.overrides;
+        out.first_bad_message = r.bad_input;
+      }
+    } else if (r.result.failed) {
+      ++out.failed;
+    }
+    ++out.finished;
+    sink(std::move(r));
+  };
+  // Hands over the held runs that come next in grid order.
+  const auto flush = [&] {
+    for (auto it = held.find(written); it != held.end(); it = held.find(written)) {
+      SweepRun r = std::move(it->second);
+      held.erase(it);
+      ++written;
+      hand_over(std::move(r));
+    }
+  };
+  const auto work = [&] {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (true) {
+      // A stop flag set while every worker waits for a slot is seen within 0.1 s.
+      while (!(error || next >= out.selected || next < written + window || sim::stop_requested(progress)))
+        slot_free.wait_for(lock, std::chrono::milliseconds(100));
+      if (error || next >= out.selected || sim::stop_requested(progress)) return;
+      const std::size_t k = next++;
+      lock.unlock();
+      SweepRun r;
+      std::exception_ptr failure;
+      try {
+        r = run_combination(base, axes, index_of(k), progress ? &stop_only : nullptr);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      lock.lock();
+      if (failure) {
+        if (!error) error = failure;
+      } else if (!r.result.interrupted) {  // a run cut short is a gap: omitted
+        held.emplace(k, std::move(r));
+        try {
+          flush();
+        } catch (...) {
+          if (!error) error = std::current_exception();
+        }
+        ++done;
+        if (progress) progress->tell(static_cast<double>(done), static_cast<double>(out.selected));
+      }
+      slot_free.notify_all();
+    }
+  };
+  if (jobs == 1) {
+    work();
+  } else {
+    std::vector<std::thread> workers;
+    for (unsigned w = 0; w < jobs; ++w) workers.emplace_back(work);
+    for (auto& t : workers) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+  // Stopped: the runs that finished after one cut short, in their order.
+  for (auto& [k, r] : held) hand_over(std::move(r));
+  held.clear();
+  out.interrupted = out.finished < out.selected;
+  return out;
+}
+
 std::vector<SweepRun> run_sweep(const std::string& scenario,
                                 const std::vector<std::string>& base_overrides,
                                 const std::vector<SweepAxis>& axes, unsigned jobs,
                                 const sim::Progress* progress) {
-  std::vector<std::vector<std::string>> combos{{}};
-  for (const auto& axis : axes) {
-    std::vector<std::vector<std::string>> next;
-    for (const auto& c : combos)
-      for (const auto& v : axis.values) {
-        auto o = c;
-        o.push_back(axis.key + "=" + v);
-        next.push_back(std::move(o));
-      }
-    combos = std::move(next);
-  }
   std::vector<SweepRun> runs;
-  for (const auto& c : combos) {
-    auto overrides = base_overrides;
-    overrides.insert(overrides.end(), c.begin(), c.end());
-    runs.push_back({c, io::load_scenario(scenario, overrides), {}, {}, {}});
-  }
-  // The runs see the stop flag only: the sweep reports runs, not simulated seconds.
-  sim::Progress stop_only;
-  if (progress) stop_only.stop = progress->stop;
-  std::vector<char> finished(runs.size(), 0);  // a run ended (not interrupted)
-  std::atomic<std::size_t> done{0};
-  std::mutex report_mutex;
-  const auto run_one = [&](SweepRun& r) {
-    try {
-      r.result = sim::run_scenario(r.scenario, nullptr, progress ? &stop_only : nullptr);
-    } catch (const core::InputError& e) {
-      // Checks only the boat can make (actuator limits, mass matrix): this run alone is bad.
-      r.bad_input = e.what();
-      return;
-    }
-    if (r.result.interrupted) return;
-    r.metrics = sim::compute_metrics(r.result.recording, r.scenario.metrics_from_s);
-    r.result.recording = {};  // a sweep keeps metrics, not trajectories
-    r.scenario.text.clear();
-  };
-  // Runs are independent and deterministic from their own seeds: the threads only share the
-  // index of the next run, so the results do not depend on the number of jobs.
-  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
-  jobs = std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(runs.size(), 1)));
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> errors(jobs);
-  std::vector<std::thread> workers;
-  for (unsigned w = 0; w < jobs; ++w)
-    workers.emplace_back([&, w] {
-      try {
-        for (std::size_t i = next++; i < runs.size() && !sim::stop_requested(progress); i = next++) {
-          run_one(runs[i]);
-          if (runs[i].result.interrupted) continue;
-          finished[i] = 1;
-          const std::size_t n = ++done;
-          if (progress) {
-            const std::lock_guard<std::mutex> hold(report_mutex);
-            progress->tell(static_cast<double>(n), static_cast<double>(runs.size()));
-          }
-        }
-      } catch (...) {
-        errors[w] = std::current_exception();
-        next = runs.size();
-      }
-    });
-  for (auto& t : workers) t.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
-  if (done < runs.size()) {  // stopped: keep the runs that finished
-    std::vector<SweepRun> kept;
-    for (std::size_t i = 0; i < runs.size(); ++i)
-      if (finished[i]) kept.push_back(std::move(runs[i]));
-    return kept;
-  }
+  SweepOptions options;
+  options.jobs = jobs;
+  options.progress = progress;
+  stream_sweep(scenario, base_overrides, axes, options, [&](SweepRun&& r) { runs.push_back(std::move(r)); });
   return runs;
 }
 
-void write_sweep_csv(const std::string& path, const std::vector<SweepAxis>& axes,
-                     const std::vector<SweepRun>& runs) {
-  io::AtomicFile file(path);
-  std::ostream& out = file.stream();
-  for (const auto& a : axes) out << a.key << ',';
-  out << "status,failure_t_s,distance_north_m,distance_east_m,path_length_m,"
+std::string sweep_csv_header(const std::vector<SweepAxis>& axes) {
+  std::string h;
+  for (const auto& a : axes) h += a.key + ',';
+  return h +
+         "status,failure_t_s,distance_north_m,distance_east_m,path_length_m,"
          "mean_speed_over_ground_mps,mean_speed_through_water_mps,mean_heel_leeward_deg,"
          "max_heel_deg,mean_drift_leeward_deg,mean_abs_rudder_deg,mean_true_wind_angle_deg,message\n";
-  for (const auto& r : runs) {
-    for (const auto& o : r.overrides) out << o.substr(o.find('=') + 1) << ',';
-    const auto& m = r.metrics;
-    // The message is quoted CSV: a failure's or a bad input's own words.
-    std::string message = !r.bad_input.empty() ? r.bad_input : r.result.failure;
-    std::string quoted = "\"";
-    for (char c : message) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-    quoted += '"';
-    if (!r.bad_input.empty()) {
-      out << "bad_input,,,,,,,,,,,," << quoted << '\n';
-      continue;
-    }
-    fmt::print(out, "{},{},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.4f},{:.5f},{:.4f},{:.4f},{}\n",
-               r.result.failed ? "failed" : "ok",
-               r.result.failed ? fmt::format("{:.3f}", r.result.failure_time_s) : std::string(),
-               m.distance_north_m, m.distance_east_m, m.path_length_m, m.mean_speed_over_ground_mps,
-               m.mean_speed_through_water_mps, m.mean_heel_leeward_deg, m.max_heel_deg,
-               m.mean_drift_leeward_deg, m.mean_abs_rudder_deg, m.mean_true_wind_angle_deg,
-               message.empty() ? std::string() : quoted);
+}
+
+SweepCsvWriter::SweepCsvWriter(const std::string& path, const std::vector<SweepAxis>& axes) : file_(path) {
+  file_.stream() << sweep_csv_header(axes);
+}
+
+void SweepCsvWriter::write(const SweepRun& r) {
+  std::ostream& out = file_.stream();
+  for (const auto& o : r.overrides) out << o.substr(o.find('=') + 1) << ',';
+  const auto& m = r.metrics;
+  // The message is quoted CSV: a failure's or a bad input's own words.
+  const std::string& message = !r.bad_input.empty() ? r.bad_input : r.result.failure;
+  std::string quoted = "\"";
+  for (char c : message) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  quoted += '"';
+  if (!r.bad_input.empty()) {
+    out << "bad_input,,,,,,,,,,,," << quoted << '\n';
+    return;
   }
-  file.publish();  // every byte checked, the last flush and the close included
+  fmt::print(out, "{},{},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.4f},{:.5f},{:.4f},{:.4f},{}\n",
+             r.result.failed ? "failed" : "ok",
+             r.result.failed ? fmt::format("{:.3f}", r.result.failure_time_s) : std::string(),
+             m.distance_north_m, m.distance_east_m, m.path_length_m, m.mean_speed_over_ground_mps,
+             m.mean_speed_through_water_mps, m.mean_heel_leeward_deg, m.max_heel_deg,
+             m.mean_drift_leeward_deg, m.mean_abs_rudder_deg, m.mean_true_wind_angle_deg,
+             message.empty() ? std::string() : quoted);
+}
+
+void SweepCsvWriter::publish() { file_.publish(); }  // every byte checked, the last flush and the close included
+
+void write_sweep_csv(const std::string& path, const std::vector<SweepAxis>& axes,
+                     const std::vector<SweepRun>& runs) {
+  SweepCsvWriter writer(path, axes);
+  for (const auto& r : runs) writer.write(r);
+  writer.publish();
+}
+
+SweepOutcome sweep_to_csv(const std::string& path, const std::string& scenario,
+                          const std::vector<std::string>& base_overrides, const std::vector<SweepAxis>& axes,
+                          const SweepOptions& options) {
+  SweepCsvWriter writer(path, axes);
+  const SweepOutcome out =
+      stream_sweep(scenario, base_overrides, axes, options, [&](SweepRun&& r) { writer.write(r); });
+  writer.publish();
+  return out;
 }
 
 }  // namespace leeway::study
