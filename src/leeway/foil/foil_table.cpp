@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 
 #include <fmt/format.h>
 
@@ -138,7 +140,20 @@ FoilTable FoilTable::from_embedded(std::string_view path) {
 }
 
 FoilTable FoilTable::from_data_file(const std::string& path) {
-  return from_csv(core::parse_csv(core::read_data_file(path), path));
+  // An embedded table cannot change while the process lives: it is parsed once and copied out
+  // after (a copy is a few kilobytes; the parse, 7 million instructions for the three tables of
+  // the 4-DOF boat, repeated at every load of a scenario, was most of a sweep's cost per run
+  // besides the run itself). A file on disk is read afresh each time: it may have been edited.
+  if (!core::is_embedded(path)) return from_csv(core::parse_csv(core::read_data_file(path), path));
+  static std::mutex mutex;  // sweeps load scenarios on several threads
+  static std::map<std::string, FoilTable, std::less<>> parsed;
+  {
+    const std::lock_guard<std::mutex> hold(mutex);
+    if (const auto it = parsed.find(path); it != parsed.end()) return it->second;
+  }
+  FoilTable t = from_embedded(path);  // outside the lock; a table that does not parse is not kept
+  const std::lock_guard<std::mutex> hold(mutex);
+  return parsed.emplace(path, std::move(t)).first->second;
 }
 
 Coefficients FoilTable::section_at(const Section& s, std::size_t i, double w) {
