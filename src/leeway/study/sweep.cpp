@@ -149,10 +149,12 @@ SweepOutcome stream_sweep(const std::string& scenario, const std::vector<std::st
   const unsigned jobs =
       static_cast<unsigned>(std::min<std::size_t>(resolve_jobs(options.jobs), std::max<std::size_t>(out.selected, 1)));
 
-  // Every combination loaded before the first run and dropped at once: a value the loader
-  // rejects fails the sweep now, before hours of runs, and memory stays flat. The whole grid is
-  // checked, not only this shard, so that every shard of a study refuses it alike.
-  parallel_for(out.combinations, jobs, [&](std::size_t i) { (void)base.load(sweep_overrides(axes, i)); });
+  // Every combination of this shard loaded before the first run and dropped at once: a value the
+  // loader rejects fails the sweep now, before hours of runs, and memory stays flat (a load
+  // costs under 1 % of a 200 s run). Stopped meanwhile, the rest is skipped: no run will start.
+  parallel_for(out.selected, jobs, [&](std::size_t k) {
+    if (!sim::stop_requested(progress)) (void)base.load(sweep_overrides(axes, index_of(k)));
+  });
 
   sim::Progress stop_only;
   if (progress) stop_only.stop = progress->stop;

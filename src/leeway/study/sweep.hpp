@@ -70,8 +70,8 @@ struct SweepOutcome {
 // worker starts a combination only while fewer than 2 jobs' worth of runs wait for an earlier
 // one to end, so that at most that many finished runs are held.
 //
-// `scenario` is read once. Every combination is loaded (and dropped) before the first run, so a
-// value the scenario loader rejects fails the sweep at once with core::InputError; one the boat
+// `scenario` is read once. Every combination (of this shard) is loaded and dropped before the
+// first run, so a value the scenario loader rejects fails the sweep at once with core::InputError; one the boat
 // rejects (actuator limits, mass matrix) marks that run bad_input. Interrupted, the runs that
 // finished are handed over (in grid order, those after a run cut short included) and the others
 // omitted.
