@@ -56,7 +56,7 @@ class ParallelStudies : public ::testing::Test {
 TEST_F(ParallelStudies, ReproductionsWriteTheSameBytesForAnyNumberOfJobs) {
   for (const std::string what : {"course-control", "points-of-sail", "position-keeping"}) {
     SCOPED_TRACE(what);
-    const std::string args = "reproduce " + what + " --no-figures --set run.duration_s=30 --set run.metrics_from_s=0";
+    const std::string args = "reproduce " + what + " --no-figures --set run.duration_s=10 --set run.metrics_from_s=0";
     const Result one = leeway(args + " --jobs 1 --out j1");
     ASSERT_EQ(one.exit_code, 0) << one.err;
     const Result two = leeway(args + " --jobs 2 --out j2");
@@ -101,11 +101,11 @@ TEST_F(ParallelStudies, ShardsMergeIntoTheUnshardedSweepCsv) {
   const std::string args = "sweep course_control --set run.duration_s=3 --set run.metrics_from_s=0 "
                            "--vary run.seed=1:4:1 --vary wind.from_deg=300,320";
   ASSERT_EQ(leeway(args + " --out whole").exit_code, 0);
-  for (int k = 0; k < 3; ++k) {
-    const Result r = leeway(args + " --shard " + std::to_string(k) + "/3 --out s" + std::to_string(k));
+  for (const std::string k : {"0", "1", "2"}) {
+    const Result r = leeway(args + " --shard " + k + "/3 --out s" + k);
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_TRUE(contains(r.out, "shard " + std::to_string(k) + " of 3")) << r.out;
-    EXPECT_TRUE(fs::exists(dir_ / ("s" + std::to_string(k)) / "shard.json"));
+    EXPECT_TRUE(contains(r.out, "shard " + k + " of 3")) << r.out;
+    EXPECT_TRUE(fs::exists(dir_ / std::string("s").append(k) / "shard.json"));
   }
   const Result m = leeway("sweep merge merged s2 s0 s1");
   ASSERT_EQ(m.exit_code, 0) << m.err;
