@@ -108,6 +108,7 @@ target_link_libraries(leeway_io
 
 # --- The command line ----------------------------------------------------------------------------
 add_executable(leeway apps/leeway/main.cpp)
+target_sources(leeway PRIVATE apps/leeway/polar_command.cpp)  # leeway polar (issue 13)
 target_link_libraries(leeway PRIVATE leeway::leeway CLI11::CLI11 fmt::fmt-header-only
                                      nlohmann_json::nlohmann_json)
 

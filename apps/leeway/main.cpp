@@ -24,6 +24,7 @@
 #include "leeway/study/progress.hpp"
 #include "leeway/study/sweep.hpp"
 #include "leeway/version.hpp"
+#include "polar_command.hpp"
 
 namespace {
 
@@ -302,6 +303,9 @@ int main(int argc, char** argv) {
   unsigned sweep_jobs = 0;
   sweep->add_option("--jobs", sweep_jobs, "Runs in parallel (default 0: one per core); results do not depend on it");
 
+  leeway::cli::PolarOptions polar_options;
+  auto* polar = leeway::cli::add_polar_command(app, polar_options);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -319,7 +323,20 @@ int main(int argc, char** argv) {
         fmt::print("{:<20} {}\n", name, reg.controller(name)->description);
       return kExitOk;
     }
-    if (*repro || *sweep || *run) install_stop_handlers();
+    if (*repro || *sweep || *run || *polar) install_stop_handlers();
+    if (*polar) {
+      leeway::study::ProgressLine line("points");
+      const leeway::sim::Progress progress = progress_to(line);
+      try {
+        const int rc = leeway::cli::polar_command(polar_options, &progress);
+        line.clear();
+        return rc;
+      } catch (const leeway::sim::Interrupted&) {
+        line.clear();
+        fmt::print(stderr, "leeway: polar interrupted: nothing written\n");
+        return kExitInterrupted;
+      }
+    }
     if (*repro) {
       // Every scenario the reproductions load must take the overrides, checked before any runs.
       if (what == "course-control" || what == "points-of-sail" || what == "all")

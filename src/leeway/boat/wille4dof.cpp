@@ -122,6 +122,7 @@ Params read_params(core::ParamReader& r) {
   p.rudder_table = table("rudder_table", foil_table);
   p.sail_table = table("sail_table", foil_table);
   p.hoerner_table = table("hoerner_table", [](const std::string& path) { hoerner_table(path); });
+  p.residuary = dsyhs::read_options(*r.section("residuary"));
   // What only the whole set of parameters decides (the mass matrix must be positive definite) is
   // found by building the model once, and reported where [boat] was written.
   try {
@@ -165,6 +166,8 @@ Model::Model(Params params) : p_(std::move(params)) {
   M_inv_ = llt.solve(core::Mat4::Identity());
   hull_reynolds_per_speed_ = p_.L_WL / p_.nu_w;
   roll_friction_speed_factor_ = 4.1 / (p_.omega_roll_n * p_.L_WL);
+  if (p_.residuary.on)
+    residuary_ = dsyhs::make_resistance(p_.residuary, p_.L_WL, p_.B_hull, p_.T_hull, p_.rho_w, p_.g);
 }
 
 Vec2 relative_velocity(const State& s, const env::EnvSample& e) {
@@ -315,6 +318,8 @@ Forces forces_at(const Model& m, const State& s, const Command& c, const env::En
   f.C_RB_nu = {-P.m * s.v * s.r, P.m * s.u * s.r, 0.0, 0.0};  // eq 9 (see model-notes)
   f.C_A_nu_r = added_mass_coriolis(P, f.nu_r, s.p, s.r);
   f.D = hull_damping(m, f.nu_r, s.p, s.r);
+  // Residuary resistance along the hull's axis through the water, with its heel correction.
+  if (const dsyhs::Resistance* rr = m.residuary()) f.D[0] -= rr->surge_force(f.nu_r.x(), s.phi);
   const double nabla = m.displacement();
   f.g = {0.0, 0.0, P.rho_w * P.g * nabla * P.GM_t * sin_phi * cos_phi, 0.0};  // eq 20
   return f;
@@ -404,6 +409,9 @@ std::string check(const Model& m, const State& s) {
   if (std::abs(s.phi) > m.params().capsize_roll)
     return fmt::format("capsized: roll {:.1f} deg exceeds the limit of {:.1f} deg",
                        core::rad2deg(s.phi), core::rad2deg(m.params().capsize_roll));
+  if (const dsyhs::Resistance* rr = m.residuary(); rr && !rr->in_range(s.u))
+    return fmt::format("surge {:.2f} m/s is Froude number {:.3f}, beyond the residuary-resistance table (Fn <= {:g})",
+                       s.u, rr->froude(s.u), rr->max_froude());
   return {};
 }
 

@@ -2,11 +2,13 @@
 // The 4-DOF (surge, sway, roll, yaw) sailboat of paper 1 (Wille, Hassani, Sprenger), section 2:
 // eqs 1-36 with the actuators of section 2.1. Symbols follow the paper.
 
+#include <optional>
 #include <span>
 #include <string>
 
 #include "leeway/boat/boat_model.hpp"
 #include "leeway/boat/command.hpp"
+#include "leeway/boat/dsyhs_resistance.hpp"
 #include "leeway/boat/force_breakdown.hpp"
 #include "leeway/boat/hull_crossflow.hpp"
 #include "leeway/boat/initial_conditions.hpp"
@@ -74,6 +76,9 @@ struct Params {
   std::string rudder_table;  // the rudder's section polar
   std::string sail_table;    // the sail's polar
   std::string hoerner_table; // the 2-D cross-flow C_D against B/(2T)
+  // [boat.residuary]: wave-making resistance in surge, off unless a preset turns it on (paper 1's
+  // eq 15 is friction only). docs/model-notes.md, "Residuary resistance".
+  dsyhs::Options residuary;
 };
 
 // Every numeric field of Params with its key, unit and allowed range.
@@ -143,6 +148,8 @@ class Model {
   double hull_reynolds_per_speed() const { return hull_reynolds_per_speed_; }  // L_WL / nu_w (s/m)
   // 4.1 / (omega L_WL) of eq 19 (s/m)
   double roll_friction_speed_factor() const { return roll_friction_speed_factor_; }
+  // The residuary resistance curves, or null when the boat has none.
+  const dsyhs::Resistance* residuary() const { return residuary_ ? &*residuary_ : nullptr; }
 
  private:
   Params p_;
@@ -151,6 +158,7 @@ class Model {
   core::Mat4 M_, M_inv_;
   double hull_reynolds_per_speed_ = 0.0;
   double roll_friction_speed_factor_ = 0.0;
+  std::optional<dsyhs::Resistance> residuary_;
 };
 
 // Relative velocity (u_r, v_r) of eq 5.
