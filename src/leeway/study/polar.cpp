@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <fmt/format.h>
@@ -65,6 +66,10 @@ class PointSailor {
         const env::EnvSample e = env_.sample(0.0, w4::wind_height(m_, x_));
         const boat::Observation o = w4::observe(m_, t_, x_, cmd_, e);
         cmd_ = autopilot.update(o, s_.control_dt_s);
+        // The boom stays to port, leeward of the true wind from starboard: the autopilot would
+        // put it on the side of the apparent wind, which at a dead run flips with every yaw
+        // and swings the boom across, and eq 26's boom rate then drives the boat (pumping).
+        cmd_.sail_rad = boom_rad;
         for (int k = 0; k < steps_per_control_; ++k) {
           // Steady wind: the environment is sampled at t = 0 whatever the time.
           x_ = sim::rk4_step([&](double t, const w4::State& x) { return w4::deriv(m_, x, cmd_, env_, 0.0 * t); }, t_, x_, dt_);
@@ -103,10 +108,22 @@ class PointSailor {
 
   double simulated_s() const { return simulated_; }
 
- private:
+  // The sailing state, to come back to: the search tries each refinement from the fastest state
+  // found so far, so that it stays on that branch (a boat sheeted in from low speed can settle
+  // stalled or rounded up, a different steady state of the same trim).
+  struct Snapshot {
+    w4::State x;
+    boat::Command cmd;
+    double t;
+  };
+  Snapshot snapshot() const { return {x_, cmd_, t_}; }
+  void restore(const Snapshot& s) { x_ = s.x, cmd_ = s.cmd, t_ = s.t; }
+
+  // From rest again: after a failed trim, or one whose heading was lost, so that the next trim
+  // does not start turned round or capsized.
   void reset() {
     boat::InitialConditions ic;
-    ic.surge_mps = 1.0;
+    ic.surge_mps = 2.0;
     x_ = w4::initial_state(m_, ic, core::Vec2{0, 0});
     cmd_ = {};
     t_ = 0.0;
@@ -140,13 +157,15 @@ PolarPoint polar_point(const sim::Scenario& sc, double tws_kn, double twa_deg, c
   double best_u = -std::numeric_limits<double>::infinity(), best_deg = 0.0;
   WindowMeans best{};
   bool best_settled = false;
+  std::optional<PointSailor::Snapshot> best_state, start_from;
   std::string last_failure;
-  const double boom_max_deg = std::min(90.0, core::rad2deg(m.params().lambda_sat));
+  const double boom_max_deg = std::min(s.boom_max_deg, core::rad2deg(m.params().lambda_sat));
   const auto speed_at = [&](double deg) {
     WindowMeans wm;
     bool settled = false;
     std::string failure;
     ++pt.evaluations;
+    if (start_from) boat.restore(*start_from);
     if (!boat.sail(core::deg2rad(deg), wm, settled, failure)) {
       last_failure = failure;
       return -std::numeric_limits<double>::infinity();
@@ -154,24 +173,38 @@ PolarPoint polar_point(const sim::Scenario& sc, double tws_kn, double twa_deg, c
     // A trim whose heading the autopilot cannot hold is not a point of this polar.
     const bool held = std::abs(core::rad2deg(wm.heading_error)) <= s.held_deg;
     const double u = held ? wm.u : -std::numeric_limits<double>::infinity();
-    if (!held) last_failure = fmt::format("the autopilot could not hold the heading (mean error {:.1f} deg)",
-                                          core::rad2deg(wm.heading_error));
+    if (!held) {
+      last_failure = fmt::format("the autopilot could not hold the heading (mean error {:.1f} deg)",
+                                 core::rad2deg(wm.heading_error));
+      boat.reset();
+    }
     if (u > best_u) {
       best_u = u;
       best_deg = deg;
       best = wm;
       best_settled = settled;
+      best_state = boat.snapshot();
     }
     return u;
   };
 
-  // Coarse scan from sheeted in to eased, then a golden-section search around its best.
+  // Two coarse scans from rest, each trim starting where the previous one left the boat: from
+  // sheeted in to eased, and from eased to sheeted in (a sailor builds speed before trimming in;
+  // sheeted in from low speed, a balanced boat in a breeze may round up before the rudder bites,
+  // while from eased it may stay on a slow branch). Then a golden-section search around the
+  // best, each trim tried from the fastest state found.
   double scan_best = 0.0, scan_u = -std::numeric_limits<double>::infinity();
-  for (double deg = 0.0; deg <= boom_max_deg + 1e-9; deg += s.scan_step_deg) {
-    const double u = speed_at(deg);
-    if (u > scan_u) scan_u = u, scan_best = deg;
+  const int scan_n = static_cast<int>(std::floor(boom_max_deg / s.scan_step_deg + 1e-9));
+  for (const bool easing : {true, false}) {
+    boat.reset();
+    for (int i = 0; i <= scan_n; ++i) {
+      const double deg = (easing ? i : scan_n - i) * s.scan_step_deg;
+      const double u = speed_at(deg);
+      if (u > scan_u) scan_u = u, scan_best = deg;
+    }
   }
   if (std::isfinite(scan_u)) {
+    start_from = best_state;
     double a = std::max(0.0, scan_best - s.scan_step_deg), b = std::min(boom_max_deg, scan_best + s.scan_step_deg);
     const double r = (std::sqrt(5.0) - 1.0) / 2.0;
     double c = b - r * (b - a), d = a + r * (b - a);
@@ -287,7 +320,7 @@ std::string polar_json(const Polar& p, const PolarSettings& s) {
                 "autopilot, boom angle searched for the highest steady surge speed";
   j["settings"] = {{"control_dt_s", s.control_dt_s}, {"kp", s.kp}, {"kd_s", s.kd_s}, {"window_s", s.window_s},
                    {"settled_mps", s.settled_mps}, {"max_evaluation_s", s.max_evaluation_s},
-                   {"scan_step_deg", s.scan_step_deg}, {"trim_tolerance_deg", s.trim_tolerance_deg}};
+                   {"scan_step_deg", s.scan_step_deg}, {"boom_max_deg", s.boom_max_deg}, {"trim_tolerance_deg", s.trim_tolerance_deg}};
   j["tws_kn"] = p.tws_kn;
   j["twa_deg"] = p.twa_deg;
   auto& points = j["points"] = nlohmann::ordered_json::array();
@@ -321,22 +354,23 @@ void write_polar(const std::string& out_dir, const Polar& p, const PolarSettings
 
   // Speed against angle in polar coordinates, the bow up and the wind from the top: one curve
   // per wind speed (starboard half, as polars are drawn), the best VMG angles as points.
-  std::string data = "# twa_deg speed_kn (one block per tws)\n";
-  std::string marks = "# twa_deg speed_kn tws_kn\n";
+  // Comma-separated, as png_preamble sets gnuplot's datafile separator.
+  std::string data = "# twa_deg,speed_kn (one block per tws)\n";
+  std::string marks = "# twa_deg,speed_kn,tws_kn\n";
   double top = 1.0;
   for (std::size_t k = 0; k < p.tws_kn.size(); ++k) {
     data += fmt::format("# tws {:g} kn\n", p.tws_kn[k]);
     for (std::size_t i = 0; i < p.twa_deg.size(); ++i) {
       const PolarPoint& pt = p.at(i, k);
-      if (!pt.ok) continue;
-      const double kn = std::max(0.0, pt.speed_mps / kMpsPerKnot);
+      const double kn = pt.speed_mps / kMpsPerKnot;
+      if (!pt.ok || kn < 0.05) continue;  // the no-go zone: no curve there
       top = std::max(top, kn);
-      data += fmt::format("{:g} {:.4f}\n", p.twa_deg[i], kn);
+      data += fmt::format("{:g},{:.4f}\n", p.twa_deg[i], kn);
     }
     data += "\n\n";
     const VmgBest b = best_vmg(p, k);
     for (int i : {b.upwind, b.downwind})
-      if (i >= 0) marks += fmt::format("{:g} {:.4f} {:g}\n", p.twa_deg[i], p.at(i, k).speed_mps / kMpsPerKnot, p.tws_kn[k]);
+      if (i >= 0) marks += fmt::format("{:g},{:.4f},{:g}\n", p.twa_deg[i], p.at(i, k).speed_mps / kMpsPerKnot, p.tws_kn[k]);
   }
   const std::string dat = out_dir + "/figures/polar.dat", vmg = out_dir + "/figures/polar_vmg.dat";
   write(dat, data);
@@ -344,12 +378,12 @@ void write_polar(const std::string& out_dir, const Polar& p, const PolarSettings
   const double rmax = std::ceil(top);
   std::string gp = report::png_preamble(out_dir + "/figures/polar.png", 800, 900);
   gp += fmt::format(
-      "set title 'Polar of {} (4-DOF model, sail trimmed for speed): boat speed (kn) against true wind angle'\n"
+      "set title \"Polar of {}\\n4-DOF model, sail trimmed for speed\" noenhanced\n"
       "set polar\nset angles degrees\nset theta top clockwise\nset trange [0:180]\n"
       "set rrange [0:{:g}]\nset rtics 1\nset ttics 0,15,180\nset grid polar 15\nunset border\n"
       "set xrange [-0.6:{:g}]\nset yrange [-{:g}:{:g}]\nset size ratio -1\nunset xtics\nunset ytics\n"
       "set key outside right top title 'true wind speed'\n"
-      "set label 1 'true wind angle (deg) on the rim, boat speed (kn) along the radius' at graph 0.0, graph -0.03\n",
+      "set label 1 'true wind angle (deg) on the rim, boat speed (kn) along the radius' at screen 0.03, screen 0.02\n",
       p.boat_preset.empty() ? p.scenario : p.boat_preset, rmax, rmax * 1.05, rmax * 1.05, rmax * 1.05);
   gp += "plot ";
   for (std::size_t k = 0; k < p.tws_kn.size(); ++k)

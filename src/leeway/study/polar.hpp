@@ -19,12 +19,14 @@ struct PolarSettings {
   std::vector<double> twa_deg;                  // true wind angles off the bow (deg); empty: 30..180 step 5
   unsigned jobs = 0;                            // worker threads; 0: one per core
   double control_dt_s = 0.05;    // autopilot period (s)
-  double kp = 1.0;               // autopilot: rudder per heading error (rad/rad)
-  double kd_s = 3.0;             // and per yaw rate (rad per rad/s)
+  double kp = 4.0;               // autopilot: rudder per heading error (rad/rad); stiff, so that the
+                                 // steady helm costs a heading error of a quarter of the rudder angle
+  double kd_s = 8.0;             // and per yaw rate (rad per rad/s)
   double window_s = 4.0;         // settling is judged on means over windows this long (s)
   double settled_mps = 0.002;    // settled when two windows' mean speeds differ by less (m/s)
   double max_evaluation_s = 150; // an evaluation that has not settled by then is taken as it is (s)
   double scan_step_deg = 10;     // the coarse scan of boom angles from 0 (deg)
+  double boom_max_deg = 85;      // the search's widest boom: a real one meets the shrouds near there (deg)
   double trim_tolerance_deg = 0.5;  // the golden-section search around the scan's best (deg)
   double held_deg = 5.0;         // a heading mean error beyond this: the autopilot could not hold it
 };

@@ -1,0 +1,81 @@
+#include "leeway/study/polar.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "leeway/core/error.hpp"
+#include "leeway/io/scenario_loader.hpp"
+
+namespace leeway {
+namespace {
+
+constexpr double kKnotsPer_mps = 3600.0 / 1852.0;
+
+study::PolarSettings settings(std::vector<double> tws_kn, std::vector<double> twa_deg, unsigned jobs) {
+  study::PolarSettings s;
+  s.tws_kn = std::move(tws_kn);
+  s.twa_deg = std::move(twa_deg);
+  s.jobs = jobs;
+  return s;
+}
+
+TEST(Polar, TheResultDoesNotDependOnTheNumberOfThreads) {
+  const auto sc = io::load_scenario("fresh_breeze_dsyhs");
+  const auto one = study::compute_polar(sc, settings({6, 12}, {50, 90, 150}, 1));
+  const auto three = study::compute_polar(sc, settings({6, 12}, {50, 90, 150}, 3));
+  ASSERT_EQ(one.points.size(), 6u);
+  for (std::size_t i = 0; i < one.points.size(); ++i) {
+    EXPECT_EQ(one.points[i].speed_mps, three.points[i].speed_mps) << i;
+    EXPECT_EQ(one.points[i].boom_deg, three.points[i].boom_deg) << i;
+    EXPECT_EQ(one.points[i].heel_deg, three.points[i].heel_deg) << i;
+  }
+  // The layout: twa-major, tws across.
+  EXPECT_EQ(one.at(1, 1).twa_deg, 90);
+  EXPECT_EQ(one.at(1, 1).tws_kn, 12);
+  // Speed rises with the wind on a beam reach, and the boat heels more.
+  EXPECT_GT(one.at(1, 1).speed_mps, one.at(1, 0).speed_mps);
+  EXPECT_GT(one.at(1, 1).heel_deg, one.at(1, 0).heel_deg);
+}
+
+TEST(Polar, CsvIsTheTabSeparatedRoutingFormatInKnots) {
+  study::Polar p;
+  p.tws_kn = {6, 12};
+  p.twa_deg = {45, 90};
+  p.points.resize(4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    p.points[i].ok = i != 1;
+    p.points[i].speed_mps = (1.0 + i) / kKnotsPer_mps;  // 1, 2, 3, 4 kn
+  }
+  EXPECT_EQ(study::polar_csv(p), "twa/tws\t6\t12\n45\t1.00\t0.00\n90\t3.00\t4.00\n");
+}
+
+TEST(Polar, ResiduaryResistanceHoldsTheBoatNearHullSpeedInStrongWind) {
+  // 12 m/s and 5 m/s of true wind, from a close reach to a run, both presets. Measured
+  // (docs/model-notes.md): with the residuary resistance the boat stays under Fn 0.64 at
+  // 12 m/s where the friction-only hull reaches Fn 0.90.
+  const double tws12 = 12.0 * kKnotsPer_mps, tws5 = 5.0 * kKnotsPer_mps;
+  const std::vector<double> angles{60, 90, 120, 150, 180};
+  const auto real = study::compute_polar(io::load_scenario("fresh_breeze_dsyhs"), settings({tws5, tws12}, angles, 0));
+  const auto paper = study::compute_polar(io::load_scenario("fresh_breeze_dsyhs", {"boat.preset=wille2017"}),
+                                          settings({tws5, tws12}, angles, 0));
+  double paper_max_fn = 0.0;
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    const auto &r12 = real.at(i, 1), &p12 = paper.at(i, 1), &r5 = real.at(i, 0), &p5 = paper.at(i, 0);
+    ASSERT_TRUE(r12.ok && p12.ok && r5.ok && p5.ok) << angles[i] << ": " << r12.note << p12.note;
+    EXPECT_LT(r12.froude, 0.65) << angles[i];
+    EXPECT_GT(r12.froude, 0.40) << angles[i];  // still a boat that sails fast in a breeze
+    paper_max_fn = std::max(paper_max_fn, p12.froude);
+    // The resistance is a wave-making one: it costs more speed at 12 m/s than at 5 m/s.
+    EXPECT_LT(r12.speed_mps / p12.speed_mps, r5.speed_mps / p5.speed_mps) << angles[i];
+    EXPECT_LT(r12.speed_mps, 0.85 * p12.speed_mps) << angles[i];
+  }
+  EXPECT_GT(paper_max_fn, 0.8);  // what the issue reported: the friction-only hull sails through hull speed
+}
+
+TEST(Polar, ABoatWithoutRollIsRefused) {
+  EXPECT_THROW(study::compute_polar(io::load_scenario("position_keeping"), settings({6}, {90}, 1)), core::InputError);
+}
+
+}  // namespace
+}  // namespace leeway
