@@ -1,4 +1,4 @@
-// leeway polar's cost: one point (a trim search of 20-26 settled time simulations) and the
+// leeway polar's cost: one point (a trim search of about 29 settled time simulations) and the
 // issue's whole polar (5 wind speeds x 31 angles) on every core. Target: the whole polar under a
 // minute on the 2-core build machine (docs/performance.md, "leeway polar").
 #include <benchmark/benchmark.h>

@@ -2,9 +2,10 @@
 // The polar diagram of a boat from its full dynamic model (leeway polar): for each true wind
 // speed and angle, the 4-DOF boat is sailed in steady wind (paper 1's log profile, no gusts, no
 // direction noise) with its heading held by a PD autopilot, and the boom angle is searched for
-// the highest steady boat speed. Every evaluation is a time simulation that stops as soon as the
-// speed has settled, and starts from the state the previous one left (the trim search moves the
-// boom a little at a time), so a point costs a few minutes of simulated time, not a long fixed run.
+// the highest steady boat speed. Every trim is a time simulation that stops as soon as the speed
+// has settled, and starts from a state already sailing (the previous trim's, or the fastest
+// found), so a point costs about 20 min of simulated time (some 29 trims of 40 s on average),
+// not long fixed runs. docs/model-notes.md, section 10.
 
 #include <string>
 #include <vector>
