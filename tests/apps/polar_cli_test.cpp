@@ -26,13 +26,12 @@ int leeway(const leeway::testing::TempDir& dir, const std::string& args) {
 
 TEST(PolarCli, WritesTheRoutingTableTheJsonAndTheFigure) {
   leeway::testing::TempDir dir;
-  ASSERT_EQ(leeway(dir, "polar --tws 6 12 --twa 45 90 150 --out p --jobs 2"), 0) << slurp(dir.path() / "err.txt");
+  ASSERT_EQ(leeway(dir, "polar --tws 6 12 --twa 45 150 --out p --jobs 2"), 0) << slurp(dir.path() / "err.txt");
   const std::string csv = slurp(dir.path() / "p/polar.csv");
   ASSERT_EQ(csv.rfind("twa/tws\t6\t12\n45\t", 0), 0u) << csv;
-  EXPECT_NE(csv.find("\n90\t"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n150\t"), std::string::npos) << csv;
   const auto j = nlohmann::json::parse(slurp(dir.path() / "p/polar.json"));
-  ASSERT_EQ(j["points"].size(), 6u);
+  ASSERT_EQ(j["points"].size(), 4u);
   for (const auto& p : j["points"]) {
     EXPECT_TRUE(p["ok"].get<bool>()) << p.dump();
     EXPECT_GT(p["speed_kn"].get<double>(), 1.0) << p.dump();

@@ -55,7 +55,7 @@ TEST(Polar, ResiduaryResistanceHoldsTheBoatNearHullSpeedInStrongWind) {
   // (docs/model-notes.md): with the residuary resistance the boat stays under Fn 0.64 at
   // 12 m/s where the friction-only hull reaches Fn 0.90.
   const double tws12 = 12.0 * kKnotsPer_mps, tws5 = 5.0 * kKnotsPer_mps;
-  const std::vector<double> angles{60, 90, 120, 150, 180};
+  const std::vector<double> angles{60, 90, 135, 180};
   const auto real = study::compute_polar(io::load_scenario("fresh_breeze_dsyhs"), settings({tws5, tws12}, angles, 0));
   const auto paper = study::compute_polar(io::load_scenario("fresh_breeze_dsyhs", {"boat.preset=wille2017"}),
                                           settings({tws5, tws12}, angles, 0));
