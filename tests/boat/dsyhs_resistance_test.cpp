@@ -142,5 +142,24 @@ TEST(DsyhsResistance, ABadResiduarySectionIsReportedWithItsKey) {
   }
 }
 
+// A reviewer's check against a hull worked elsewhere: the YD-40 of Larsson and Eliasson,
+// "Principles of Yacht Design" (Appendix 1, half-loaded), at Fn 0.35 (3.47 m/s). The same 2008
+// regression, in the independent implementation ydeos_hydrodynamics (tests/test_delft.py,
+// rho 1025, g 9.80665), gives 521.815 N; the book's Series-3 method gives 611 N for this hull.
+// A digit mistyped in the table's rows 0.35/0.40, a ratio taken upside down (B/L for L/B), the
+// LCB fraction as a percentage or the weight without g would all move it far beyond 0.01 %.
+TEST(DsyhsResistance, TheYd40HullMatchesAnIndependentImplementationAndTheBook) {
+  const Hull yd40{10.02, 3.17, 0.57, 7.63, 0.535, 0.550, 0.56, 0.75, 22.0};
+  constexpr double g0 = 9.80665;
+  const boat::dsyhs::Resistance r(yd40, boat::dsyhs::read_upright_table(kUpright),
+                                  boat::dsyhs::read_heel_table(kHeel), 1025.0, g0);
+  const double R = r.upright(3.47);
+  EXPECT_NEAR(R, 521.8152569777417, 1e-4 * 521.8);
+  // The 2008 refit over the extended series sits 15 % under the book's older regression here.
+  EXPECT_NEAR(R / 611.0, 0.85, 0.05);
+  // Rr / (rho g V_c) is of the order of 0.7 % at Fn 0.35 for a moderate cruiser.
+  EXPECT_NEAR(R / (1025.0 * g0 * 7.63), 0.0068, 0.0003);
+}
+
 }  // namespace
 }  // namespace leeway
