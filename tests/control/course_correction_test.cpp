@@ -11,6 +11,7 @@
 #include "leeway/control/sail_trim.hpp"
 #include "leeway/core/angles.hpp"
 #include "leeway/core/frames.hpp"
+#include "leeway/io/scenario_loader.hpp"
 
 namespace leeway {
 namespace {
@@ -380,6 +381,38 @@ TEST(CourseCorrection, DragTermMakesTheCorrectionSmallerWhenDriftingToLeeward) {
     EXPECT_EQ(core::sign(paper), core::sign(drag));
     EXPECT_LT(std::abs(drag), std::abs(paper)) << side;
   }
+}
+
+// Eq 56's drag includes the residuary resistance when the boat has one (issue 13): on the
+// realistic preset, fast (Fn 0.48) and heeled, the correction moves by exactly what the
+// residuary force's component across the track, -R_r sin(beta), gives through eq 58.
+TEST(CourseCorrection, DragVariantIncludesTheResiduaryResistance) {
+  const w4::Params on = io::load_boat_preset("wille2017_dsyhs").get<w4::Params>();
+  ASSERT_TRUE(on.residuary.on);
+  w4::Params off = on;
+  off.residuary.on = false;
+  const control::HeadingFl fl_on(on, {}), fl_off(off, {});
+  ASSERT_NE(fl_on.model().residuary(), nullptr);
+  w4::State s = ahead(-25.0, 4.5);
+  s.v = -0.25;  // drifting to leeward
+  s.phi = deg2rad(15.0);
+  const auto e = wind_from(300.0, 9.0);
+  CourseCorrectionParams c = params(UnwantedForce::kWithDrag);
+  c.limit_rad = deg2rad(45.0);
+  const double b_on = correction(fl_on, s, e, c), b_off = correction(fl_off, s, e, c);
+  const Vec2 nu_r = w4::relative_velocity(s, e);
+  const double Rr = -fl_on.model().residuary()->surge_force(nu_r.x(), s.phi);
+  ASSERT_GT(Rr, 200.0);  // N, Fn 0.48 and 15 deg of heel
+  const double beta = std::atan2(nu_r.y() * std::cos(s.phi), nu_r.x());
+  const double V2 = nu_r.squaredNorm();
+  const double C_L0 = control::lift_slope(fl_on.model().keel(), std::sqrt(V2), on.nu_w, fl_on.gains().linearisation_rad);
+  // beta_b = -2 F_U cos(phi) / (rho A_k C_L0 V^2) and F_U gains -R_r sin(beta).
+  const double expected = 2.0 * Rr * std::sin(beta) * std::cos(s.phi) / (on.rho_w * on.A_k * C_L0 * V2);
+  EXPECT_NEAR(b_on - b_off, expected, 1e-9 + 1e-9 * std::abs(expected));
+  EXPECT_GT(std::abs(b_on - b_off), deg2rad(0.05));
+  // The paper's eq 57 has no drag and does not change.
+  EXPECT_EQ(correction(fl_on, s, e, params(UnwantedForce::kPaper)),
+            correction(fl_off, s, e, params(UnwantedForce::kPaper)));
 }
 
 }  // namespace

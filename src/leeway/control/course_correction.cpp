@@ -20,7 +20,10 @@ double drift_correction(const HeadingFl& fl, const ModelView& view, double lambd
   if (c.force == UnwantedForce::kPaper) {
     F_U = -S[1] - R[1];  // eq 57
   } else {
-    const auto D = w4::hull_damping(m, nu_r, s.p, s.r);
+    auto D = w4::hull_damping(m, nu_r, s.p, s.r);
+    // The hull's surge resistance as the plant has it (forces_at): with the wave-making part
+    // when the boat has one, so that eq 56 sees every force the hull opposes to the motion.
+    if (const auto* rr = m.residuary()) D[0] -= rr->surge_force(nu_r.x(), s.phi);
     // eq 45 through the water: the keel's lift is perpendicular to the flow it meets
     const double beta = std::atan2(nu_r.y() * std::cos(s.phi), nu_r.x());
     F_U = (S[0] + R[0] - D[0]) * std::cos(beta - core::kPi / 2) +
