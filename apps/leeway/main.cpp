@@ -3,6 +3,7 @@
 #include <signal.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -248,7 +249,8 @@ int boats_command(const std::string& model) {
   fmt::print("{}: {}; its [boat] parameters (a preset gives them all, a scenario may override any):\n",
              model, b->description);
   for (const auto& p : b->parameters)
-    fmt::print("  {:<18} {:<20} {:<9} {}\n", p.key, fmt::format("[{:g}, {:g}]", p.min, p.max), p.unit, p.meaning);
+    fmt::print("  {:<24} {:<20} {:<9} {}\n", p.key,
+               std::isnan(p.min) ? std::string("text") : fmt::format("[{:g}, {:g}]", p.min, p.max), p.unit, p.meaning);
   return kExitOk;
 }
 

@@ -113,6 +113,11 @@ TEST_F(LeewayCli, BoatsAndControllersListTheRegistries) {
   EXPECT_TRUE(Contains(params.out, "sigma_sat_deg"));
   EXPECT_TRUE(Contains(params.out, "[0, 90]"));
   EXPECT_TRUE(Contains(params.out, "deg"));
+  // The optional [boat.residuary] section is listed too (issue 13), text keys without a range.
+  EXPECT_TRUE(Contains(params.out, "residuary.model"));
+  EXPECT_TRUE(Contains(params.out, "residuary.V_c"));
+  EXPECT_TRUE(Contains(params.out, "residuary.heel_table"));
+  EXPECT_FALSE(Contains(params.out, "nan"));
   const Result unknown = leeway("boats raft");
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_TRUE(Contains(unknown.err, "known: wille4dof, melin3dof"));

@@ -1,6 +1,7 @@
 #include "leeway/boat/dsyhs_resistance.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -144,6 +145,22 @@ Options read_options(core::ParamReader& r) {
   }
   r.reject_unknown();
   return o;
+}
+
+std::vector<ParamInfo> option_info() {
+  // The ranges read_options accepts; the Delft series' own ranges are checked on the ratios.
+  constexpr double text = std::numeric_limits<double>::quiet_NaN();
+  return {
+      {"residuary.model", "text", text, text, "\"none\" (default: friction only) or \"dsyhs\" (Delft series)"},
+      {"residuary.V_c", "m^3", 1e-6, 1e6, "canoe-body displaced volume (no keel, no rudder)"},
+      {"residuary.LCB_fpp", "-", 0.0, 1.0, "centre of buoyancy, fraction of L_WL aft of the bow (series 0.500-0.582)"},
+      {"residuary.LCF_fpp", "-", 0.0, 1.0, "centre of flotation, the same (series 0.518-0.595)"},
+      {"residuary.C_p", "-", 0.0, 1.0, "prismatic coefficient (series 0.52-0.60)"},
+      {"residuary.C_m", "-", 0.0, 1.0, "midship-section coefficient (series 0.65-0.79)"},
+      {"residuary.A_w", "m^2", 1e-6, 1e6, "waterplane area"},
+      {"residuary.upright_table", "text", text, text, "CSV of Keuning-Katgert 2008 a0..a7 per Fn"},
+      {"residuary.heel_table", "text", text, text, "CSV of Keuning-Sonnenberg 1998 u0..u5 per Fn"},
+  };
 }
 
 Hull hull_of(const Options& o, double L_WL, double B_WL, double T_c) {

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "leeway/boat/param_spec.hpp"
 #include "leeway/core/interp.hpp"
 #include "leeway/core/param_reader.hpp"
 
@@ -114,6 +115,9 @@ struct Options {
 // required (V_c, LCB_fpp, LCF_fpp, C_p, C_m, A_w, upright_table, heel_table). Unknown keys are
 // refused.
 Options read_options(core::ParamReader& r);
+// The keys of that section as `leeway boats wille4dof` lists them ("residuary.KEY"); the text
+// keys (model, the two tables) have no numeric range: NaN min and max.
+std::vector<ParamInfo> option_info();
 
 // The hull of `o` on a boat of waterline length, beam and canoe draft L_WL, B_WL, T_c.
 Hull hull_of(const Options& o, double L_WL, double B_WL, double T_c);

@@ -19,10 +19,17 @@ std::function<P(core::ParamReader&, const core::AnyParams&)> plant_free(P (*read
   return [read](core::ParamReader& r, const core::AnyParams&) { return read(r); };
 }
 
+// Paper 1's parameters, then the optional [boat.residuary] section's keys.
+static std::vector<boat::ParamInfo> wille4dof_parameters() {
+  auto out = boat::describe(boat::wille4dof::param_specs());
+  for (auto& p : boat::dsyhs::option_info()) out.push_back(std::move(p));
+  return out;
+}
+
 Registry make_builtin_registry() {
   Registry r;
   r.add(boat_entry<boat::wille4dof::Model>("wille4dof", "wille2017", "paper 1's 4-DOF boat (surge, sway, roll, yaw)",
-                                           boat::wille4dof::read_params, boat::describe(boat::wille4dof::param_specs())));
+                                           boat::wille4dof::read_params, wille4dof_parameters()));
   r.add(boat_entry<boat::melin3dof::Model>("melin3dof", "viel2018", "paper 2's 3-DOF boat (surge, sway, yaw)",
                                            boat::melin3dof::read_params, boat::describe(boat::melin3dof::param_specs())));
   r.add(controller_entry<control::OpenLoop, control::OpenLoopParams>(
