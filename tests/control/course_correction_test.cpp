@@ -410,6 +410,7 @@ TEST(CourseCorrection, DragVariantIncludesTheResiduaryResistance) {
   const double expected = 2.0 * Rr * std::sin(beta) * std::cos(s.phi) / (on.rho_w * on.A_k * C_L0 * V2);
   EXPECT_NEAR(b_on - b_off, expected, 1e-9 + 1e-9 * std::abs(expected));
   EXPECT_GT(std::abs(b_on - b_off), deg2rad(0.05));
+  RecordProperty("beta_b_change_deg", std::to_string(rad2deg(b_on - b_off)));
   // The paper's eq 57 has no drag and does not change.
   EXPECT_EQ(correction(fl_on, s, e, params(UnwantedForce::kPaper)),
             correction(fl_off, s, e, params(UnwantedForce::kPaper)));
