@@ -77,5 +77,16 @@ TEST(Polar, ABoatWithoutRollIsRefused) {
   EXPECT_THROW(study::compute_polar(io::load_scenario("position_keeping"), settings({6}, {90}, 1)), core::InputError);
 }
 
+// Near the no-go zone the speed rises as the boat bears away (issue 13 item 4). Sheeted in from
+// 2 m/s at 16 kn and 40 deg the boat stalls (0.4 m/s) where from 4 m/s it makes 2.9 m/s: the
+// search used to keep an eased boom on the slow branch there, 4.3 kn between 4.7 at 35 deg
+// and 6.5 at 45. Measured now 5.2, 5.9, 6.5 kn.
+TEST(Polar, CloseHauledSpeedRisesAsTheBoatBearsAway) {
+  const auto p = study::compute_polar(io::load_scenario("fresh_breeze_dsyhs"), settings({16}, {35, 40, 45}, 0));
+  for (std::size_t i = 0; i < 3; ++i) ASSERT_TRUE(p.at(i, 0).ok) << p.at(i, 0).twa_deg << ": " << p.at(i, 0).note;
+  EXPECT_GT(p.at(1, 0).speed_mps, p.at(0, 0).speed_mps + 0.1);
+  EXPECT_GT(p.at(2, 0).speed_mps, p.at(1, 0).speed_mps + 0.1);
+}
+
 }  // namespace
 }  // namespace leeway

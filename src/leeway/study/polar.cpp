@@ -121,9 +121,9 @@ class PointSailor {
 
   // From rest again: after a failed trim, or one whose heading was lost, so that the next trim
   // does not start turned round or capsized.
-  void reset() {
+  void reset(double surge_mps = 2.0) {
     boat::InitialConditions ic;
-    ic.surge_mps = 2.0;
+    ic.surge_mps = surge_mps;
     x_ = w4::initial_state(m_, ic, core::Vec2{0, 0});
     cmd_ = {};
     t_ = 0.0;
@@ -188,15 +188,16 @@ PolarPoint polar_point(const sim::Scenario& sc, double tws_kn, double twa_deg, c
     return u;
   };
 
-  // Two coarse scans from rest, each trim starting where the previous one left the boat: from
-  // sheeted in to eased, and from eased to sheeted in (a sailor builds speed before trimming in;
-  // sheeted in from low speed, a balanced boat in a breeze may round up before the rudder bites,
-  // while from eased it may stay on a slow branch). Then a golden-section search around the
+  // Two coarse scans, each trim starting where the previous one left the boat: from sheeted in
+  // to eased, starting at fast_start_mps (a sailor builds speed before trimming in; sheeted in
+  // from low speed, a balanced boat in a breeze may round up or stall before the rudder bites:
+  // 16 kn at 40 deg made 2.9 m/s from 4 m/s, 0.4 m/s from 2), and from eased to sheeted in from
+  // 2 m/s (from eased it may stay on a slow branch). Then a golden-section search around the
   // best, each trim tried from the fastest state found.
   double scan_best = 0.0, scan_u = -std::numeric_limits<double>::infinity();
   const int scan_n = static_cast<int>(std::floor(boom_max_deg / s.scan_step_deg + 1e-9));
   for (const bool easing : {true, false}) {
-    boat.reset();
+    boat.reset(easing ? s.fast_start_mps : 2.0);
     for (int i = 0; i <= scan_n; ++i) {
       const double deg = (easing ? i : scan_n - i) * s.scan_step_deg;
       const double u = speed_at(deg);
@@ -320,7 +321,8 @@ std::string polar_json(const Polar& p, const PolarSettings& s) {
                 "autopilot, boom angle searched for the highest steady surge speed";
   j["settings"] = {{"control_dt_s", s.control_dt_s}, {"kp", s.kp}, {"kd_s", s.kd_s}, {"window_s", s.window_s},
                    {"settled_mps", s.settled_mps}, {"max_evaluation_s", s.max_evaluation_s},
-                   {"scan_step_deg", s.scan_step_deg}, {"boom_max_deg", s.boom_max_deg}, {"trim_tolerance_deg", s.trim_tolerance_deg}};
+                   {"scan_step_deg", s.scan_step_deg}, {"boom_max_deg", s.boom_max_deg}, {"trim_tolerance_deg", s.trim_tolerance_deg},
+                   {"fast_start_mps", s.fast_start_mps}};
   j["tws_kn"] = p.tws_kn;
   j["twa_deg"] = p.twa_deg;
   auto& points = j["points"] = nlohmann::ordered_json::array();

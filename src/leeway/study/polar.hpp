@@ -30,6 +30,9 @@ struct PolarSettings {
   double boom_max_deg = 85;      // the search's widest boom: a real one meets the shrouds near there (deg)
   double trim_tolerance_deg = 0.5;  // the golden-section search around the scan's best (deg)
   double held_deg = 5.0;         // a heading mean error beyond this: the autopilot could not hold it
+  double fast_start_mps = 4.0;   // the scan from sheeted in starts at this surge, as a sailor who has
+                                 // built speed before trimming in; from 2 m/s a close-hauled trim can
+                                 // settle on a stalled branch (m/s)
 };
 
 // One point of the polar, at the best trim found.
