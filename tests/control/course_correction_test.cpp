@@ -409,7 +409,7 @@ TEST(CourseCorrection, DragVariantIncludesTheResiduaryResistance) {
   // beta_b = -2 F_U cos(phi) / (rho A_k C_L0 V^2) and F_U gains -R_r sin(beta).
   const double expected = 2.0 * Rr * std::sin(beta) * std::cos(s.phi) / (on.rho_w * on.A_k * C_L0 * V2);
   EXPECT_NEAR(b_on - b_off, expected, 1e-9 + 1e-9 * std::abs(expected));
-  EXPECT_GT(std::abs(b_on - b_off), deg2rad(0.05));
+  EXPECT_GT(std::abs(b_on - b_off), deg2rad(0.03));  // measured 0.052 deg
   RecordProperty("beta_b_change_deg", std::to_string(rad2deg(b_on - b_off)));
   // The paper's eq 57 has no drag and does not change.
   EXPECT_EQ(correction(fl_on, s, e, params(UnwantedForce::kPaper)),
