@@ -3,6 +3,7 @@
 #include <signal.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -27,6 +28,7 @@
 #include "leeway/study/sweep_shards.hpp"
 #include "leeway/version.hpp"
 #include "live_command.hpp"
+#include "polar_command.hpp"
 
 namespace {
 
@@ -280,7 +282,8 @@ int boats_command(const std::string& model) {
   fmt::print("{}: {}; its [boat] parameters (a preset gives them all, a scenario may override any):\n",
              model, b->description);
   for (const auto& p : b->parameters)
-    fmt::print("  {:<18} {:<20} {:<9} {}\n", p.key, fmt::format("[{:g}, {:g}]", p.min, p.max), p.unit, p.meaning);
+    fmt::print("  {:<24} {:<20} {:<9} {}\n", p.key,
+               std::isnan(p.min) ? std::string("text") : fmt::format("[{:g}, {:g}]", p.min, p.max), p.unit, p.meaning);
   return kExitOk;
 }
 
@@ -359,6 +362,9 @@ int main(int argc, char** argv) {
   live->add_option("--out", live_options.out_dir, "Output folder (default: out)");
   auto* live_speed_opt = live->add_option("--speed", live_speed, "Multiple of real time (0: as fast as possible; default: live.speed)");
 
+  leeway::cli::PolarOptions polar_options;
+  auto* polar = leeway::cli::add_polar_command(app, polar_options);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -376,10 +382,23 @@ int main(int argc, char** argv) {
         fmt::print("{:<20} {}\n", name, reg.controller(name)->description);
       return kExitOk;
     }
-    if (*repro || *sweep || *run || *live) install_stop_handlers();
+    if (*repro || *sweep || *run || *live || *polar) install_stop_handlers();
     if (*live) {
       if (*live_speed_opt) live_options.speed = live_speed;
       return leeway::app::live_command(live_options, g_stop);
+    }
+    if (*polar) {
+      leeway::study::ProgressLine line("points");
+      const leeway::sim::Progress progress = progress_to(line);
+      try {
+        const int rc = leeway::cli::polar_command(polar_options, &progress);
+        line.clear();
+        return rc;
+      } catch (const leeway::sim::Interrupted&) {
+        line.clear();
+        fmt::print(stderr, "leeway: polar interrupted: nothing written\n");
+        return kExitInterrupted;
+      }
     }
     if (*repro) {
       // Every scenario the reproductions load must take the overrides, checked before any runs.
