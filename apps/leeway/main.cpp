@@ -78,10 +78,12 @@ int run_command(const std::string& scenario_path, const std::vector<std::string>
   io::TrajectoryCsvWriter writer(csv_file.stream(), sc.record_forces);
   study::ProgressLine line("s simulated");
   const sim::Progress progress = progress_to(line);
-  const sim::ScenarioResult result = sim::run_scenario(sc, &writer, &progress);
+  // The rows stream to the CSV and the metrics are computed as they come: nothing of the run is
+  // kept in memory (a 24-hour run at 10 Hz would hold 150 MB of rows).
+  const sim::ScenarioResult result = sim::run_scenario(sc, &writer, &progress, /*keep_recording=*/false);
   line.clear();
   writer.finish();
-  const sim::RunMetrics metrics = sim::compute_metrics(result.recording, sc.metrics_from_s);
+  const sim::RunMetrics& metrics = result.metrics;
   // Written whether or not the run went bad: what was recorded is kept.
   csv_file.finish();
   io::AtomicFile json_file(json);
@@ -111,13 +113,13 @@ int run_command(const std::string& scenario_path, const std::vector<std::string>
   fmt::print("  wrote {} and {}\n", csv, json);
   if (result.failed) {
     fmt::print(stderr, "leeway: {} (run stopped at t = {:.2f} s; {} rows up to then kept in {})\n",
-               result.failure, result.failure_time_s, result.recording.rows.size(), csv);
+               result.failure, result.failure_time_s, result.rows, csv);
     return kExitRunFailed;
   }
   if (result.interrupted) {
     fmt::print(stderr, "leeway: interrupted at t = {:.2f} s of {:g} s; the {} rows up to then kept in {}, "
                "and {} says \"interrupted\"\n",
-               f.t_s, sc.run.duration_s, result.recording.rows.size(), csv, json);
+               f.t_s, sc.run.duration_s, result.rows, csv, json);
     return kExitInterrupted;
   }
   return kExitOk;

@@ -38,5 +38,34 @@ TEST(RunScenario, SameSeedSameRecordingDifferentSeedDifferentGusts) {
   EXPECT_NE(a.recording.rows.back().obs.true_wind_speed_mps, c.recording.rows.back().obs.true_wind_speed_mps);
 }
 
+// The metrics computed as the run goes are those of the recording, to the bit, and a run asked
+// not to keep its recording gives the same metrics, row count and final state without it
+// (what `leeway run` uses so that a 24-hour run's memory does not grow with its rows).
+TEST(RunScenario, OnlineMetricsEqualTheRecordingsAndNeedNoRecording) {
+  const sim::Scenario sc = io::load_scenario("course_control", {"run.duration_s=40", "run.metrics_from_s=10"});
+  const auto kept = sim::run_scenario(sc);
+  const auto streamed = sim::run_scenario(sc, nullptr, nullptr, /*keep_recording=*/false);
+  const auto m = sim::compute_metrics(kept.recording, sc.metrics_from_s);
+  EXPECT_TRUE(streamed.recording.rows.empty());
+  EXPECT_EQ(kept.rows, kept.recording.rows.size());
+  EXPECT_EQ(streamed.rows, kept.rows);
+  EXPECT_EQ(streamed.final_observation.north_m, kept.final_observation.north_m);
+  for (const sim::RunMetrics* x : {&kept.metrics, &streamed.metrics}) {
+    EXPECT_EQ(x->samples, m.samples);
+    EXPECT_GT(x->samples, 0);
+    EXPECT_LT(x->samples, static_cast<int>(kept.rows));  // the window excludes the first 10 s
+    EXPECT_EQ(x->distance_north_m, m.distance_north_m);
+    EXPECT_EQ(x->distance_east_m, m.distance_east_m);
+    EXPECT_EQ(x->path_length_m, m.path_length_m);
+    EXPECT_EQ(x->mean_speed_over_ground_mps, m.mean_speed_over_ground_mps);
+    EXPECT_EQ(x->mean_speed_through_water_mps, m.mean_speed_through_water_mps);
+    EXPECT_EQ(x->mean_heel_leeward_deg, m.mean_heel_leeward_deg);
+    EXPECT_EQ(x->max_heel_deg, m.max_heel_deg);
+    EXPECT_EQ(x->mean_drift_leeward_deg, m.mean_drift_leeward_deg);
+    EXPECT_EQ(x->mean_abs_rudder_deg, m.mean_abs_rudder_deg);
+    EXPECT_EQ(x->mean_true_wind_angle_deg, m.mean_true_wind_angle_deg);
+  }
+}
+
 }  // namespace
 }  // namespace leeway

@@ -6,11 +6,13 @@
 
 namespace leeway::sim {
 
-ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* progress) {
+ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* progress, bool keep_recording) {
   const auto sim = make_simulator(sc);
   const auto rows = static_cast<std::size_t>(std::lround(sc.run.duration_s / sc.run.record_dt_s)) + 2;
-  Recorder recorder(sc.record_forces, rows);
-  sim->add_observer(recorder, sc.run.record_dt_s);
+  Recorder recorder(sc.record_forces, keep_recording ? rows : 0);
+  MetricsAccumulator metrics(sc.metrics_from_s);
+  if (keep_recording) sim->add_observer(recorder, sc.run.record_dt_s);
+  sim->add_observer(metrics, sc.run.record_dt_s);
   if (also) sim->add_observer(*also, sc.run.record_dt_s);
   ScenarioResult r;
   // Control period by control period (the steps run() takes), asking between them whether to stop.
@@ -25,10 +27,12 @@ ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* 
   }
   if (progress && !r.interrupted) progress->tell(total, total);
   r.recording = recorder.take();
+  r.rows = metrics.rows();
+  r.metrics = metrics.result();
   r.final_observation = sim->observation();
   // An interrupted run ends at its last recorded row: the summary's final state is the
   // trajectory's last line.
-  if (r.interrupted && !r.recording.rows.empty()) r.final_observation = r.recording.rows.back().obs;
+  if (r.interrupted && r.rows > 0) r.final_observation = metrics.last();
   r.failed = sim->status() == Status::kFailed;
   r.failure_time_s = sim->failure_time();
   r.failure = sim->failure();

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "leeway/sim/metrics.hpp"
 #include "leeway/sim/observer.hpp"
 #include "leeway/sim/progress.hpp"
 #include "leeway/sim/recorder.hpp"
@@ -12,7 +13,11 @@
 namespace leeway::sim {
 
 struct ScenarioResult {
-  Recording recording;                  // every recorded row, the last sound state included
+  Recording recording;                  // every recorded row, the last sound state included;
+                                        // empty when the run was asked not to keep it
+  std::size_t rows = 0;                 // how many rows were recorded (kept or not)
+  RunMetrics metrics;                   // of the recorded rows from scenario.metrics_from_s,
+                                        // computed as the run goes (= compute_metrics(recording))
   boat::Observation final_observation;  // the last sound state as the sensors saw it
   bool failed = false;                  // the run stopped early (NaN, divergence, capsize)
   double failure_time_s = 0.0;          // when (s)
@@ -27,7 +32,9 @@ struct ScenarioResult {
 // e.g. a writer that streams trajectory.csv.
 // `progress`, when given, hears the simulated time reached of the run's end, and its stop flag
 // ends the run early (interrupted = true) with everything recorded up to then.
+// keep_recording = false: `recording` stays empty and memory does not grow with the run (for
+// callers that stream the rows through `also` and need only the metrics, like `leeway run`).
 ScenarioResult run_scenario(const Scenario& scenario, Observer* also = nullptr,
-                            const Progress* progress = nullptr);
+                            const Progress* progress = nullptr, bool keep_recording = true);
 
 }  // namespace leeway::sim
