@@ -1,7 +1,9 @@
 #include "leeway/boat/wille4dof.hpp"
 
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <Eigen/Eigenvalues>
@@ -368,6 +370,19 @@ std::vector<double> wind_heights(const Model& m) {
 
 Observation observe(const Model& m, double t, const State& s, const Command& c,
                     const env::EnvSample& e) {
+  StateDot d;
+  return observe(m, t, s, c, e, d);
+}
+
+bool rederive_for_command(const Model& m, const State& s, const Command& from, const Command& to, StateDot& d) {
+  if (std::bit_cast<std::uint64_t>(from.sail_rad) != std::bit_cast<std::uint64_t>(to.sail_rad)) return false;
+  const Params& P = m.params();
+  d.sigma = actuator::FirstOrderLag{P.T_sigma, P.sigma_sat}.rate(s.sigma, to.rudder_rad);  // as deriv_from
+  return true;
+}
+
+Observation observe(const Model& m, double t, const State& s, const Command& c,
+                    const env::EnvSample& e, StateDot& d) {
   Observation o;
   o.t_s = t;
   o.north_m = s.x;
@@ -378,7 +393,8 @@ Observation observe(const Model& m, double t, const State& s, const Command& c,
   // eqs 44-45: chi = psi + atan2(v cos phi, u), the direction of the ground velocity
   o.course_rad = core::wrap_2pi(std::atan2(ground.y(), ground.x()));
   o.surge_mps = s.u;
-  o.surge_accel_mps2 = deriv(m, s, c, e).u;
+  d = deriv(m, s, c, e);
+  o.surge_accel_mps2 = d.u;
   o.sway_mps = s.v;
   const Vec2 nu_r = relative_velocity(s, e);
   o.surge_water_mps = nu_r.x();

@@ -184,6 +184,15 @@ std::vector<double> wind_heights(const Model& m);
 // What the sensors report, with command c in force (for the acceleration).
 Observation observe(const Model& m, double t, const State& s, const Command& c,
                     const env::EnvSample& e);
+// The same, also handing back the derivative it computed for the acceleration: the simulator
+// reuses it as the next RK4 step's first stage (same state, command, time and sample).
+Observation observe(const Model& m, double t, const State& s, const Command& c,
+                    const env::EnvSample& e, StateDot& d);
+
+// The derivative at s under command `to`, from d = deriv(s, from, e): the forces depend on the
+// command only through the sail's lag rate (its inflow), so when the boom setpoint is the same
+// (bit for bit) only the rudder's lag rate changes. Returns false (d untouched) otherwise.
+bool rederive_for_command(const Model& m, const State& s, const Command& from, const Command& to, StateDot& d);
 
 // Empty when the state is sound; otherwise why the run must stop (capsize).
 std::string check(const Model& m, const State& s);

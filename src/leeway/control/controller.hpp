@@ -32,6 +32,9 @@ class ControllerBase {
   virtual ~ControllerBase() = default;
   // The command for what the sensors report, at the control period dt (s).
   virtual boat::Command update(const boat::Observation& obs, double dt_s) = 0;
+  // False for a controller whose command ignores the observation (open loop): the simulator
+  // then skips computing one at control steps that nothing else looks at.
+  virtual bool reads_observation() const { return true; }
   // The size of the memory in bytes, and copies of it out and in; none by default.
   virtual std::size_t memory_size() const { return 0; }
   virtual void save_memory(std::byte*) const {}
@@ -45,6 +48,10 @@ class ControllerAdapter final : public ControllerBase {
   template <class... Args>
   explicit ControllerAdapter(Args&&... args) : c_(std::forward<Args>(args)...) {}
   boat::Command update(const boat::Observation& obs, double dt_s) override { return c_.update(obs, dt_s); }
+  bool reads_observation() const override {
+    if constexpr (requires { C::kReadsObservation; }) return C::kReadsObservation;
+    return true;
+  }
   std::size_t memory_size() const override {
     return std::is_empty_v<typename C::Memory> ? 0 : sizeof(typename C::Memory);
   }

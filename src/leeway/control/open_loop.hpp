@@ -15,6 +15,7 @@ struct OpenLoopParams {
 class OpenLoop {
  public:
   struct Memory {};  // none: the command depends on the observation alone
+  static constexpr bool kReadsObservation = false;  // nor on that: fixed setpoints
   explicit OpenLoop(const OpenLoopParams& p) : p_(p) {}
   boat::Command update(const boat::Observation&, double) const { return {p_.rudder_rad, p_.sail_rad}; }
 

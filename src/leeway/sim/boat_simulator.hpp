@@ -5,12 +5,16 @@
 // compiled for the concrete boat, so only the per-period calls are virtual.
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <cstring>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "leeway/boat/boat_model.hpp"
@@ -114,7 +118,17 @@ class BoatSimulator final : public Simulator {
 
   const boat::Observation& observation() const override {
     if (obs_step_ != k_) {
-      obs_ = observe(model_, time(), x_, command_, sample());
+      if constexpr (kObservesDeriv) {
+        // Keep the derivative the observation computes: it is the next step's k1 when the
+        // state, command, time and environment are still these (checked bit for bit there).
+        obs_ = observe(model_, time(), x_, command_, sample(), obs_deriv_);
+        obs_deriv_x_ = x_;
+        obs_deriv_command_ = command_;
+        obs_deriv_t_ = time();
+        obs_deriv_env_ = env_generation_;
+      } else {
+        obs_ = observe(model_, time(), x_, command_, sample());
+      }
       obs_step_ = k_;
     }
     return obs_;
@@ -199,6 +213,7 @@ class BoatSimulator final : public Simulator {
       throw std::logic_error("this simulator was given its environment: it cannot draw one for another seed");
     setup_.seed = seed;
     env_.emplace(setup_.wind, setup_.current, setup_.run.t0_s + setup_.run.duration_s, wind_heights(model_), seed);
+    ++env_generation_;
   }
 
   // Boats that know their fastest mode refuse a step RK4 cannot integrate stably.
@@ -262,7 +277,9 @@ class BoatSimulator final : public Simulator {
     const bool control = builtin_control && controller_ && k_ % control_every_ == 0;
     bool notify = false;
     for (const auto& o : observers_) notify = notify || last || k_ % o.every == 0;
-    if (control || notify || last) observation();  // with the command in force until now
+    // With the command in force until now; not for a controller that ignores it (it then sees
+    // the last observation made).
+    if ((control && controller_->reads_observation()) || notify || last) observation();
     if (control) command_ = controller_->update(obs_, setup_.run.control_dt_s);
     if (external) command_ = *external;
     if (notify) notify_observers(last, false);
@@ -288,7 +305,7 @@ class BoatSimulator final : public Simulator {
   void integrate() {
     const double t = time(), dt = setup_.run.dt_s;
     const auto rhs = [&](double ts, const State& s) { return deriv(model_, s, command_, *env_, ts); };
-    const State next = rk4_step(rhs, t, x_, dt);
+    const State next = kObservesDeriv && reusable_k1() ? rk4_step_from(rhs, t, x_, dt, obs_deriv_) : rk4_step(rhs, t, x_, dt);
     if (!core::all_finite(next)) {
       fail(t + dt, "the state became NaN or infinite (numerical divergence; try a smaller dt_s)");
       keep_last();
@@ -305,6 +322,25 @@ class BoatSimulator final : public Simulator {
     status_ = Status::kFailed;
     failure_time_ = t;
     failure_ = std::move(why);
+  }
+
+  // Whether obs_deriv_ is f(t, x_) under command_ (then it is RK4's k1, saving a derivative):
+  // kept at this very state, time and environment, and under this command or one the model
+  // can rederive it for.
+  bool reusable_k1() {
+    if constexpr (kObservesDeriv) {
+      if (obs_deriv_env_ != env_generation_ || std::bit_cast<std::uint64_t>(obs_deriv_t_) != std::bit_cast<std::uint64_t>(time()) ||
+          std::memcmp(&obs_deriv_x_, &x_, sizeof x_) != 0)
+        return false;
+      if (std::memcmp(&obs_deriv_command_, &command_, sizeof command_) == 0) return true;
+      if constexpr (requires(StateDot& d) { rederive_for_command(model_, x_, command_, command_, d); }) {
+        if (rederive_for_command(model_, x_, obs_deriv_command_, command_, obs_deriv_)) {
+          obs_deriv_command_ = command_;
+          return true;
+        }
+      }
+    }
+    return false;
   }
 
   // The last sound state, shown to every observer that has not seen it, with the command in force.
@@ -332,6 +368,19 @@ class BoatSimulator final : public Simulator {
   std::vector<ObserverSlot> observers_;
   mutable boat::Observation obs_;
   mutable long obs_step_ = -1;
+  // Models whose observe() can hand back the derivative it computes (for the acceleration).
+  using StateDot = decltype(deriv(std::declval<const M&>(), std::declval<const State&>(), std::declval<const boat::Command&>(),
+                                  std::declval<const env::EnvSample&>()));
+  static constexpr bool kObservesDeriv =
+      std::is_same_v<StateDot, State> &&
+      requires(const M& m, const State& x, const boat::Command& c, const env::EnvSample& e, State& d) {
+        observe(m, 0.0, x, c, e, d);
+      };
+  mutable State obs_deriv_{}, obs_deriv_x_{};
+  mutable boat::Command obs_deriv_command_{};
+  mutable double obs_deriv_t_ = 0.0;
+  mutable long obs_deriv_env_ = -1;
+  long env_generation_ = 0;
   mutable core::AsArray<State> state_buf_{};
   boat::ForceBreakdown forces_buf_;
 };
