@@ -25,15 +25,16 @@ boat::Command CourseControl::update(const boat::Observation& obs, double dt_s) {
   // The boom rate the sail's lag will give for the setpoint now issued (section 2.1, actuators).
   const double lambda_dot =
       (std::clamp(sail, -P.lambda_sat, P.lambda_sat) - obs.sail_rad) / P.T_lambda;
+  const SharedTerms terms = shared_terms(fl_.model(), view, lambda_dot);
   if (p_.mode != CourseMode::kHeading) {
-    const double raw = drift_correction(fl_, view, lambda_dot, p_.correction);
+    const double raw = drift_correction(fl_, view, terms, p_.correction);
     const double keep = p_.correction_filter_s > 0.0 ? std::exp(-dt_s / p_.correction_filter_s) : 0.0;
     m_.beta_b = m_.started ? keep * m_.beta_b + (1.0 - keep) * raw : raw;
   }
   const double e1 = core::wrap_pi(obs.heading_rad + m_.beta_b - p_.course_rad);  // eq 52
-  const double R = fl_.desired_moment(view, e1, lambda_dot);
+  const double R = fl_.desired_moment(view, terms, e1);
   m_.started = true;
-  return {fl_.rudder_for_moment(view, R), sail};
+  return {fl_.rudder_for_moment(view, terms.nu_r, R), sail};
 }
 
 CourseControlParams read_course_control_params(core::ParamReader& r, const core::AnyParams& plant) {

@@ -9,12 +9,17 @@ namespace leeway::control {
 
 double drift_correction(const HeadingFl& fl, const ModelView& view, double lambda_dot,
                         const CourseCorrectionParams& c) {
+  return drift_correction(fl, view, shared_terms(fl.model(), view, lambda_dot), c);
+}
+
+double drift_correction(const HeadingFl& fl, const ModelView& view, const SharedTerms& t,
+                        const CourseCorrectionParams& c) {
   namespace w4 = boat::wille4dof;
   const auto& m = fl.model();
   const auto& P = m.params();
   const auto& s = view.state;
-  const core::Vec2 nu_r = w4::relative_velocity(s, view.env);
-  const auto S = w4::sail_load(m, s, lambda_dot, view.env).F;
+  const core::Vec2& nu_r = t.nu_r;
+  const auto& S = t.sail.F;
   const auto R = w4::rudder_load(m, s, nu_r).F;
   double F_U;
   if (c.force == UnwantedForce::kPaper) {

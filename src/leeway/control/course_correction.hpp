@@ -25,5 +25,8 @@ struct CourseCorrectionParams {
 // Returns beta_b (rad), within +-limit.
 double drift_correction(const HeadingFl& model, const ModelView& view, double lambda_dot,
                         const CourseCorrectionParams& params);
+// The same from the terms already computed (shared_terms(model.model(), view, lambda_dot)).
+double drift_correction(const HeadingFl& model, const ModelView& view, const SharedTerms& terms,
+                        const CourseCorrectionParams& params);
 
 }  // namespace leeway::control

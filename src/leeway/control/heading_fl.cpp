@@ -29,12 +29,21 @@ double lift_slope(const foil::Foil& foil, double speed_mps, double nu, double li
 HeadingFl::HeadingFl(boat::wille4dof::Params model, const HeadingFlGains& gains)
     : model_(std::move(model)), gains_(gains) {}
 
+SharedTerms shared_terms(const boat::wille4dof::Model& model, const ModelView& view, double lambda_dot) {
+  namespace w4 = boat::wille4dof;
+  return {w4::relative_velocity(view.state, view.env), w4::sail_load(model, view.state, lambda_dot, view.env)};
+}
+
 double HeadingFl::desired_moment(const ModelView& view, double e1, double lambda_dot) const {
+  return desired_moment(view, shared_terms(model_, view, lambda_dot), e1);
+}
+
+double HeadingFl::desired_moment(const ModelView& view, const SharedTerms& t, double e1) const {
   namespace w4 = boat::wille4dof;
   const auto& P = model_.params();
   const auto& s = view.state;
-  const Vec2 nu_r = w4::relative_velocity(s, view.env);
-  const double N_S = w4::sail_load(model_, s, lambda_dot, view.env).F[3];
+  const Vec2& nu_r = t.nu_r;
+  const double N_S = t.sail.F[3];
   const double N_K = w4::keel_load(model_, s, nu_r).F[3];
   // Yaw row of eq 11's C_A(nu_r) nu_r: -Y_vdot v_r u_r + X_udot u_r v_r.
   const double N_CA = (P.X_udot - P.Y_vdot) * nu_r.x() * nu_r.y();
@@ -42,9 +51,12 @@ double HeadingFl::desired_moment(const ModelView& view, double e1, double lambda
 }
 
 double HeadingFl::rudder_for_moment(const ModelView& view, double R) const {
+  return rudder_for_moment(view, boat::wille4dof::relative_velocity(view.state, view.env), R);
+}
+
+double HeadingFl::rudder_for_moment(const ModelView& view, const Vec2& nu_r, double R) const {
   const auto& P = model_.params();
   const auto& s = view.state;
-  const Vec2 nu_r = boat::wille4dof::relative_velocity(s, view.env);
   const Vec2 V_cr = -nu_r - Vec2{0.0, -s.r * P.l4 - s.p * P.h3};  // eq 34
   const double V2 = V_cr.squaredNorm();
   const double beta_cr = std::atan2(V_cr.y(), V_cr.x());

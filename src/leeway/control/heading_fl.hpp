@@ -24,6 +24,14 @@ struct ModelView {
 };
 ModelView model_view(const boat::Observation& obs);
 
+// What the laws of one update share, computed once for them (each law used to recompute it): the
+// velocity through the water and the sail's load at the expected boom rate lambda_dot.
+struct SharedTerms {
+  core::Vec2 nu_r;
+  boat::wille4dof::FoilLoad sail;
+};
+SharedTerms shared_terms(const boat::wille4dof::Model& model, const ModelView& view, double lambda_dot);
+
 // C_L0 of eq 49: lift-curve slope (1/rad) of `foil` at inflow speed V in fluid of viscosity nu.
 double lift_slope(const foil::Foil& foil, double speed_mps, double nu, double linearisation_rad);
 
@@ -35,10 +43,13 @@ class HeadingFl {
   // cancelling the sail and keel yaw moments and the Munk moment of the design model (eq 11).
   // lambda_dot is the boom rate the controller expects (rad/s).
   double desired_moment(const ModelView& view, double e1, double lambda_dot) const;
+  // The same from the terms already computed (shared_terms(model(), view, lambda_dot)).
+  double desired_moment(const ModelView& view, const SharedTerms& t, double e1) const;
 
   // Rudder angle sigma of eq 51 that makes the linearised rudder give moment R (N m), limited to
   // the rudder's saturation.
   double rudder_for_moment(const ModelView& view, double R) const;
+  double rudder_for_moment(const ModelView& view, const core::Vec2& nu_r, double R) const;
 
   const boat::wille4dof::Model& model() const { return model_; }
   const HeadingFlGains& gains() const { return gains_; }

@@ -13,8 +13,6 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
-#include <utility>
 #include <vector>
 
 #include "leeway/boat/boat_model.hpp"
@@ -333,7 +331,7 @@ class BoatSimulator final : public Simulator {
           std::memcmp(&obs_deriv_x_, &x_, sizeof x_) != 0)
         return false;
       if (std::memcmp(&obs_deriv_command_, &command_, sizeof command_) == 0) return true;
-      if constexpr (requires(StateDot& d) { rederive_for_command(model_, x_, command_, command_, d); }) {
+      if constexpr (requires(State& d) { rederive_for_command(model_, x_, command_, command_, d); }) {
         if (rederive_for_command(model_, x_, obs_deriv_command_, command_, obs_deriv_)) {
           obs_deriv_command_ = command_;
           return true;
@@ -369,10 +367,7 @@ class BoatSimulator final : public Simulator {
   mutable boat::Observation obs_;
   mutable long obs_step_ = -1;
   // Models whose observe() can hand back the derivative it computes (for the acceleration).
-  using StateDot = decltype(deriv(std::declval<const M&>(), std::declval<const State&>(), std::declval<const boat::Command&>(),
-                                  std::declval<const env::EnvSample&>()));
   static constexpr bool kObservesDeriv =
-      std::is_same_v<StateDot, State> &&
       requires(const M& m, const State& x, const boat::Command& c, const env::EnvSample& e, State& d) {
         observe(m, 0.0, x, c, e, d);
       };
