@@ -1,0 +1,81 @@
+// The simulator reuses the derivative that wille4dof::observe computes (for the surge
+// acceleration) as the next RK4 step's first stage when nothing it depends on changed, and skips
+// the observation of an open-loop controller: neither may move a bit of the trajectory. Checked
+// against a plain loop of observe, update and rk4_step that computes everything.
+
+#include <cmath>
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "../boat/test_boat.hpp"
+#include "leeway/control/open_loop.hpp"
+#include "leeway/core/angles.hpp"
+#include "leeway/sim/rk4.hpp"
+#include "leeway/sim/simulate.hpp"
+
+namespace leeway {
+namespace {
+
+namespace w4 = boat::wille4dof;
+
+// Rudder from the observation, boom held: the case where only the rudder's lag rate changes.
+struct RudderOnly {
+  struct Memory {};
+  boat::Command update(const boat::Observation& o, double) const {
+    return {-0.8 * o.yaw_rate_rps - 0.2 * core::wrap_pi(o.heading_rad - 0.3), -0.4};
+  }
+  Memory memory() const { return {}; }
+  void restore(const Memory&) {}
+};
+
+// Both setpoints from the observation: the first stage must be recomputed.
+struct RudderAndSail {
+  struct Memory {};
+  boat::Command update(const boat::Observation& o, double) const {
+    return {-0.8 * o.yaw_rate_rps - 0.2 * core::wrap_pi(o.heading_rad - 0.3), -0.4 + 0.3 * o.roll_rad};
+  }
+  Memory memory() const { return {}; }
+  void restore(const Memory&) {}
+};
+
+template <class Ctl>
+void expect_same_as_plain_loop(Ctl ctl) {
+  const auto& m = testing::paper1_boat();
+  env::NorsokWindParams w;
+  w.U_m10 = 5.0;
+  w.from_rad = core::deg2rad(310.0);
+  const env::Environment env(w, {}, 20.0, w4::wind_heights(m), 3);  // gusts on
+  sim::RunSettings rs;
+  rs.duration_s = 20.0;
+  rs.dt_s = 0.01;
+  rs.control_dt_s = 0.05;
+  rs.record_dt_s = 0.1;
+  const w4::State x0{0, 0, core::deg2rad(5.0), 0.0, 2.5, 0.1, 0.0, 0.0, 0.0, -0.4};
+  const auto r = sim::simulate(m, x0, ctl, env, rs);
+  ASSERT_FALSE(r.failed) << r.failure;
+
+  w4::State x = x0;
+  boat::Command c{};
+  for (long k = 0; k < 2000; ++k) {
+    const double t = static_cast<double>(k) * rs.dt_s;
+    if (k % 5 == 0) c = ctl.update(w4::observe(m, t, x, c, env.sample(t, w4::wind_height(m, x))), rs.control_dt_s);
+    x = sim::rk4_step([&](double ts, const w4::State& s) { return w4::deriv(m, s, c, env, ts); }, t, x, rs.dt_s);
+  }
+  EXPECT_GT(std::hypot(x.x, x.y), 20.0);  // the boat sailed
+  EXPECT_EQ(std::memcmp(&x, &r.final_state, sizeof x), 0)
+      << "north " << x.x << " vs " << r.final_state.x << ", roll " << x.phi << " vs " << r.final_state.phi;
+  // The last row's acceleration is the plain observation's.
+  const double t_end = 20.0;
+  const auto o = w4::observe(m, t_end, x, c, env.sample(t_end, w4::wind_height(m, x)));
+  EXPECT_EQ(r.recording.rows.back().obs.surge_accel_mps2, o.surge_accel_mps2);
+}
+
+TEST(K1Reuse, OpenLoopTrajectoryIsBitIdentical) {
+  expect_same_as_plain_loop(control::OpenLoop({core::deg2rad(2.0), -0.4}));
+}
+TEST(K1Reuse, RudderOnlyControlTrajectoryIsBitIdentical) { expect_same_as_plain_loop(RudderOnly{}); }
+TEST(K1Reuse, RudderAndSailControlTrajectoryIsBitIdentical) { expect_same_as_plain_loop(RudderAndSail{}); }
+
+}  // namespace
+}  // namespace leeway
