@@ -1,6 +1,8 @@
 #include "leeway/env/wind.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "leeway/core/angles.hpp"
 #include "leeway/core/frames.hpp"
@@ -56,7 +58,19 @@ core::Vec2 Wind::at(double t_s, double height_m) const {
     const double mean = log_h > log_roughness_ ? log_factor_ * (log_h - log_roughness_) : 0.0;
     const double speed = mean + gust(t_s, height_m);  // eq 41
     if (flux_.empty()) return speed * toward_;  // eq 42, steady direction
-    return core::polar_toward(speed, p->from_rad + core::kPi + flux_(t_s));  // eqs 42-43
+    // Eqs 42-43. RK4's k2 and k3 ask at the same time, and so do a step's k4 and the next
+    // observation or k1: the direction's cosine and sine are kept for the last direction this
+    // thread asked (Wind is shared between threads), keyed on its bits, so they are the values
+    // cos and sin return for it (polar_toward's arithmetic, the same bits).
+    const double direction = p->from_rad + core::kPi + flux_(t_s);
+    thread_local std::uint64_t last_bits = 0;  // 0.0, whose cosine is 1 and sine 0
+    thread_local double last_cos = 1.0, last_sin = 0.0;
+    if (const auto bits = std::bit_cast<std::uint64_t>(direction); bits != last_bits) {
+      last_bits = bits;
+      last_cos = std::cos(direction);
+      last_sin = std::sin(direction);
+    }
+    return {speed * last_cos, speed * last_sin};
   }
   if (steady_scripted_) return steady_;
   const auto& s = std::get<ScriptedWindParams>(params_);
