@@ -3,6 +3,7 @@
 #include "leeway/env/wind.hpp"
 
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -111,6 +112,29 @@ TEST(Wind, GustAndDirectionStreamsAreIndependent) {
   b.direction_noise = 0.05;
   const Wind wa(a, 100.0, {5.2}, 99), wb(b, 100.0, {5.2}, 99);
   for (double t = 0.0; t < 100.0; t += 3.3) EXPECT_EQ(wa.gust(t, 5.2), wb.gust(t, 5.2));
+}
+
+TEST(Wind, WanderingDirectionIsTheSameWhateverWasAskedBefore) {
+  // at() keeps the last direction's cosine and sine: two winds that wander differently, asked
+  // alternately at the same times (as RK4's stages do), must each give what they give alone.
+  NorsokWindParams p = steady(6.0, 310.0);
+  p.direction_noise = 0.2;
+  const Wind a(p, 50.0, {5.2}, 1), b(p, 50.0, {5.2}, 2);
+  std::vector<Vec2> alone_a, alone_b;
+  for (double t = 0.0; t < 50.0; t += 0.25) alone_a.push_back(a.at(t, 5.2));
+  for (double t = 0.0; t < 50.0; t += 0.25) alone_b.push_back(b.at(t, 5.2));
+  std::size_t i = 0;
+  bool differ = false;
+  for (double t = 0.0; t < 50.0; t += 0.25, ++i) {
+    const Vec2 va = a.at(t, 5.2), vb = b.at(t, 5.2), va2 = a.at(t, 5.2);
+    EXPECT_EQ(va.x(), alone_a[i].x());
+    EXPECT_EQ(va.y(), alone_a[i].y());
+    EXPECT_EQ(vb.x(), alone_b[i].x());
+    EXPECT_EQ(vb.y(), alone_b[i].y());
+    EXPECT_EQ(va2.x(), alone_a[i].x());
+    differ = differ || va.x() != vb.x();
+  }
+  EXPECT_TRUE(differ);  // the two seeds do wander apart
 }
 
 TEST(Wind, GustsNeedHeights) {
