@@ -41,6 +41,23 @@ std::mutex& fftw_planner_mutex() {
 // O(M log M). Plans are made with FFTW_ESTIMATE | FFTW_UNALIGNED, so the algorithm (and its
 // rounding) depends only on M, not on timing or on where the table sits in memory: the same
 // seed gives the same bytes in every run.
+// The plans kept for the process, destroyed at exit (after every sweep's threads have ended)
+// so that FFTW's memory is returned and a leak checker sees none.
+struct PlanCache {
+  std::map<std::size_t, std::pair<fftw_plan, fftw_plan>> plans;
+  PlanCache() = default;
+  PlanCache(const PlanCache&) = delete;
+  PlanCache& operator=(const PlanCache&) = delete;
+  ~PlanCache() {
+    const std::lock_guard lock(fftw_planner_mutex());
+    for (auto& [m, p] : plans) {
+      fftw_destroy_plan(p.first);
+      fftw_destroy_plan(p.second);
+    }
+    fftw_cleanup();
+  }
+};
+
 class HalfShiftedDft {
  public:
   explicit HalfShiftedDft(std::size_t m) : m_(m) {
@@ -49,8 +66,8 @@ class HalfShiftedDft {
     // work than a transform); longer ones are planned for one synthesis and freed with it.
     if (m <= kCachedPoints) {
       const std::lock_guard lock(fftw_planner_mutex());
-      static std::map<std::size_t, std::pair<fftw_plan, fftw_plan>> cache;
-      auto [it, inserted] = cache.try_emplace(m);
+      static PlanCache cache;
+      auto [it, inserted] = cache.plans.try_emplace(m);
       if (inserted) it->second = plan(m);
       plans_ = it->second;
       owned_ = false;
