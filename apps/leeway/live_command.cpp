@@ -130,20 +130,9 @@ int live_command(const LiveOptions& o, const std::atomic<bool>& stop) {
                                                            : result.recording.rows.back().obs;
   const sim::RunMetrics metrics = sim::compute_metrics(result.recording, sc.metrics_from_s);
   csv_file.finish();
-  io::AtomicFile json_file(json);
   auto summary = io::summary_json(sc, result, metrics);
-  if (result.interrupted) {
-    summary["status"] = "interrupted";
-    summary["interrupted"] = {{"t_s", result.final_observation.t_s}, {"duration_s", sc.run.duration_s}};
-  }
   summary["live"] = report_json(rep, live_settings, geo_settings, tcp_port);
-  json_file.stream() << io::json_text(summary);
-  json_file.finish();
-  std::error_code ec;
-  std::filesystem::remove(json, ec);
-  if (ec) throw core::OutputError(fmt::format("{}: cannot be replaced ({})", json, ec.message()));
-  csv_file.publish();
-  json_file.publish();
+  io::publish_run_outputs(csv_file, json, summary);
 
   const auto& f = result.final_observation;
   fmt::print("leeway live: {:.1f} s simulated in {:.1f} s", rep.simulated_s, rep.wall_s);

@@ -90,21 +90,7 @@ int run_command(const std::string& scenario_path, const std::vector<std::string>
   const sim::RunMetrics& metrics = result.metrics;
   // Written whether or not the run went bad: what was recorded is kept.
   csv_file.finish();
-  io::AtomicFile json_file(json);
-  auto summary = io::summary_json(sc, result, metrics);
-  if (result.interrupted) {
-    // Complete files of a run cut short on request: the summary says so and where it stopped
-    // (its final state is the trajectory's last row).
-    summary["status"] = "interrupted";
-    summary["interrupted"] = {{"t_s", result.final_observation.t_s}, {"duration_s", sc.run.duration_s}};
-  }
-  json_file.stream() << io::json_text(summary);
-  json_file.finish();
-  std::error_code ec;
-  std::filesystem::remove(json, ec);
-  if (ec) throw core::OutputError(fmt::format("{}: cannot be replaced ({})", json, ec.message()));
-  csv_file.publish();
-  json_file.publish();
+  io::publish_run_outputs(csv_file, json, io::summary_json(sc, result, metrics));
 
   const auto& f = result.final_observation;
   fmt::print("scenario {} ({}), seed {}: {:.1f} s simulated\n", sc.name, sc.source, sc.seed, f.t_s);

@@ -1,5 +1,9 @@
 #include "leeway/io/summary_json.hpp"
 
+#include <filesystem>
+#include <system_error>
+
+#include <fmt/format.h>
 
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
@@ -64,6 +68,12 @@ nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::Scenario
   if (r.failed) j["failure"] = {{"t_s", r.failure_time_s}, {"why", r.failure}};
   j["final"] = observation_json(r.final_observation);
   j["metrics"] = metrics_json(metrics);
+  // A run cut short on request: the summary says so and where it stopped (its final state is
+  // the trajectory's last row).
+  if (r.interrupted) {
+    j["status"] = "interrupted";
+    j["interrupted"] = {{"t_s", r.final_observation.t_s}, {"duration_s", sc.run.duration_s}};
+  }
   return j;
 }
 
@@ -75,6 +85,18 @@ std::string json_text(const nlohmann::ordered_json& j) {
 
 void write_json(const std::string& path, const nlohmann::ordered_json& j) {
   write_file_atomically(path, json_text(j));
+}
+
+void publish_run_outputs(AtomicFile& trajectory, const std::string& summary_path,
+                         const nlohmann::ordered_json& summary) {
+  AtomicFile json_file(summary_path);
+  json_file.stream() << json_text(summary);
+  json_file.finish();
+  std::error_code ec;
+  std::filesystem::remove(summary_path, ec);
+  if (ec) throw core::OutputError(fmt::format("{}: cannot be replaced ({})", summary_path, ec.message()));
+  trajectory.publish();
+  json_file.publish();
 }
 
 }  // namespace leeway::io
