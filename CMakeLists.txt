@@ -84,7 +84,7 @@ add_custom_command(
 # leeway_core (leeway::core): the physics, and the folders left of io in the house plan. It
 # knows no file format. leeway_io (leeway::leeway): every other folder under src/leeway (io,
 # report, study, and any new one until it is listed here), on top of leeway_core.
-set(LEEWAY_CORE_DIRS core env foil boat actuator control sim builtin)
+set(LEEWAY_CORE_DIRS core env foil boat actuator mission control sim builtin)
 set(LEEWAY_CORE_SOURCES "")
 foreach(dir IN LISTS LEEWAY_CORE_DIRS)
   file(GLOB_RECURSE dir_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/leeway/${dir}/*.cpp)

@@ -1,0 +1,56 @@
+#pragma once
+// The referee: scores a run against its mission from what the sensors report, row by row, as a
+// judge on the shore would (it knows nothing of the controller). Races by the legs done in turn
+// (the string rule for marks, the crossing direction for lines), station keeping by the WRSC 2019
+// rule, area scanning by the cells visited, and for every task the tacks, gybes and the longest
+// stretch inside the no-go zone.
+
+#include <string>
+#include <vector>
+
+#include "leeway/boat/observation.hpp"
+#include "leeway/mission/mission.hpp"
+
+namespace leeway::mission {
+
+// A change of the side the true wind comes from: through the bow (a tack) or the stern (a gybe).
+struct Manoeuvre {
+  enum class Kind { kTack, kGybe };
+  Kind kind = Kind::kTack;
+  double t_s = 0.0;
+  Point at;
+};
+
+struct Score {
+  Task task = Task::kNone;
+  bool completed = false;
+  std::string status;            // why not completed, or "completed"
+  int legs_done = 0;             // route tasks
+  std::vector<double> leg_times_s;  // when each leg was done (s)
+  double start_s = -1.0;         // when the clock started: the start line, the window (s); -1: not
+  double elapsed_s = 0.0;        // route tasks: from the start (or t = 0) to the last leg (s)
+  double mean_distance_m = 0.0;  // station keeping: over the window (m)
+  double outside_share = 0.0;    // station keeping: the share of the window farther than the radius
+  double cells_share = 0.0;      // area scanning: cells visited / cells
+  std::vector<bool> cells_visited;  // row-major, row 0 the southmost
+  double mean_vmg_mps = 0.0;     // upwind beat: toward the mark, over the elapsed time (m/s)
+  int tacks = 0;
+  int gybes = 0;
+  std::vector<Manoeuvre> manoeuvres;
+  double longest_no_go_s = 0.0;  // the longest stretch with the true wind within no_go_deg of the bow
+};
+
+class Referee {
+ public:
+  explicit Referee(const Mission& mission);
+  // The next row in time order.
+  void add(const boat::Observation& obs);
+  // The score of the rows so far; the run may go on.
+  Score score() const;
+
+ private:
+  struct Impl;
+  // (defined in referee.cpp)
+};
+
+}  // namespace leeway::mission
