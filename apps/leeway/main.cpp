@@ -100,6 +100,8 @@ int run_command(const std::string& scenario_path, const std::vector<std::string>
              "and drift {:.2f} deg to leeward\n",
              metrics.from_s, metrics.mean_speed_over_ground_mps, metrics.mean_speed_through_water_mps,
              metrics.mean_heel_leeward_deg, metrics.mean_drift_leeward_deg);
+  if (result.score.task != leeway::mission::Task::kNone)
+    fmt::print("  mission {}: {}\n", leeway::mission::to_string(result.score.task), leeway::mission::describe(result.score));
   fmt::print("  wrote {} and {}\n", csv, json);
   if (result.failed) {
     fmt::print(stderr, "leeway: {} (run stopped at t = {:.2f} s; {} rows up to then kept in {})\n",

@@ -13,6 +13,7 @@
 
 #include "leeway/boat/command.hpp"
 #include "leeway/boat/observation.hpp"
+#include "leeway/mission/mission.hpp"
 
 namespace leeway::control {
 
@@ -35,6 +36,9 @@ class ControllerBase {
   // False for a controller whose command ignores the observation (open loop): the simulator
   // then skips computing one at control steps that nothing else looks at.
   virtual bool reads_observation() const { return true; }
+  // The scenario's mission, handed over before the run to a controller that sails one (a route
+  // follower); others ignore it and are only scored against it.
+  virtual void set_mission(const mission::Mission&) {}
   // The size of the memory in bytes, and copies of it out and in; none by default.
   virtual std::size_t memory_size() const { return 0; }
   virtual void save_memory(std::byte*) const {}
@@ -51,6 +55,9 @@ class ControllerAdapter final : public ControllerBase {
   bool reads_observation() const override {
     if constexpr (requires { C::kReadsObservation; }) return C::kReadsObservation;
     return true;
+  }
+  void set_mission(const mission::Mission& m) override {
+    if constexpr (requires { c_.set_mission(m); }) c_.set_mission(m);
   }
   std::size_t memory_size() const override {
     return std::is_empty_v<typename C::Memory> ? 0 : sizeof(typename C::Memory);

@@ -1,5 +1,6 @@
 #include "leeway/io/summary_json.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <system_error>
 
@@ -51,6 +52,46 @@ nlohmann::ordered_json metrics_json(const sim::RunMetrics& m) {
           {"mean_true_wind_angle_deg", mean(m.mean_true_wind_angle_deg)}};
 }
 
+nlohmann::ordered_json mission_score_json(const mission::Score& s) {
+  nlohmann::ordered_json j;
+  j["task"] = mission::to_string(s.task);
+  j["completed"] = s.completed;
+  j["status"] = s.status;
+  switch (s.task) {
+    case mission::Task::kNone:
+      break;
+    case mission::Task::kRoute:
+    case mission::Task::kFleetRace:
+    case mission::Task::kUpwindBeat:
+      j["legs_done"] = s.legs_done;
+      j["leg_times_s"] = s.leg_times_s;
+      j["start_s"] = s.start_s;
+      if (s.completed) j["elapsed_s"] = s.elapsed_s;
+      if (s.task == mission::Task::kUpwindBeat && s.completed) j["mean_vmg_mps"] = s.mean_vmg_mps;
+      break;
+    case mission::Task::kStationKeeping:
+      j["window_start_s"] = s.start_s;
+      j["mean_distance_m"] = s.mean_distance_m;
+      j["outside_share"] = s.outside_share;
+      break;
+    case mission::Task::kAreaScanning:
+      j["cells_share"] = s.cells_share;
+      j["cells_visited"] = std::count(s.cells_visited.begin(), s.cells_visited.end(), true);
+      j["cells"] = s.cells_visited.size();
+      break;
+  }
+  j["tacks"] = s.tacks;
+  j["gybes"] = s.gybes;
+  j["longest_no_go_s"] = s.longest_no_go_s;
+  auto& m = j["manoeuvres"] = nlohmann::ordered_json::array();
+  for (const auto& e : s.manoeuvres)
+    m.push_back({{"kind", e.kind == mission::Manoeuvre::Kind::kTack ? "tack" : "gybe"},
+                 {"t_s", e.t_s},
+                 {"north_m", e.at.north_m},
+                 {"east_m", e.at.east_m}});
+  return j;
+}
+
 nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::ScenarioResult& r,
                                     const sim::RunMetrics& metrics) {
   nlohmann::ordered_json j;
@@ -68,6 +109,7 @@ nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::Scenario
   if (r.failed) j["failure"] = {{"t_s", r.failure_time_s}, {"why", r.failure}};
   j["final"] = observation_json(r.final_observation);
   j["metrics"] = metrics_json(metrics);
+  if (r.score.task != mission::Task::kNone) j["mission"] = mission_score_json(r.score);
   // A run cut short on request: the summary says so and where it stopped (its final state is
   // the trajectory's last row).
   if (r.interrupted) {

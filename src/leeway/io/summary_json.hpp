@@ -15,6 +15,8 @@ namespace leeway::io {
 // The observation as JSON, angles in degrees.
 nlohmann::ordered_json observation_json(const boat::Observation& o);
 nlohmann::ordered_json metrics_json(const sim::RunMetrics& m);
+// The referee's score: the task's own figures, then tacks, gybes and each manoeuvre.
+nlohmann::ordered_json mission_score_json(const mission::Score& s);
 
 // An interrupted run's summary has status "interrupted" and says where it stopped.
 nlohmann::ordered_json summary_json(const sim::Scenario& sc, const sim::ScenarioResult& result,

@@ -5,6 +5,7 @@
 // rule, area scanning by the cells visited, and for every task the tacks, gybes and the longest
 // stretch inside the no-go zone.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,7 @@ struct Score {
   double elapsed_s = 0.0;        // route tasks: from the start (or t = 0) to the last leg (s)
   double mean_distance_m = 0.0;  // station keeping: over the window (m)
   double outside_share = 0.0;    // station keeping: the share of the window farther than the radius
-  double cells_share = 0.0;      // area scanning: cells visited / cells
+  double cells_share = 0.0;      // area scanning: cells visited / cells (completed: all of them)
   std::vector<bool> cells_visited;  // row-major, row 0 the southmost
   double mean_vmg_mps = 0.0;     // upwind beat: toward the mark, over the elapsed time (m/s)
   int tacks = 0;
@@ -39,6 +40,9 @@ struct Score {
   std::vector<Manoeuvre> manoeuvres;
   double longest_no_go_s = 0.0;  // the longest stretch with the true wind within no_go_deg of the bow
 };
+
+// The score in one line, as `leeway run` prints it: the task's figure first, then the manoeuvres.
+std::string describe(const Score& s);
 
 class Referee {
  public:
@@ -49,8 +53,27 @@ class Referee {
   Score score() const;
 
  private:
-  struct Impl;
-  // (defined in referee.cpp)
+  void add_leg_progress(const boat::Observation& obs, Point p);
+  void add_station(const boat::Observation& obs, Point p);
+  void add_area(Point p);
+  void add_manoeuvres(const boat::Observation& obs, Point p);
+  // The point a route leg is sailed toward (a line's middle), and the outward half-line of a mark.
+  Point leg_point(std::size_t i) const;
+  Point rounding_direction(std::size_t i) const;
+
+  Mission m_;
+  Score s_;
+  bool first_ = true;
+  double t_prev_ = 0.0;
+  Point p_prev_;
+  Point leg_from_;        // where the current leg began: the previous leg's point, or the start
+  int winding_ = 0;       // crossings of the current mark's half-line, + in the rounding's sense
+  int wind_side_ = 0;     // +1 true wind from starboard, -1 from port, 0 not yet known
+  double no_go_since_ = -1.0;
+  double station_sum_ = 0.0;
+  int station_rows_ = 0, station_outside_ = 0;
+  double station_end_ = 0.0;  // the last row time inside the window
+  double d0_ = 0.0;           // the distance to the beat's mark at the start (m)
 };
 
 }  // namespace leeway::mission

@@ -42,7 +42,10 @@ std::unique_ptr<Simulator> make_simulator(const Scenario& sc) {
   if (!sc.controller.kind.empty()) {
     const ControllerEntry* c = registry().controller(sc.controller.kind);
     if (!c) throw core::InputError("controller.type = \"" + sc.controller.kind + "\" is not a registered controller");
+    if (c->needs_mission && sc.mission.task == mission::Task::kNone)
+      throw core::InputError("controller.type = \"" + sc.controller.kind + "\" sails a mission: the scenario needs a [mission] section");
     controller = c->make(sc.controller);
+    if (sc.mission.task != mission::Task::kNone) controller->set_mission(sc.mission);
   }
   return boat->make(sc, std::move(controller));
 }

@@ -41,6 +41,9 @@ struct ControllerEntry {
   // The [controller] section to the controller's Params, given the plant's parameters.
   std::function<std::any(core::ParamReader&, const core::AnyParams& plant)> read;
   std::function<std::unique_ptr<control::ControllerBase>(const core::AnyParams&)> make;
+  // It sails the scenario's [mission] (handed over by ControllerBase::set_mission), so a scenario
+  // without one is an error.
+  bool needs_mission = false;
 };
 
 class Registry {

@@ -6,6 +6,22 @@
 
 namespace leeway::sim {
 
+namespace {
+
+// The referee on the shore, watching the rows the recording keeps.
+class RefereeObserver final : public Observer {
+ public:
+  explicit RefereeObserver(const mission::Mission& m) : referee_(m) {}
+  void on_step(const StepView& s) override { referee_.add(s.observation); }
+  bool needs_forces() const override { return false; }
+  mission::Score score() const { return referee_.score(); }
+
+ private:
+  mission::Referee referee_;
+};
+
+}  // namespace
+
 ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* progress, bool keep_recording) {
   const auto sim = make_simulator(sc);
   const auto rows = static_cast<std::size_t>(std::lround(sc.run.duration_s / sc.run.record_dt_s)) + 2;
@@ -14,6 +30,8 @@ ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* 
   if (keep_recording) sim->add_observer(recorder, sc.run.record_dt_s);
   sim->add_observer(metrics, sc.run.record_dt_s);
   if (also) sim->add_observer(*also, sc.run.record_dt_s);
+  RefereeObserver referee(sc.mission);
+  if (sc.mission.task != mission::Task::kNone) sim->add_observer(referee, sc.run.record_dt_s);
   ScenarioResult r;
   // Control period by control period (the steps run() takes), asking between them whether to stop.
   const double t0 = sim->time(), total = sim->end_time() - t0;
@@ -36,6 +54,7 @@ ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* 
   r.failed = sim->status() == Status::kFailed;
   r.failure_time_s = sim->failure_time();
   r.failure = sim->failure();
+  r.score = referee.score();
   return r;
 }
 

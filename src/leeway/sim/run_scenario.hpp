@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "leeway/mission/referee.hpp"
 #include "leeway/sim/metrics.hpp"
 #include "leeway/sim/observer.hpp"
 #include "leeway/sim/progress.hpp"
@@ -22,6 +23,8 @@ struct ScenarioResult {
   bool failed = false;                  // the run stopped early (NaN, divergence, capsize)
   double failure_time_s = 0.0;          // when (s)
   std::string failure;                  // why
+  mission::Score score;                 // the referee's, against the scenario's [mission] (task
+                                        // kNone without one), from the rows at the record period
   bool interrupted = false;             // stopped on request (Progress::stop) before its end:
                                         // the recording and final_observation end at the last
                                         // recorded row

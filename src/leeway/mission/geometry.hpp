@@ -1,0 +1,43 @@
+#pragma once
+// Plane geometry of marks and lines in the north/east plane, shared by the referee that judges a
+// track and the follower that sails it, so both agree on what crossing a line or rounding a mark is.
+
+#include <cmath>
+
+#include "leeway/mission/mission.hpp"
+
+namespace leeway::mission {
+
+inline Point operator-(Point p, Point q) { return {p.north_m - q.north_m, p.east_m - q.east_m}; }
+inline Point operator+(Point p, Point q) { return {p.north_m + q.north_m, p.east_m + q.east_m}; }
+inline Point operator*(double s, Point p) { return {s * p.north_m, s * p.east_m}; }
+inline double dot(Point p, Point q) { return p.north_m * q.north_m + p.east_m * q.east_m; }
+inline double norm(Point p) { return std::hypot(p.north_m, p.east_m); }
+inline double distance(Point p, Point q) { return norm(p - q); }
+
+// The z-component of p x q with x east and y north: > 0 when q lies counter-clockwise of p on a
+// chart (north up), the way a boat turns round a mark it keeps to port.
+inline double cross_chart(Point p, Point q) { return p.east_m * q.north_m - p.north_m * q.east_m; }
+
+// p turned 90 deg clockwise on the chart (to the right of a boat heading along p).
+inline Point right_of(Point p) { return {-p.east_m, p.north_m}; }
+
+// p scaled to unit length; (1, 0) (north) for a zero vector.
+Point unit(Point p);
+
+// The signed distance (m) of p from the infinite line through a -> b: > 0 on the right of a boat
+// sailing from a to b (its starboard side), < 0 on its left.
+double signed_distance(const Segment& line, Point p);
+
+// The fraction s in [0, 1] along p0 -> p1 where it crosses the segment `line` (its end points
+// included), or a negative number when it does not.
+double crossing_fraction(Point p0, Point p1, const Segment& line);
+
+// The fraction s in [0, 1] along p0 -> p1 where it crosses the half-line from `origin` along
+// `direction`, or a negative number when it does not.
+double ray_crossing_fraction(Point p0, Point p1, Point origin, Point direction);
+
+// The bearing of v, clockwise from north (rad).
+inline double bearing(Point v) { return std::atan2(v.east_m, v.north_m); }
+
+}  // namespace leeway::mission

@@ -1,0 +1,97 @@
+#include "leeway/mission/route_plan.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "leeway/mission/geometry.hpp"
+
+namespace leeway::mission {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Point leg_point(const Leg& l) { return l.kind == Leg::Kind::kLine ? 0.5 * (l.line.a + l.line.b) : l.at; }
+
+Point from_bearing(double b) { return {std::cos(b), std::sin(b)}; }
+
+// [0, 2 pi)
+double wrap_2pi(double a) {
+  a = std::fmod(a, 2 * kPi);
+  return a < 0 ? a + 2 * kPi : a;
+}
+
+}  // namespace
+
+std::vector<Target> plan_route(const Mission& m, Point start, double rho) {
+  std::vector<Target> out;
+  Point from = start;
+  for (std::size_t i = 0; i < m.legs.size(); ++i) {
+    const Leg& l = m.legs[i];
+    const int leg = static_cast<int>(i);
+    switch (l.kind) {
+      case Leg::Kind::kWaypoint:
+        out.push_back({l.at, true, leg});
+        break;
+      case Leg::Kind::kLine: {
+        // Through the middle, toward the side the route goes on to (away from where it came
+        // from for the last line).
+        const Point mid = leg_point(l);
+        Point n = unit(right_of(l.line.b - l.line.a));
+        const Point toward = i + 1 < m.legs.size() ? leg_point(m.legs[i + 1]) - mid : mid - from;
+        if (dot(n, toward) < 0) n = -1.0 * n;
+        out.push_back({mid + rho * n, false, leg});
+        break;
+      }
+      case Leg::Kind::kMark: {
+        const double in = bearing(l.at - from);
+        const double out_b = i + 1 < m.legs.size() ? bearing(leg_point(m.legs[i + 1]) - l.at) : in + kPi;
+        // Kept to port, the boat passes on the mark's starboard hand, abeam to the right of its
+        // way, and goes round counter-clockwise on the chart (bearings from the mark falling).
+        const bool port = l.side == Side::kPort;
+        const double b_in = in + (port ? kPi / 2 : -kPi / 2);
+        const double b_out = out_b + (port ? kPi / 2 : -kPi / 2);
+        const double sweep = port ? wrap_2pi(b_in - b_out) : wrap_2pi(b_out - b_in);
+        const int n = std::max(1, static_cast<int>(std::ceil(sweep / (kPi / 4) - 1e-9)));
+        for (int k = 0; k <= n; ++k) {
+          const double b = b_in + (port ? -1.0 : 1.0) * sweep * k / n;
+          out.push_back({l.at + rho * from_bearing(b), false, leg});
+        }
+        break;
+      }
+    }
+    from = leg_point(l);
+  }
+  return out;
+}
+
+bool scan_along_east(double wind_from_rad) { return std::abs(std::cos(wind_from_rad)) >= std::abs(std::sin(wind_from_rad)); }
+
+std::vector<Target> plan_scan(const ScanArea& a, bool along_east, Point start, double overrun_m) {
+  const int rows = along_east ? a.rows : a.columns;
+  const double across = along_east ? a.north_size_m : a.east_size_m;  // the rows are spaced along this
+  const double along = along_east ? a.east_size_m : a.north_size_m;
+  const double across0 = along_east ? a.corner.north_m : a.corner.east_m;
+  const double along0 = along_east ? a.corner.east_m : a.corner.north_m;
+  auto point = [&](double u_along, double v_across) {
+    return along_east ? Point{v_across, u_along} : Point{u_along, v_across};
+  };
+  // Start from the row and the end nearer the start.
+  const double s_across = along_east ? start.north_m : start.east_m;
+  const double s_along = along_east ? start.east_m : start.north_m;
+  const bool from_low_row = std::abs(s_across - across0) <= std::abs(s_across - (across0 + across));
+  bool forward = std::abs(s_along - along0) <= std::abs(s_along - (along0 + along));
+  std::vector<Target> out;
+  for (int k = 0; k < rows; ++k) {
+    const int row = from_low_row ? k : rows - 1 - k;
+    const double v = across0 + (row + 0.5) * across / rows;
+    const double u0 = forward ? along0 - overrun_m : along0 + along + overrun_m;
+    const double u1 = forward ? along0 + along + overrun_m : along0 - overrun_m;
+    out.push_back({point(u0, v), false, row});
+    out.push_back({point(u1, v), false, row});
+    forward = !forward;
+  }
+  return out;
+}
+
+}  // namespace leeway::mission

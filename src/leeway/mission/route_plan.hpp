@@ -1,0 +1,35 @@
+#pragma once
+// How a route is sailed, as points to steer for in turn: a waypoint itself; a line's middle,
+// pushed through the line so that the way to it crosses it; for a mark, points on an arc round
+// it on the side it is to be kept, from abeam of the way in to abeam of the way out; for area
+// scanning, the ends of rows across the wind, row after row. control/mission_follower steers
+// from one to the next; the referee judges the track against the mission itself, not this plan.
+
+#include <vector>
+
+#include "leeway/mission/mission.hpp"
+
+namespace leeway::mission {
+
+struct Target {
+  Point at;
+  // True: come within the acceptance radius (a waypoint). False: passing abeam of it is enough
+  // (past the perpendicular through it to the line sailed), as for the points round a mark.
+  bool must_reach = false;
+  int leg = 0;  // the mission's leg it belongs to
+};
+
+// The targets of a route (kRoute, kFleetRace, kUpwindBeat) sailed from `start`, rounding marks
+// `rounding_radius_m` off, in steps of at most 45 deg of the arc.
+std::vector<Target> plan_route(const Mission& mission, Point start, double rounding_radius_m);
+
+// The targets of an area scan: rows through the cells' centres, along east when `along_east`
+// (else along north), each crossing the whole area and `overrun_m` beyond it so that the turn to
+// the next row is made outside, alternately one way and the other, from the row nearest `start`.
+std::vector<Target> plan_scan(const ScanArea& area, bool along_east, Point start, double overrun_m);
+
+// Rows along east are beam reaches when the wind blows along north: the axis closer to square
+// across the wind from `wind_from_rad` (clockwise from north).
+bool scan_along_east(double wind_from_rad);
+
+}  // namespace leeway::mission

@@ -1,0 +1,254 @@
+#include "leeway/study/missions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "leeway/core/rng.hpp"
+#include "leeway/io/atomic_file.hpp"
+#include "leeway/io/scenario_loader.hpp"
+#include "leeway/mission/geometry.hpp"
+#include "leeway/sim/run_scenario.hpp"
+#include "leeway/study/parallel.hpp"
+
+namespace leeway::study {
+
+namespace {
+
+constexpr double kWinds[] = {5.0, 8.0};
+constexpr double kCurrentToward[] = {0.0, 90.0, 180.0, 270.0};
+constexpr double kStationCurrent = 0.3;  // m/s, WRSC station keeping in the current
+constexpr int kKeeperStartCount = 16;
+
+const BoatChoice& boat_choice(const std::string& name) {
+  for (const auto& b : kMissionBoats)
+    if (name == b.name) return b;
+  throw std::invalid_argument("no such boat choice: " + name);
+}
+
+bool wanted(const MissionStudyOptions& o, const std::string& task) {
+  return o.tasks.empty() || std::find(o.tasks.begin(), o.tasks.end(), task) != o.tasks.end();
+}
+
+std::string num(double x) { return fmt::format("{}", x); }
+
+void add_common(MissionCase& c) {
+  const BoatChoice& b = boat_choice(c.boat);
+  c.overrides.insert(c.overrides.begin(),
+                     {fmt::format("boat.model=\"{}\"", b.model), fmt::format("boat.preset=\"{}\"", b.preset),
+                      "wind.speed_10m_mps=" + num(c.wind_mps), fmt::format("run.seed={}", c.seed),
+                      "current.speed_mps=" + num(c.current_mps), "current.toward_deg=" + num(c.current_toward_deg)});
+}
+
+// The distances (m) from the anchor from kSettle_s after the first entry into the radius.
+void settle_figures(MissionRun& r, const mission::Point& anchor, double radius_m) {
+  double entry = -1.0;
+  for (const auto& row : r.recording.rows) {
+    const double d = mission::distance({row.obs.north_m, row.obs.east_m}, anchor);
+    if (entry < 0.0 && d <= radius_m) entry = row.obs.t_s;
+    if (entry >= 0.0 && row.obs.t_s >= entry + kSettle_s) {
+      r.settled = true;
+      r.max_distance_settled_m = std::max(r.max_distance_settled_m, d);
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<MissionCase> mission_cases(const MissionStudyOptions& o) {
+  std::vector<MissionCase> out;
+  for (const char* task : kMissionTasks) {
+    if (!wanted(o, task)) continue;
+    for (const auto& b : kMissionBoats) {
+      const bool station = std::string(task) == "wrsc_station_keeping";
+      const int variants = station ? 4 : 2;
+      for (int v = 0; v < variants; ++v)
+        for (int s = 1; s <= o.seeds; ++s) {
+          MissionCase c;
+          c.task = task;
+          c.boat = b.name;
+          c.seed = static_cast<std::uint64_t>(s);
+          if (station) {
+            c.current_mps = kStationCurrent;
+            c.current_toward_deg = kCurrentToward[v];
+          } else {
+            c.wind_mps = kWinds[v];
+          }
+          add_common(c);
+          out.push_back(std::move(c));
+        }
+    }
+  }
+  if (wanted(o, kKeeperStarts)) {
+    // Seeded start points round the anchor, 30-120 m off, in winds from anywhere, half of them
+    // in a 0.3 m/s current across the wind.
+    core::Rng rng = core::make_rng(2026, 12);
+    for (const auto& b : kMissionBoats)
+      for (int k = 0; k < kKeeperStartCount; ++k) {
+        MissionCase c;
+        c.task = kKeeperStarts;
+        c.boat = b.name;
+        c.seed = static_cast<std::uint64_t>(k + 1);
+        const double bearing = 2 * std::numbers::pi * core::uniform01(rng);
+        const double dist = 30.0 + 90.0 * core::uniform01(rng);
+        const double wind_from = 360.0 * core::uniform01(rng);
+        c.start_north_m = dist * std::cos(bearing);
+        c.start_east_m = dist * std::sin(bearing);
+        if (k % 2) {
+          c.current_mps = kStationCurrent;
+          c.current_toward_deg = std::fmod(wind_from + 90.0, 360.0);
+        }
+        add_common(c);
+        const double facing = std::fmod(std::atan2(-c.start_east_m, -c.start_north_m) * 180.0 / std::numbers::pi + 360.0, 360.0);
+        c.overrides.insert(c.overrides.end(),
+                           {"wind.from_deg=" + num(wind_from), "initial.north_m=" + num(c.start_north_m),
+                            "initial.east_m=" + num(c.start_east_m), "initial.heading_deg=" + num(facing)});
+        out.push_back(std::move(c));
+      }
+  }
+  return out;
+}
+
+std::vector<MissionRun> run_mission_study(const std::vector<MissionCase>& cases, unsigned jobs,
+                                          const std::vector<std::string>& overrides, const sim::Progress* progress) {
+  std::vector<MissionRun> runs(cases.size());
+  parallel_for(
+      cases.size(), jobs,
+      [&](std::size_t i) {
+        if (sim::stop_requested(progress)) throw sim::Interrupted("the mission study was interrupted");
+        MissionRun& r = runs[i];
+        r.c = cases[i];
+        std::vector<std::string> o = r.c.overrides;
+        o.insert(o.end(), overrides.begin(), overrides.end());
+        const bool keeper = r.c.task == kKeeperStarts;
+        const sim::Scenario sc = io::load_scenario(keeper ? "wrsc_station_keeping" : r.c.task, o);
+        const bool station = sc.mission.task == mission::Task::kStationKeeping;
+        const bool figure = r.c.seed == 1 && r.c.wind_mps == 5.0 &&
+                            (r.c.current_mps == 0.0 || (station && r.c.current_toward_deg == 90.0));
+        sim::ScenarioResult res = sim::run_scenario(sc, nullptr, nullptr, station || figure);
+        r.score = res.score;
+        r.failed = res.failed;
+        if (res.failed) r.failure = fmt::format("t = {:.2f} s: {}", res.failure_time_s, res.failure);
+        r.recording = std::move(res.recording);
+        if (station) settle_figures(r, sc.mission.station.anchor, sc.mission.station.radius_m);
+        if (!figure) r.recording = {};
+      },
+      progress);
+  return runs;
+}
+
+namespace {
+
+struct Group {
+  std::string task, boat;
+  double wind = 0, current = 0;
+  std::vector<const MissionRun*> runs;
+};
+
+template <class F>
+std::pair<double, double> mean_max(const std::vector<const MissionRun*>& runs, F f) {
+  double sum = 0, worst = -1e300;
+  for (const auto* r : runs) {
+    sum += f(*r);
+    worst = std::max(worst, f(*r));
+  }
+  return {runs.empty() ? 0.0 : sum / runs.size(), worst};
+}
+
+std::string group_figure(const Group& g) {
+  const auto& rs = g.runs;
+  std::vector<const MissionRun*> done;
+  for (const auto* r : rs)
+    if (r->score.completed) done.push_back(r);
+  if (g.task == kKeeperStarts) {
+    const auto [mean, worst] = mean_max(rs, [](const MissionRun& r) { return r.max_distance_settled_m; });
+    const auto settled = std::count_if(rs.begin(), rs.end(), [](const MissionRun* r) { return r->settled; });
+    return fmt::format("{} of {} settled; max distance after settling {:.1f} m (mean of the runs' maxima {:.1f} m)", settled,
+                       rs.size(), worst, mean);
+  }
+  if (done.empty()) return "none completed";
+  if (g.task == "fleet_race") {
+    const auto [mean, worst] = mean_max(done, [](const MissionRun& r) { return r.score.elapsed_s; });
+    return fmt::format("elapsed {:.0f} s mean, {:.0f} s worst", mean, worst);
+  }
+  if (g.task == "upwind_beat") {
+    const auto [mean, worst] = mean_max(done, [](const MissionRun& r) { return r.score.elapsed_s; });
+    const auto [vmg, neg_worst] = mean_max(done, [](const MissionRun& r) { return -r.score.mean_vmg_mps; });
+    return fmt::format("elapsed {:.0f} s mean, {:.0f} s worst; VMG {:.2f} m/s mean, {:.2f} worst", mean, worst, -vmg,
+                       -neg_worst);
+  }
+  if (g.task == "wrsc_station_keeping") {
+    const auto [mean, worst] = mean_max(rs, [](const MissionRun& r) { return r.score.mean_distance_m; });
+    const auto [s_mean, s_worst] = mean_max(rs, [](const MissionRun& r) { return r.max_distance_settled_m; });
+    return fmt::format("mean distance {:.2f} m mean, {:.2f} m worst; max after settling {:.1f} m", mean, worst, s_worst);
+  }
+  const auto [mean, neg_worst] = mean_max(rs, [](const MissionRun& r) { return -r.score.cells_share; });
+  return fmt::format("cells {:.0f} % mean, {:.0f} % worst", -100 * mean, -100 * neg_worst);
+}
+
+std::string case_name(const MissionRun& r) {
+  return fmt::format("{}_{}", r.c.task, r.c.boat);
+}
+
+}  // namespace
+
+std::string write_mission_study(const std::vector<MissionRun>& runs, const std::string& out_dir, bool figures) {
+  std::filesystem::create_directories(out_dir);
+  {
+    io::AtomicFile csv(out_dir + "/missions.csv");
+    csv.write(
+        "task,boat,wind_mps,current_mps,current_toward_deg,seed,start_north_m,start_east_m,run,completed,status,"
+        "elapsed_s,mean_vmg_mps,mean_distance_m,outside_share,cells_share,tacks,gybes,longest_no_go_s,"
+        "max_distance_settled_m\n");
+    for (const auto& r : runs) {
+      const auto& s = r.score;
+      csv.write(fmt::format("{},{},{:g},{:g},{:g},{},{:.1f},{:.1f},{},{},\"{}\",{:.2f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{:.1f},{:.2f}\n",
+                            r.c.task, r.c.boat, r.c.wind_mps, r.c.current_mps, r.c.current_toward_deg, r.c.seed,
+                            r.c.start_north_m, r.c.start_east_m, r.failed ? "failed" : "ok", s.completed ? 1 : 0,
+                            s.status, s.elapsed_s, s.mean_vmg_mps, s.mean_distance_m, s.outside_share, s.cells_share,
+                            s.tacks, s.gybes, s.longest_no_go_s, r.max_distance_settled_m));
+    }
+    csv.commit();
+  }
+  std::vector<Group> groups;
+  for (const auto& r : runs) {
+    const double current = r.c.task == "wrsc_station_keeping" ? r.c.current_toward_deg : -1.0;
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
+      return g.task == r.c.task && g.boat == r.c.boat && g.wind == r.c.wind_mps && g.current == current;
+    });
+    if (it == groups.end()) {
+      groups.push_back({r.c.task, r.c.boat, r.c.wind_mps, current, {}});
+      it = groups.end() - 1;
+    }
+    it->runs.push_back(&r);
+  }
+  std::string md = "| task | boat | wind (m/s) | current | runs | completed | score | tacks | gybes | longest in no-go (s) | failed |\n"
+                   "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& g : groups) {
+    const auto& rs = g.runs;
+    const auto completed = std::count_if(rs.begin(), rs.end(), [](const MissionRun* r) { return r->score.completed; });
+    const auto failed = std::count_if(rs.begin(), rs.end(), [](const MissionRun* r) { return r->failed; });
+    const auto [tacks, tacks_max] = mean_max(rs, [](const MissionRun& r) { return double(r.score.tacks); });
+    const auto [gybes, gybes_max] = mean_max(rs, [](const MissionRun& r) { return double(r.score.gybes); });
+    const auto [nogo, nogo_max] = mean_max(rs, [](const MissionRun& r) { return r.score.longest_no_go_s; });
+    const std::string current = g.current >= 0 ? fmt::format("0.3 m/s toward {:g} deg", g.current)
+                                : g.task == kKeeperStarts ? "half: 0.3 m/s" : "none";
+    md += fmt::format("| {} | {} | {:g} | {} | {} | {} | {} | {:.1f} (max {:g}) | {:.1f} (max {:g}) | {:.1f} | {} |\n", g.task,
+                      g.boat, g.wind, current, rs.size(), completed, group_figure(g), tacks, tacks_max, gybes,
+                      gybes_max, nogo_max, failed);
+  }
+  {
+    io::AtomicFile f(out_dir + "/missions.md");
+    f.write(md);
+    f.commit();
+  }
+  (void)figures;
+  (void)case_name;
+  return md;
+}
+
+}  // namespace leeway::study
