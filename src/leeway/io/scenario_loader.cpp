@@ -13,6 +13,7 @@
 #include "leeway/core/angles.hpp"
 #include "leeway/core/embedded_files.hpp"
 #include "leeway/core/error.hpp"
+#include "leeway/io/mission_loader.hpp"
 #include "leeway/io/toml_reader.hpp"
 #include "leeway/sim/registry.hpp"
 
@@ -474,6 +475,7 @@ sim::Scenario parse_with(std::string_view text, const std::string& source, const
   sc.wind = read_wind(r.table("wind", true), sc.run.duration_s, duration_at);
   sc.current = read_current(r.table("current"));
   sc.controller = read_controller(r.table("controller", true), sc.boat);
+  sc.mission = read_mission(r);
   for (const char* extra : kExtraSections) r.mark_read({extra});
   r.reject_unknown();
   for (const auto& s : sections) {

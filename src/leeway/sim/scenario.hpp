@@ -10,6 +10,7 @@
 #include "leeway/boat/initial_conditions.hpp"
 #include "leeway/core/any_params.hpp"
 #include "leeway/env/environment.hpp"
+#include "leeway/mission/mission.hpp"
 #include "leeway/sim/run_settings.hpp"
 
 namespace leeway::sim {
@@ -31,6 +32,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   double metrics_from_s = 0.0;  // statistics in the summary start here (s)
   bool record_forces = false;   // trajectory.csv gets the forces part by part
+  mission::Mission mission;     // [mission]: what the run is scored on (task kNone: nothing)
 };
 
 }  // namespace leeway::sim
