@@ -4,6 +4,7 @@
 #include "leeway/boat/melin3dof.hpp"
 #include "leeway/boat/wille4dof.hpp"
 #include "leeway/control/course_control.hpp"
+#include "leeway/control/line_follower.hpp"
 #include "leeway/control/open_loop.hpp"
 #include "leeway/control/pd_heading.hpp"
 #include "leeway/control/position_keeping.hpp"
@@ -40,6 +41,8 @@ Registry make_builtin_registry() {
       "course_control", "paper 1's heading and course controllers", control::read_course_control_params));
   r.add(controller_entry<control::PositionKeeping, control::PositionKeepingParams>(
       "position_keeping", "paper 2's strategy to reach a point and keep it", control::read_position_keeping_params));
+  r.add(controller_entry<control::LineFollower, control::LineFollowerParams>(
+      "line_follower", "Jaulin and Le Bars' line follower, with tacks and gybes", control::read_line_follower_params));
   return r;
 }
 

@@ -8,16 +8,12 @@
 #include "leeway/boat/command.hpp"
 #include "leeway/boat/observation.hpp"
 #include "leeway/control/rudder_course.hpp"
+#include "leeway/control/sail_actuator.hpp"
 #include "leeway/control/sail_adaptive.hpp"
 #include "leeway/core/any_params.hpp"
 #include "leeway/core/param_reader.hpp"
 
 namespace leeway::control {
-
-enum class SailActuator {
-  kSheet,  // the command is the sheet's limit |delta_s|; the wind sets the sail within it
-  kBoom,   // the command is the boom angle itself
-};
 
 struct PositionKeepingParams {
   double target_north_m = 0.0;  // p_T (m)
