@@ -1,0 +1,88 @@
+#pragma once
+// Leeway's station keeper (docs/model-notes.md, section 14): a sailboat cannot stop, so it keeps
+// way on round a small racetrack through the target, two beam-reach legs across the wind joined
+// by a tack at one end and a gybe at the other, re-aimed as the wind shifts. Each leg is a line
+// followed over the ground (the drift angle taken out of the heading), so a current is stemmed;
+// the heading never enters the no-go zone. The same law brings the boat in from afar: beating in
+// a corridor round the target's cross-wind axis, or running down it. Model-free: it sees only the
+// observation, so it runs on both boats.
+
+#include <numbers>
+
+#include "leeway/boat/command.hpp"
+#include "leeway/boat/observation.hpp"
+#include "leeway/core/any_params.hpp"
+#include "leeway/core/param_reader.hpp"
+#include "leeway/mission/mission.hpp"
+
+namespace leeway::control {
+
+struct StationKeeperParams {
+  mission::Point target;  // the point to hold (m)
+  double radius_m = 15.0;  // the area to hold it within; the racetrack must fit inside (m)
+  // The racetrack: legs along the cross-wind axis out to +-leg_half_length_m from the target,
+  // half_width_m upwind and downwind of it (m).
+  double leg_half_length_m = 6.0;
+  double half_width_m = 3.0;
+  // Far from the target the legs lengthen to corridor_ratio times the distance off the leg's line,
+  // so a beat or a run from afar takes few tacks or gybes.
+  double corridor_ratio = 0.5;
+  double lookahead_m = 6.0;  // the line is rejoined along atan(cross-track error / lookahead) (m)
+  double close_hauled_rad = 50.0 * std::numbers::pi / 180;  // the heading stays this far off the wind (rad)
+  double run_limit_rad = 160.0 * std::numbers::pi / 180;    // and no farther off it than this (rad)
+  // Heading law: rudder = k_heading * (heading error) + k_yaw_rate * (yaw rate), within rudder_max.
+  double k_heading = 1.0;     // (rad/rad)
+  double k_yaw_rate = 1.0;    // (rad per rad/s)
+  double rudder_max_rad = std::numbers::pi / 4;
+  double wind_filter_s = 5.0;   // the true wind direction is low-pass filtered over this (s)
+  double drift_filter_s = 5.0;  // and so is the drift angle (course minus heading) (s)
+  double drift_max_rad = 30.0 * std::numbers::pi / 180;  // the drift angle trusted up to this (rad)
+  // Sail law: the sail meets the apparent wind at half its angle off the bow (the best for a flat
+  // sail), at most attack_max_rad; eased toward luffing above speed_max_mps through the water
+  // (0: no limit) and in proportion to heel beyond heel_limit_rad.
+  double attack_max_rad = std::numbers::pi / 2;
+  double sail_max_rad = std::numbers::pi / 2;
+  double speed_max_mps = 0.0;
+  double speed_ease_per_mps = 1.0;  // share of the angle of attack given up per m/s above it
+  double heel_limit_rad = 20.0 * std::numbers::pi / 180;
+  double heel_ease_gain = 2.0;      // (rad of boom per rad of heel)
+  // The boom crosses over only when the apparent wind is this far onto the other side, so it
+  // swings once per gybe (rad).
+  double gybe_margin_rad = 10.0 * std::numbers::pi / 180;
+};
+
+class StationKeeper {
+ public:
+  // What the keeper remembers between updates: all that a snapshot must hold.
+  struct Memory {
+    bool started = false;
+    double wind_n = 0.0, wind_e = 0.0;  // filtered unit vector toward where the true wind comes from
+    double drift_rad = 0.0;             // filtered drift angle (rad)
+    int leg = 1;                        // +1: along the axis 90 deg clockwise of upwind, downwind of the target; -1 back
+    int boom_side = 0;                  // the side the boom is on, +1 port, -1 starboard, 0 not yet
+    double heading_d_rad = 0.0;         // the desired heading of the last update (rad)
+    int legs_sailed = 0;                // leg changes so far (each a tack or a gybe)
+  };
+
+  // Throws InputError for a racetrack that does not fit in the radius or non-positive gains.
+  explicit StationKeeper(const StationKeeperParams& params);
+
+  // The command to hold `target` (which may differ from params.target: a mission's point).
+  boat::Command steer(const boat::Observation& obs, double dt_s, const mission::Point& target);
+  boat::Command update(const boat::Observation& obs, double dt_s) { return steer(obs, dt_s, p_.target); }
+
+  const StationKeeperParams& params() const { return p_; }
+  const Memory& memory() const { return m_; }
+  void restore(const Memory& m) { m_ = m; }
+
+ private:
+  double sail(const boat::Observation& obs);
+  StationKeeperParams p_;
+  Memory m_;
+};
+
+// The [controller] section of type "station_keeper" for the boat `plant`: the rudder and sail
+// limits default to the plant's.
+StationKeeperParams read_station_keeper_params(core::ParamReader& r, const core::AnyParams& plant);
+
+}  // namespace leeway::control
