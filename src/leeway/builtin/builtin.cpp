@@ -4,6 +4,7 @@
 #include "leeway/boat/melin3dof.hpp"
 #include "leeway/boat/wille4dof.hpp"
 #include "leeway/control/course_control.hpp"
+#include "leeway/control/mission_follower.hpp"
 #include "leeway/control/line_follower.hpp"
 #include "leeway/control/open_loop.hpp"
 #include "leeway/control/pd_heading.hpp"
@@ -43,6 +44,13 @@ Registry make_builtin_registry() {
       "position_keeping", "paper 2's strategy to reach a point and keep it", control::read_position_keeping_params));
   r.add(controller_entry<control::LineFollower, control::LineFollowerParams>(
       "line_follower", "Jaulin and Le Bars' line follower, with tacks and gybes", control::read_line_follower_params));
+  {
+    auto e = controller_entry<control::MissionFollower, control::MissionFollowerParams>(
+        "mission_follower", "sails the scenario's [mission]: line following with tacks and gybes, station keeping",
+        control::read_mission_follower_params);
+    e.needs_mission = true;
+    r.add(std::move(e));
+  }
   return r;
 }
 

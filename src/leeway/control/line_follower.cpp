@@ -77,6 +77,11 @@ LineFollower::LineFollower(const LineFollowerParams& params) : p_(params) {
 }
 
 boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, const mission::Segment& line) {
+  return steer(obs, dt_s, line, p_.corridor_m);
+}
+
+boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, const mission::Segment& line,
+                                  double corridor_m) {
   const double wind_from = obs.true_wind_from_rad;
   const double psi = wind_from + kPi;  // psi: where the true wind blows toward
   const double theta = obs.heading_rad;
@@ -87,7 +92,7 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
   const double e = cross_track_error(line, obs.north_m, obs.east_m);
   const double phi = bn == 0.0 && be == 0.0 ? std::atan2(line.b.east_m - obs.east_m, line.b.north_m - obs.north_m)
                                             : std::atan2(be, bn);
-  const double r = p_.corridor_m;
+  const double r = corridor_m;
   const double theta_star = phi - (2.0 * p_.incidence_rad / kPi) * std::atan(e / r);
 
   // Step 5 and its downwind mirror: which zone the course or the line lies in.

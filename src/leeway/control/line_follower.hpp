@@ -72,6 +72,9 @@ class LineFollower {
 
   // The command to follow `line` (a -> b) for what the sensors report, control period dt (s).
   boat::Command steer(const boat::Observation& obs, double dt_s, const mission::Segment& line);
+  // The same with the corridor's half-width r for this update instead of the parameter's (m): a
+  // mission follower narrows it toward a waypoint.
+  boat::Command steer(const boat::Observation& obs, double dt_s, const mission::Segment& line, double corridor_m);
   boat::Command update(const boat::Observation& obs, double dt_s) { return steer(obs, dt_s, p_.line); }
 
   int tack() const { return m_.q; }                          // q: +1 or -1, 0 before any update

@@ -199,20 +199,19 @@ std::string case_name(const MissionRun& r) {
 std::string write_mission_study(const std::vector<MissionRun>& runs, const std::string& out_dir, bool figures) {
   std::filesystem::create_directories(out_dir);
   {
-    io::AtomicFile csv(out_dir + "/missions.csv");
-    csv.write(
+    std::string csv(
         "task,boat,wind_mps,current_mps,current_toward_deg,seed,start_north_m,start_east_m,run,completed,status,"
         "elapsed_s,mean_vmg_mps,mean_distance_m,outside_share,cells_share,tacks,gybes,longest_no_go_s,"
         "max_distance_settled_m\n");
     for (const auto& r : runs) {
       const auto& s = r.score;
-      csv.write(fmt::format("{},{},{:g},{:g},{:g},{},{:.1f},{:.1f},{},{},\"{}\",{:.2f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{:.1f},{:.2f}\n",
+      csv += fmt::format("{},{},{:g},{:g},{:g},{},{:.1f},{:.1f},{},{},\"{}\",{:.2f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{:.1f},{:.2f}\n",
                             r.c.task, r.c.boat, r.c.wind_mps, r.c.current_mps, r.c.current_toward_deg, r.c.seed,
                             r.c.start_north_m, r.c.start_east_m, r.failed ? "failed" : "ok", s.completed ? 1 : 0,
                             s.status, s.elapsed_s, s.mean_vmg_mps, s.mean_distance_m, s.outside_share, s.cells_share,
-                            s.tacks, s.gybes, s.longest_no_go_s, r.max_distance_settled_m));
+                            s.tacks, s.gybes, s.longest_no_go_s, r.max_distance_settled_m);
     }
-    csv.commit();
+    io::write_file_atomically(out_dir + "/missions.csv", csv);
   }
   std::vector<Group> groups;
   for (const auto& r : runs) {
@@ -241,11 +240,7 @@ std::string write_mission_study(const std::vector<MissionRun>& runs, const std::
                       g.boat, g.wind, current, rs.size(), completed, group_figure(g), tacks, tacks_max, gybes,
                       gybes_max, nogo_max, failed);
   }
-  {
-    io::AtomicFile f(out_dir + "/missions.md");
-    f.write(md);
-    f.commit();
-  }
+  io::write_file_atomically(out_dir + "/missions.md", md);
   (void)figures;
   (void)case_name;
   return md;
