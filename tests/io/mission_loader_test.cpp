@@ -351,7 +351,7 @@ TEST(MissionLoader, StationAndAreaNeedTheirTablesAndNoLegs) {
   expect_error("[mission]\ntask = \"area_scanning\"\n", {"test.toml:8:", "mission.area is missing", "[mission.area]"});
   expect_error("[mission]\ntask = \"station_keeping\"\n[mission.station]\nanchor = { north_m = 0, east_m = 0 }\n" +
                    std::string(kMark),
-               {"test.toml:12:", "mission.legs (1 entries) is not used by task = \"station_keeping\"",
+               {"test.toml:12:", "mission.legs (1 entry) is not used by task = \"station_keeping\"",
                 "route, fleet_race and upwind_beat"});
   expect_error("[mission]\ntask = \"area_scanning\"\nacceptance_radius_m = 4\n",
                {"test.toml:10:", "mission.acceptance_radius_m = 4 is not used by task = \"area_scanning\""});

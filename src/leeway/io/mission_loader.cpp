@@ -42,8 +42,11 @@ bool is_route_task(Task t) { return std::find(std::begin(kRouteTasks), std::end(
 // A key of [mission] as a message shows it: the value of a number, the header of a table.
 std::string shown(const TomlReader& r, const std::string& key) {
   const toml::node& n = *r.node(key);
-  if (n.is_table()) return "[" + r.dotted(key) + "]";
-  if (n.is_array()) return fmt::format("{} ({} entries)", r.dotted(key), n.as_array()->size());
+  if (n.is_table()) return fmt::format("[{}]", r.dotted(key));
+  if (n.is_array()) {
+    const std::size_t size = n.as_array()->size();
+    return fmt::format("{} ({} {})", r.dotted(key), size, size == 1 ? "entry" : "entries");
+  }
   if (n.is_number()) return fmt::format("{} = {}", r.dotted(key), *n.value<double>());
   if (n.is_string()) return fmt::format("{} = \"{}\"", r.dotted(key), abbreviate(*n.value<std::string>()));
   return r.dotted(key);
