@@ -66,6 +66,12 @@ TEST(MissionLoader, NoMissionSectionIsTaskNone) {
   EXPECT_TRUE(m.legs.empty());
 }
 
+TEST(MissionLoader, MisspeltSectionNamesMissionAmongTheKnown) {
+  const std::string msg = input_error([] { parse_scenario(std::string(kMinimal) + "[misison]\ntask = \"route\"\n", "test.toml"); });
+  EXPECT_TRUE(Contains(msg, "test.toml:8:2: unknown key 'misison'"));
+  EXPECT_TRUE(Contains(msg, "live, mission, run"));
+}
+
 TEST(MissionLoader, EveryBuiltInScenarioLoadsWithoutAMission) {
   for (const auto& name : builtin_scenarios()) EXPECT_EQ(load_scenario(name).mission.task, Task::kNone) << name;
 }

@@ -222,6 +222,7 @@ mission::ScanArea read_area(TomlReader r, Origin& origin) {
 
 mission::Mission read_mission(TomlReader& scenario) {
   mission::Mission m;
+  scenario.mark_read({"mission"});  // listed among the known sections when absent
   if (!scenario.has("mission")) return m;
   TomlReader r = scenario.table("mission");
   Origin origin(scenario);
