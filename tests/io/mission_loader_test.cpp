@@ -72,8 +72,15 @@ TEST(MissionLoader, MisspeltSectionNamesMissionAmongTheKnown) {
   EXPECT_TRUE(Contains(msg, "live, mission, run"));
 }
 
-TEST(MissionLoader, EveryBuiltInScenarioLoadsWithoutAMission) {
-  for (const auto& name : builtin_scenarios()) EXPECT_EQ(load_scenario(name).mission.task, Task::kNone) << name;
+TEST(MissionLoader, BuiltInScenariosWithoutAMissionHaveTaskNone) {
+  int without = 0;
+  for (const auto& name : builtin_scenarios()) {
+    const sim::Scenario sc = load_scenario(name);
+    if (sc.text.find("[mission") != std::string::npos) continue;
+    EXPECT_EQ(sc.mission.task, Task::kNone) << name;
+    ++without;
+  }
+  EXPECT_GT(without, 0);
 }
 
 TEST(MissionLoader, FleetRaceLegsInTurnWithSidesAndLines) {
