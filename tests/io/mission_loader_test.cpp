@@ -66,8 +66,21 @@ TEST(MissionLoader, NoMissionSectionIsTaskNone) {
   EXPECT_TRUE(m.legs.empty());
 }
 
-TEST(MissionLoader, EveryBuiltInScenarioLoadsWithoutAMission) {
-  for (const auto& name : builtin_scenarios()) EXPECT_EQ(load_scenario(name).mission.task, Task::kNone) << name;
+TEST(MissionLoader, MisspeltSectionNamesMissionAmongTheKnown) {
+  const std::string msg = input_error([] { parse_scenario(std::string(kMinimal) + "[misison]\ntask = \"route\"\n", "test.toml"); });
+  EXPECT_TRUE(Contains(msg, "test.toml:8:2: unknown key 'misison'"));
+  EXPECT_TRUE(Contains(msg, "live, mission, run"));
+}
+
+TEST(MissionLoader, BuiltInScenariosWithoutAMissionHaveTaskNone) {
+  int without = 0;
+  for (const auto& name : builtin_scenarios()) {
+    const sim::Scenario sc = load_scenario(name);
+    if (sc.text.find("[mission") != std::string::npos) continue;
+    EXPECT_EQ(sc.mission.task, Task::kNone) << name;
+    ++without;
+  }
+  EXPECT_GT(without, 0);
 }
 
 TEST(MissionLoader, FleetRaceLegsInTurnWithSidesAndLines) {
@@ -351,7 +364,7 @@ TEST(MissionLoader, StationAndAreaNeedTheirTablesAndNoLegs) {
   expect_error("[mission]\ntask = \"area_scanning\"\n", {"test.toml:8:", "mission.area is missing", "[mission.area]"});
   expect_error("[mission]\ntask = \"station_keeping\"\n[mission.station]\nanchor = { north_m = 0, east_m = 0 }\n" +
                    std::string(kMark),
-               {"test.toml:12:", "mission.legs (1 entries) is not used by task = \"station_keeping\"",
+               {"test.toml:12:", "mission.legs (1 entry) is not used by task = \"station_keeping\"",
                 "route, fleet_race and upwind_beat"});
   expect_error("[mission]\ntask = \"area_scanning\"\nacceptance_radius_m = 4\n",
                {"test.toml:10:", "mission.acceptance_radius_m = 4 is not used by task = \"area_scanning\""});
