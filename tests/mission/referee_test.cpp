@@ -59,7 +59,7 @@ TEST(Referee, AMarkKeptToPortIsRoundedCounterClockwiseOnTheChart) {
     run(r, t, {110, -10}, {0, -10});
     const auto s = r.score();
     if (side == mission::Side::kPort) {
-      EXPECT_EQ(s.legs_done, 1) << "the mark stayed on the boat's left all the way round";
+      EXPECT_EQ(s.legs_done, 2) << "the mark stayed on the boat's left all the way round (and the waypoint, 10 m off, is reached)";
     } else {
       EXPECT_EQ(s.legs_done, 0) << "a mark to starboard cannot be rounded by turning left round it";
     }
@@ -255,8 +255,9 @@ TEST(MissionGeometry, CrossingsAndSides) {
   EXPECT_GT(mission::signed_distance(line, {5, 3}), 0.0) << "east of a northward line is its starboard side";
   EXPECT_NEAR(mission::crossing_fraction({5, -1}, {5, 3}, line), 0.25, 1e-12);
   EXPECT_LT(mission::crossing_fraction({11, -1}, {11, 3}, line), 0.0);
-  EXPECT_NEAR(mission::ray_crossing_fraction({5, -1}, {5, 1}, {5, 0}, {0, -1}), 0.5, 1e-12);
-  EXPECT_LT(mission::ray_crossing_fraction({5, 1}, {5, 3}, {5, 0}, {0, 1}), 0.0);
+  EXPECT_NEAR(mission::ray_crossing_fraction({5, -1}, {5, 1}, {5, 0}, {1, 0}), 0.5, 1e-12);
+  EXPECT_NEAR(mission::ray_crossing_fraction({9, -1}, {9, 3}, {5, 0}, {1, 0}), 0.25, 1e-12);
+  EXPECT_LT(mission::ray_crossing_fraction({4, -1}, {4, 1}, {5, 0}, {1, 0}), 0.0) << "behind the ray's origin";
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // track and the follower that sails it, so both agree on what crossing a line or rounding a mark is.
 
 #include <cmath>
+#include <numbers>
 
 #include "leeway/mission/mission.hpp"
 
@@ -36,6 +37,14 @@ double crossing_fraction(Point p0, Point p1, const Segment& line);
 // The fraction s in [0, 1] along p0 -> p1 where it crosses the half-line from `origin` along
 // `direction`, or a negative number when it does not.
 double ray_crossing_fraction(Point p0, Point p1, Point origin, Point direction);
+
+// How far round (rad, [0, 2 pi)) from bearing `from_rad` to `to_rad` about a mark: counter-
+// clockwise on the chart (bearings falling) for a mark kept to port, clockwise for starboard.
+double rounding_sweep(double from_rad, double to_rad, bool port);
+
+// Beyond this sweep (rad) the route bends against the rounding side by less than 90 deg, and the
+// mark is passed on its side rather than wound round (referee and route plan alike).
+inline constexpr double kPassingSweep = 1.5 * std::numbers::pi;
 
 // The bearing of v, clockwise from north (rad).
 inline double bearing(Point v) { return std::atan2(v.east_m, v.north_m); }

@@ -22,6 +22,12 @@ bool is_route(Task t) { return t == Task::kRoute || t == Task::kFleetRace || t =
 
 }  // namespace
 
+double rounding_sweep(double from_rad, double to_rad, bool port) {
+  const double d = port ? from_rad - to_rad : to_rad - from_rad;
+  const double w = std::fmod(d, 2 * kPi);
+  return w < 0 ? w + 2 * kPi : w;
+}
+
 Point unit(Point p) {
   const double n = norm(p);
   return n > 0.0 ? Point{p.north_m / n, p.east_m / n} : Point{1.0, 0.0};
@@ -61,15 +67,28 @@ Point Referee::leg_point(std::size_t i) const {
 }
 
 Point Referee::rounding_direction(std::size_t i) const {
-  // The outside of the turn at the mark: the half-line the track must cross, turning the way
-  // the side asks, for the mark to be wound round (the string rule). Straight through, it is
-  // abeam on the side the boat passes.
+  // The string rule, checked at one half-line from the mark: the boat passes abeam of the mark on
+  // the side that keeps it to port (or starboard) on the way in and on the way out, and goes
+  // round from the one to the other; the half-line is half way round that arc (abeam for a mark
+  // sailed straight past, beyond it for one turned back from). Bearings from the mark fall going
+  // round counter-clockwise, the way round a mark kept to port.
   const Leg& l = m_.legs[i];
-  const Point in = unit(l.at - leg_from_);
-  const Point out = i + 1 < m_.legs.size() ? unit(leg_point(i + 1) - l.at) : -1.0 * in;
-  const Point d = in - out;
-  if (norm(d) > 1e-9) return unit(d);
-  return l.side == Side::kPort ? right_of(in) : -1.0 * right_of(in);
+  const double in = bearing(l.at - leg_from_);
+  const double out = i + 1 < m_.legs.size() ? bearing(leg_point(i + 1) - l.at) : in + kPi;
+  const bool port = l.side == Side::kPort;
+  const double b_in = in + (port ? kPi / 2 : -kPi / 2);
+  const double b_out = out + (port ? kPi / 2 : -kPi / 2);
+  const double sweep = rounding_sweep(b_in, b_out, port);
+  // A course bending against the side by less than 90 deg: the mark is passed, not wound round
+  // (the taut string from the way in to the way out already leaves it on its side), abeam of
+  // the straight line between them.
+  if (sweep > kPassingSweep) {
+    const Point next = i + 1 < m_.legs.size() ? leg_point(i + 1) : l.at;
+    const double across = bearing(next - leg_from_) + (port ? kPi / 2 : -kPi / 2);
+    return {std::cos(across), std::sin(across)};
+  }
+  const double mid = b_in + (port ? -0.5 : 0.5) * sweep;
+  return {std::cos(mid), std::sin(mid)};
 }
 
 void Referee::add(const boat::Observation& obs) {

@@ -15,12 +15,6 @@ Point leg_point(const Leg& l) { return l.kind == Leg::Kind::kLine ? 0.5 * (l.lin
 
 Point from_bearing(double b) { return {std::cos(b), std::sin(b)}; }
 
-// [0, 2 pi)
-double wrap_2pi(double a) {
-  a = std::fmod(a, 2 * kPi);
-  return a < 0 ? a + 2 * kPi : a;
-}
-
 }  // namespace
 
 std::vector<Target> plan_route(const Mission& m, Point start, double rho) {
@@ -51,7 +45,12 @@ std::vector<Target> plan_route(const Mission& m, Point start, double rho) {
         const bool port = l.side == Side::kPort;
         const double b_in = in + (port ? kPi / 2 : -kPi / 2);
         const double b_out = out_b + (port ? kPi / 2 : -kPi / 2);
-        const double sweep = port ? wrap_2pi(b_in - b_out) : wrap_2pi(b_out - b_in);
+        const double sweep = rounding_sweep(b_in, b_out, port);
+        if (sweep > kPassingSweep) {
+          const double across = bearing(leg_point(m.legs[i + 1]) - from) + (port ? kPi / 2 : -kPi / 2);
+          out.push_back({l.at + rho * from_bearing(across), false, leg});
+          break;
+        }
         const int n = std::max(1, static_cast<int>(std::ceil(sweep / (kPi / 4) - 1e-9)));
         for (int k = 0; k <= n; ++k) {
           const double b = b_in + (port ? -1.0 : 1.0) * sweep * k / n;
