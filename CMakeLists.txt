@@ -124,7 +124,7 @@ target_include_directories(leeway_io PRIVATE ${LEEWAY_GEOGRAPHICLIB_INCLUDE_DIR}
 
 # --- The command line ----------------------------------------------------------------------------
 add_executable(leeway apps/leeway/main.cpp apps/leeway/live_command.cpp
-                      apps/leeway/polar_command.cpp)
+                      apps/leeway/polar_command.cpp apps/leeway/mission_command.cpp)
 target_link_libraries(leeway PRIVATE leeway::leeway CLI11::CLI11 fmt::fmt-header-only
                                      nlohmann_json::nlohmann_json)
 

@@ -28,6 +28,7 @@
 #include "leeway/study/sweep_shards.hpp"
 #include "leeway/version.hpp"
 #include "live_command.hpp"
+#include "mission_command.hpp"
 #include "polar_command.hpp"
 
 namespace {
@@ -354,6 +355,8 @@ int main(int argc, char** argv) {
 
   leeway::cli::PolarOptions polar_options;
   auto* polar = leeway::cli::add_polar_command(app, polar_options);
+  leeway::cli::MissionOptions mission_options;
+  auto* mission = leeway::cli::add_mission_command(app, mission_options);
 
   try {
     app.parse(argc, argv);
@@ -372,7 +375,7 @@ int main(int argc, char** argv) {
         fmt::print("{:<20} {}\n", name, reg.controller(name)->description);
       return kExitOk;
     }
-    if (*repro || *sweep || *run || *live || *polar) install_stop_handlers();
+    if (*repro || *sweep || *run || *live || *polar || *mission) install_stop_handlers();
     if (*live) {
       if (*live_speed_opt) live_options.speed = live_speed;
       return leeway::app::live_command(live_options, g_stop);
@@ -387,6 +390,19 @@ int main(int argc, char** argv) {
       } catch (const leeway::sim::Interrupted&) {
         line.clear();
         fmt::print(stderr, "leeway: polar interrupted: nothing written\n");
+        return kExitInterrupted;
+      }
+    }
+    if (*mission) {
+      leeway::study::ProgressLine line("runs");
+      const leeway::sim::Progress progress = progress_to(line);
+      try {
+        const int rc = leeway::cli::mission_command(mission_options, &progress);
+        line.clear();
+        return rc;
+      } catch (const leeway::sim::Interrupted&) {
+        line.clear();
+        fmt::print(stderr, "leeway: mission interrupted: nothing written\n");
         return kExitInterrupted;
       }
     }
