@@ -26,7 +26,9 @@ boat::Command CourseControl::update(const boat::Observation& obs, double dt_s) {
   const double lambda_dot =
       (std::clamp(sail, -P.lambda_sat, P.lambda_sat) - obs.sail_rad) / P.T_lambda;
   const SharedTerms terms = shared_terms(fl_.model(), view, lambda_dot);
-  if (p_.mode != CourseMode::kHeading) {
+  if (p_.mode == CourseMode::kOverGround) {
+    m_.beta_b = ground_correction(obs, p_.course_rad, dt_s, p_.ground, m_.ground);
+  } else if (p_.mode != CourseMode::kHeading) {
     const double raw = drift_correction(fl_, view, terms, p_.correction);
     const double keep = p_.correction_filter_s > 0.0 ? std::exp(-dt_s / p_.correction_filter_s) : 0.0;
     m_.beta_b = m_.started ? keep * m_.beta_b + (1.0 - keep) * raw : raw;
@@ -40,16 +42,24 @@ boat::Command CourseControl::update(const boat::Observation& obs, double dt_s) {
 CourseControlParams read_course_control_params(core::ParamReader& r, const core::AnyParams& plant) {
   CourseControlParams c;
   c.course_rad = r.degrees("course_deg", -360, 360);
-  const std::string mode = r.string("mode", {"heading", "course", "course_drag"}, "course");
-  c.mode = mode == "heading"  ? CourseMode::kHeading
-           : mode == "course" ? CourseMode::kCourse
-                              : CourseMode::kCourseWithDrag;
+  const std::string mode =
+      r.string("mode", {"heading", "course", "course_drag", "over_ground"}, "course");
+  c.mode = mode == "heading"       ? CourseMode::kHeading
+           : mode == "course"      ? CourseMode::kCourse
+           : mode == "course_drag" ? CourseMode::kCourseWithDrag
+                                   : CourseMode::kOverGround;
   c.gains.K_p = r.number("K_p", 0, 1e9, "N m/rad", 3e5);
   c.gains.K_d = r.number("K_d", 0, 1e10, "N m s/rad", 1e6);
   c.gains.linearisation_rad = r.degrees("linearisation_deg", 0.5, 15, 5.0);
   c.correction.limit_rad = r.degrees("correction_limit_deg", 0, 45, 10.0);
   c.correction.min_speed_mps = r.number("correction_min_speed_mps", 1e-3, 5, "m/s", 0.05);
   c.correction_filter_s = r.number("correction_filter_s", 0, 1000, "s", 5.0);
+  c.ground.filter_s = r.number("ground_filter_s", 0, 1000, "s", c.ground.filter_s);
+  c.ground.integral_per_s = r.number("ground_integral_per_s", 0, 10, "1/s", c.ground.integral_per_s);
+  c.ground.limit_rad = r.degrees("ground_limit_deg", 0, 90, core::rad2deg(c.ground.limit_rad));
+  c.ground.min_wind_angle_rad =
+      r.degrees("ground_min_wind_angle_deg", 0, 90, core::rad2deg(c.ground.min_wind_angle_rad));
+  c.ground.min_speed_mps = r.number("ground_min_speed_mps", 0, 5, "m/s", c.ground.min_speed_mps);
   c.sail.heel_limit_rad = r.degrees("sail_heel_limit_deg", 0, 80, 20.0);
   c.sail.ease_gain = r.number("sail_ease_gain", 0, 100, "rad/rad", 2.0);
   c.sail.search_step_rad = r.degrees("sail_search_step_deg", 0.01, 5, 0.5);

@@ -1,7 +1,8 @@
 #pragma once
 // Paper 1's controller stack for the 4-DOF boat: the feedback-linearising heading controller
 // (eqs 46-51) steering psi_d = chi_d - beta_b, where beta_b is the drift correction of eqs 52-59
-// (zero for the plain heading controller), with Leeway's sail trim law on the sheet.
+// (zero for the plain heading controller) or Leeway's correction over the ground, with Leeway's
+// sail trim law on the sheet.
 
 #include "leeway/boat/command.hpp"
 #include "leeway/boat/observation.hpp"
@@ -17,6 +18,7 @@ enum class CourseMode {
   kHeading,         // beta_b = 0: holds the heading chi_d (Table 2, "heading controller")
   kCourse,          // beta_b from eq 57 (Table 2, "course controller")
   kCourseWithDrag,  // beta_b from eq 56, the drag terms the paper drops kept
+  kOverGround,      // beta_b from the measured drift over the ground (Leeway's; current too)
 };
 
 struct CourseControlParams {
@@ -28,6 +30,7 @@ struct CourseControlParams {
   // contains the rudder's own side force, so an unfiltered beta_b closes a fast loop through the
   // rudder (docs/model-notes.md gives its gain, about 10 with Appendix A's K_p).
   double correction_filter_s = 5.0;
+  GroundCorrectionParams ground;  // mode kOverGround
   SailTrimParams sail;
   boat::wille4dof::Params model;      // the controller's own copy of the boat
 };
@@ -38,6 +41,7 @@ class CourseControl {
   struct Memory {
     bool started = false;  // an update has run (the filter starts from the first raw value)
     double beta_b = 0.0;   // the filtered drift correction (rad)
+    GroundCorrectionState ground;  // mode kOverGround
   };
 
   explicit CourseControl(const CourseControlParams& params);
