@@ -129,7 +129,7 @@ TEST(MissionFigure, ScriptDrawsTheRaceItsManoeuvresAndTheWind) {
   for (const char* what : {"set output 'race.png'", "set size ratio -1", "east (m)", "north (m)",
                            "'mark 1 (P)'", "'mark 2 (P)'", "'mark 3 (S)'", "'start'", "'finish'",
                            "tack (4)", "gybe (2)", "laylines (45 deg off the wind)", "corridor +-40 m",
-                           "wind 5.0 m/s\\nfrom 0 deg", "completed", "4 tacks, 2 gybes"})
+                           "wind 5.0 m/s\\nfrom 0 deg", "fleet race: completed", "tacks 4, gybes 2"})
     EXPECT_TRUE(contains(s, what)) << what;
   EXPECT_EQ(block(s, "$tacks").size(), 4u);
   EXPECT_EQ(block(s, "$gybes").size(), 2u);

@@ -94,9 +94,11 @@ std::string score_line(const mission::Mission& m, const mission::Score& s) {
       break;
     case Task::kNone: break;
   }
-  std::string out = fmt::format("{}: {}", mission::to_string(m.task), s.status);
+  std::string task = mission::to_string(m.task);  // "fleet_race": a title says "fleet race"
+  std::replace(task.begin(), task.end(), '_', ' ');
+  std::string out = fmt::format("{}: {}", task, s.status);
   if (!what.empty()) out += ", " + what;
-  return out + fmt::format("; {} tacks, {} gybes", s.tacks, s.gybes);
+  return out + fmt::format("; tacks {}, gybes {}", s.tacks, s.gybes);
 }
 
 }  // namespace
@@ -160,7 +162,7 @@ std::string mission_figure_script(const std::string& png_path, const MissionFigu
         box.add(l.line.b);
         const std::string name = line_name(i, m->legs.size(), ++gate);
         const Point c = midpoint(l.line);
-        labels += fmt::format("set label {} at {:.3f},{:.3f} offset 0.8,0.8 tc rgb '{}' front\n",
+        labels += fmt::format("set label {} at {:.3f},{:.3f} offset 0.8,0.8 tc rgb '{}' boxed front\n",
                               gp_quote(name), c.east_m, c.north_m, kLine);
       } else {
         const bool is_mark = l.kind == Leg::Kind::kMark;
@@ -168,7 +170,7 @@ std::string mission_figure_script(const std::string& png_path, const MissionFigu
             is_mark ? fmt::format("mark {} ({})", ++n_mark, l.side == mission::Side::kPort ? "P" : "S")
                     : fmt::format("WP {}", ++n_wp);
         (is_mark ? marks : waypoints).row(l.at.east_m, l.at.north_m);
-        labels += fmt::format("set label {} at {:.3f},{:.3f} offset 1.2,-1.2 tc rgb '{}' front\n",
+        labels += fmt::format("set label {} at {:.3f},{:.3f} offset 1.2,-1.2 tc rgb '{}' boxed front\n",
                               gp_quote(name), l.at.east_m, l.at.north_m, is_mark ? kMark : "#000000");
         if (!is_mark)
           objects += fmt::format("set object {} circle at {:.3f},{:.3f} size {:.3f} fs empty border "
@@ -248,7 +250,7 @@ std::string mission_figure_script(const std::string& png_path, const MissionFigu
         const double e = l.at.east_m + r_arc * std::cos(a), n = l.at.north_m + r_arc * std::sin(a);
         if (k == kN)
           labels += fmt::format("set arrow from {:.3f},{:.3f} to {:.3f},{:.3f} head filled size "
-                                "screen 0.012,30 lc rgb '{}' lw 1.5 front\n",
+                                "screen 0.016,30 lc rgb '{}' lw 2 front\n",
                                 pe, pn, e, n, kMark);
         rounding.row(e, n);
         pe = e;
@@ -354,7 +356,7 @@ std::string mission_figure_script(const std::string& png_path, const MissionFigu
                     m->acceptance_radius_m));
   if (!marks.empty()) {
     add(fmt::format("$marks using 1:2 with points pt 7 ps 1.8 lc rgb '{}' title 'mark: keep to P(ort)/S(tarboard)'", kMark));
-    add(fmt::format("$rounding using 1:2 with lines lw 1.5 lc rgb '{}' title 'rounding direction'", kMark));
+    add(fmt::format("$rounding using 1:2 with lines lw 2 lc rgb '{}' title 'rounding direction'", kMark));
   }
   if (has_track) {
     add(fmt::format("$ends index 0 using 1:2 with points pt 5 ps 1.5 lc rgb '{}' title 'start of the run'", kTrack));
