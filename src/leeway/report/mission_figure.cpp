@@ -162,7 +162,7 @@ std::string mission_figure_script(const std::string& png_path, const MissionFigu
         box.add(l.line.b);
         const std::string name = line_name(i, m->legs.size(), ++gate);
         const Point c = midpoint(l.line);
-        labels += fmt::format("set label {} at {:.3f},{:.3f} offset 0.8,0.8 tc rgb '{}' boxed front\n",
+        labels += fmt::format("set label {} at {:.3f},{:.3f} offset 0.8,0.8 tc rgb '{}' boxed back\n",
                               gp_quote(name), c.east_m, c.north_m, kLine);
       } else {
         const bool is_mark = l.kind == Leg::Kind::kMark;
@@ -170,7 +170,7 @@ std::string mission_figure_script(const std::string& png_path, const MissionFigu
             is_mark ? fmt::format("mark {} ({})", ++n_mark, l.side == mission::Side::kPort ? "P" : "S")
                     : fmt::format("WP {}", ++n_wp);
         (is_mark ? marks : waypoints).row(l.at.east_m, l.at.north_m);
-        labels += fmt::format("set label {} at {:.3f},{:.3f} offset 1.2,-1.2 tc rgb '{}' boxed front\n",
+        labels += fmt::format("set label {} at {:.3f},{:.3f} offset 1.2,-1.2 tc rgb '{}' boxed back\n",
                               gp_quote(name), l.at.east_m, l.at.north_m, is_mark ? kMark : "#000000");
         if (!is_mark)
           objects += fmt::format("set object {} circle at {:.3f},{:.3f} size {:.3f} fs empty border "
