@@ -38,7 +38,7 @@ double drift_correction(const HeadingFl& model, const ModelView& view, const Sha
 // wind than min_wind_angle, where the boat would stall (docs/model-notes.md 15).
 struct GroundCorrectionParams {
   double filter_s = 10.0;        // time constant of the low-pass filters of drift and wind (s)
-  double integral_per_s = 0.05;  // gain of the course error's integral (rad of beta_b / rad s)
+  double integral_per_s = 0.2;   // gain of the course error's integral (rad of beta_b / rad s)
   double limit_rad = std::numbers::pi / 6;  // clamp of beta_b, 30 deg: a current of half the speed
   double min_wind_angle_rad = 40.0 * std::numbers::pi / 180;  // closest heading to the true wind
   // Below this speed over ground (m/s) the course is a poor measure: the state is held.
