@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -47,6 +48,7 @@ struct Box {
 
 // A datablock: rows of comma-separated values (the preamble's separator).
 struct Block {
+  explicit Block(std::string n) : name(std::move(n)) {}
   std::string name, body;
   void row(double east, double north) { body += fmt::format("{:.3f},{:.3f}\n", east, north); }
   void gap() { body += "\n"; }
