@@ -2,6 +2,7 @@
 // the correction step on its own, then the course_over_ground scenario (course_control's boat
 // and wind with a current across the course) against paper 1's through-the-water mode.
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -139,6 +140,7 @@ struct GroundTrack {
   double error_deg = NAN;        // ground track over the settled window minus chi_d
   double worst_window_deg = NAN;  // the largest |error| of the 20 s windows in it
   double speed_water_mps = NAN;  // mean surge through the water over the window
+  double heading_sd_deg = NAN;   // standard deviation of the heading over the window
 };
 
 constexpr double kSettledFrom = 100.0, kEnd = 200.0, kWindow = 20.0;
@@ -148,10 +150,11 @@ double bearing_deg(const boat::Observation& a, const boat::Observation& b) {
 }
 
 // The ground track is the bearing of the displacement over the window: what a chart shows.
-const GroundTrack& ground_track(const std::string& mode, double current_mps, double toward_deg) {
+const GroundTrack& ground_track(const std::string& mode, double current_mps, double toward_deg,
+                                const std::string& extra = "controller.course_deg=0") {
   static std::map<std::string, GroundTrack> cache;
   std::ostringstream key;
-  key << mode << ' ' << current_mps << ' ' << toward_deg;
+  key << mode << ' ' << current_mps << ' ' << toward_deg << ' ' << extra;
   auto it = cache.find(key.str());
   if (it != cache.end()) return it->second;
   std::ostringstream c, t;
@@ -159,17 +162,20 @@ const GroundTrack& ground_track(const std::string& mode, double current_mps, dou
   t << toward_deg;
   const auto sc = io::load_scenario("course_over_ground", {"controller.mode=" + mode,
                                                            "current.speed_mps=" + c.str(),
-                                                           "current.toward_deg=" + t.str()});
+                                                           "current.toward_deg=" + t.str(), extra});
   const auto run = sim::run_scenario(sc);
   GroundTrack g;
   g.failed = run.failed;
   std::vector<const boat::Observation*> marks;  // the rows at 100, 120, ..., 200 s
-  double sum_u = 0.0;
+  double sum_u = 0.0, sum_h = 0.0, sum_h2 = 0.0;
   int n = 0;
   for (const auto& row : run.recording.rows) {
     const double t_s = row.obs.t_s;
     if (t_s < kSettledFrom - 1e-9) continue;
     sum_u += row.obs.surge_water_mps;
+    const double h = rad2deg(core::wrap_pi(row.obs.heading_rad));
+    sum_h += h;
+    sum_h2 += h * h;
     ++n;
     if (std::abs(std::remainder(t_s - kSettledFrom, kWindow)) < 1e-6) marks.push_back(&row.obs);
   }
@@ -179,6 +185,7 @@ const GroundTrack& ground_track(const std::string& mode, double current_mps, dou
     for (std::size_t i = 1; i < marks.size(); ++i)
       g.worst_window_deg = std::max(g.worst_window_deg, std::abs(bearing_deg(*marks[i - 1], *marks[i])));
     g.speed_water_mps = sum_u / n;
+    g.heading_sd_deg = std::sqrt(std::max(0.0, sum_h2 / n - (sum_h / n) * (sum_h / n)));
   } else {
     g.failed = true;
   }
@@ -198,15 +205,27 @@ void record(const std::string& name, const GroundTrack& g) {
 
 // 0.5 m/s across the course to windward (west, the scenario) and on the two diagonals that set
 // the boat to windward: the ground track over 100-200 s within 0.5 deg of the desired 0 deg, and
-// every 20 s stretch of it within 1 deg (a slow oscillation of the correction would show there).
+// every 20 s stretch of it too (measured: within 0.21 deg; a slow oscillation would show there).
 TEST(CourseOverGround, HoldsTheGroundTrackInACrossCurrent) {
   for (double toward : {270.0, 225.0, 315.0}) {
     const auto& g = ground_track("over_ground", 0.5, toward);
     record("over_ground_toward_" + text(toward), g);
     ASSERT_FALSE(g.failed) << toward;
     EXPECT_LT(std::abs(g.error_deg), 0.5) << toward;
-    EXPECT_LT(g.worst_window_deg, 1.0) << toward;
+    EXPECT_LT(g.worst_window_deg, 0.5) << toward;
   }
+}
+
+// No oscillation: the heading over the settled window varies as the gusts make it (measured
+// 0.60 deg at k_i = 0.2 /s, 0.17 deg for paper 1's mode). The case that must fail: ten times the
+// integral gain, 2 /s, meets the heading loop and swings the heading with an 8 s period (2.8 deg).
+TEST(CourseOverGround, DoesNotOscillate) {
+  const auto& g = ground_track("over_ground", 0.5, 270.0);
+  ASSERT_FALSE(g.failed);
+  EXPECT_LT(g.heading_sd_deg, 1.0);
+  const auto& fast = ground_track("over_ground", 0.5, 270.0, "controller.ground_integral_per_s=2");
+  ASSERT_FALSE(fast.failed);
+  EXPECT_GT(fast.heading_sd_deg, 2.0);
 }
 
 // Set to leeward (east), course 0 would need the bow 30 deg off the wind: not fetchable. The
