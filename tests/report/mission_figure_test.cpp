@@ -224,7 +224,7 @@ bool is_png(const fs::path& p) {
   return std::string(magic + 1, 3) == "PNG";
 }
 
-// gnuplot draws all three kinds in one batch: a race, a station and a scan.
+// gnuplot draws all three kinds in one batch (a race, a station, a scan) and a race's plan.
 TEST(MissionFigure, GnuplotDrawsRaceStationAndScan) {
   const fs::path dir = fs::path(::testing::TempDir()) / "leeway_mission_figure";
   fs::create_directories(dir);
@@ -281,9 +281,14 @@ TEST(MissionFigure, GnuplotDrawsRaceStationAndScan) {
   af.wind_from_rad = core::deg2rad(90.0);
   report::add_mission_figure(batch, (dir / "scan.png").string(), af);
 
-  ASSERT_EQ(batch.pending(), 3u);
+  Race plan;  // the race before it is sailed: no track
+  plan.fig.recording = nullptr;
+  plan.fig.score = nullptr;
+  report::add_mission_figure(batch, (dir / "plan.png").string(), plan.fig);
+
+  ASSERT_EQ(batch.pending(), 4u);
   batch.draw();
-  for (const char* name : {"race", "station", "scan"}) {
+  for (const char* name : {"race", "station", "scan", "plan"}) {
     EXPECT_TRUE(is_png(dir / (std::string(name) + ".png"))) << name;
     EXPECT_TRUE(fs::exists(dir / (std::string(name) + ".gp"))) << name;
   }

@@ -283,8 +283,15 @@ std::string mission_figure_script(const std::string& png_path, const MissionFigu
   std::vector<Point> crowd = mark_points;
   if (has_track)
     for (const auto& r : f.recording->rows) crowd.push_back({r.obs.north_m, r.obs.east_m});
-  if (m)
+  if (m) {
     for (const Leg& l : m->legs) crowd.push_back(leg_point(l));
+    if (station) crowd.push_back(m->station.anchor);
+    if (area)  // the cells' centres: a scan grid fills its part of the plot
+      for (int r = 0; r < m->area.rows; ++r)
+        for (int c = 0; c < m->area.columns; ++c)
+          crowd.push_back({m->area.corner.north_m + (r + 0.5) * m->area.north_size_m / m->area.rows,
+                           m->area.corner.east_m + (c + 0.5) * m->area.east_size_m / m->area.columns});
+  }
   const double box_w = 0.25 * span;
   const std::array<std::pair<double, double>, 4> corners{
       {{x0 + box_w / 2, y1 - box_w / 2}, {x1 - box_w / 2, y1 - box_w / 2},
