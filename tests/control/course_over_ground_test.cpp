@@ -132,6 +132,28 @@ TEST(GroundCorrection, ModeIsReadFromTheScenario) {
   EXPECT_NEAR(rad2deg(sc.current.toward_rad), 270.0, 1e-12);
 }
 
+// The mode's state lives in Memory: a controller restored from another's memory mid-run gives
+// the same commands, bit for bit, as the one it came from; a fresh one does not.
+TEST(GroundCorrection, MemoryHoldsTheState) {
+  const auto sc = io::load_scenario("course_over_ground", {"run.duration_s=60", "run.record_dt_s=0.01"});
+  const auto run = sim::run_scenario(sc);
+  ASSERT_FALSE(run.failed) << run.failure;
+  const auto& p = sc.controller.get<CourseControlParams>();
+  control::CourseControl a(p), b(p), fresh(p);
+  const auto& rows = run.recording.rows;
+  const std::size_t half = rows.size() / 2;
+  for (std::size_t i = 0; i < half; ++i) a.update(rows[i].obs, 0.01);
+  b.restore(a.memory());
+  std::size_t differ = 0, differ_fresh = 0;
+  for (std::size_t i = half; i < rows.size(); ++i) {
+    const double ra = a.update(rows[i].obs, 0.01).rudder_rad;
+    if (b.update(rows[i].obs, 0.01).rudder_rad != ra) ++differ;
+    if (fresh.update(rows[i].obs, 0.01).rudder_rad != ra) ++differ_fresh;
+  }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_GT(differ_fresh, 0u);
+}
+
 // ---------------------------------------------------------------------------------------------
 // In a cross current (the course_over_ground scenario: 5 m/s gusts from 310 deg, course 0)
 
