@@ -74,6 +74,8 @@ LineFollower::LineFollower(const LineFollowerParams& params) : p_(params) {
   require(p_.gybe_timeout_s > 0.0, "gybe_timeout_s must be > 0", p_.gybe_timeout_s);
   require(p_.in_irons_timeout_s > 0.0, "in_irons_timeout_s must be > 0", p_.in_irons_timeout_s);
   require(p_.recover_s > 0.0, "recover_s must be > 0", p_.recover_s);
+  require(p_.backed_boom_rad >= 0.0 && p_.backed_boom_rad <= p_.sail_max_rad, "the backed boom must be in [0, sail_max]",
+          core::rad2deg(p_.backed_boom_rad));
 }
 
 boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, const mission::Segment& line) {
@@ -114,6 +116,17 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
     m_.started = true;
   }
 
+  // The boom's side (boom actuator): leeward, but changed only when the apparent wind is more
+  // than by_the_lee on the boom's side, so that a dead run's yaw does not swing it across at
+  // every wave of the wind; in a gybe, sheeted in, as soon as the wind is on its side, once.
+  const double awa = obs.apparent_wind_angle_rad;
+  const int leeward = static_cast<int>(boat::leeward_boom_sign(obs));
+  const bool gybe_turn = m_.manoeuvre == Manoeuvre::kGybeTurn;
+  if (leeward != m_.boom_side && (gybe_turn ? !m_.boom_crossed : std::abs(awa) < kPi - p_.by_the_lee_rad)) {
+    m_.boom_side = leeward;
+    m_.boom_crossed = gybe_turn;
+  }
+
   // The manoeuvre: a change of heading through the wind is a tack, through dead downwind a gybe.
   m_.timer_s += dt_s;
   m_.in_irons_s = std::abs(twa) < p_.in_irons_rad ? m_.in_irons_s + dt_s : 0.0;
@@ -150,7 +163,9 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
       }
       break;
     case Manoeuvre::kGybeTurn:
-      if (std::abs(to_target) < p_.manoeuvre_done_rad) {
+      // Done on the new course with the boom across: easing out before it crossed would let the
+      // wind slam it over.
+      if (std::abs(to_target) < p_.manoeuvre_done_rad && m_.boom_side == leeward) {
         ++m_.gybes;
         enter(Manoeuvre::kSail);
       } else if (m_.timer_s >= p_.gybe_timeout_s) {
@@ -161,9 +176,10 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
       if (m_.timer_s >= p_.recover_s) enter(Manoeuvre::kSail);
       break;
   }
-  // A failed tack (or any stall head to wind): bear away on the side the wind is on now, to a
-  // beam reach, regain way, then try again.
-  if (m_.manoeuvre != Manoeuvre::kRecover && m_.in_irons_s >= p_.in_irons_timeout_s) {
+  // A failed tack (not done in the timeout, too slow to come round) or any stall head to wind:
+  // bear away on the side the wind is on now, to a beam reach, regain way, then try again.
+  const bool tack_failed = m_.manoeuvre == Manoeuvre::kTack && m_.timer_s >= p_.in_irons_timeout_s;
+  if (m_.manoeuvre != Manoeuvre::kRecover && (tack_failed || m_.in_irons_s >= p_.in_irons_timeout_s)) {
     if (m_.manoeuvre == Manoeuvre::kTack) ++m_.failed_tacks;
     enter(Manoeuvre::kRecover);
     m_.recover_side = twa >= 0.0 ? 1 : -1;
@@ -172,22 +188,16 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
   m_.theta_bar = theta_bar;
   const bool gybing = m_.manoeuvre == Manoeuvre::kGybeSheetIn || m_.manoeuvre == Manoeuvre::kGybeTurn;
 
-  // The boom's side (boom actuator): leeward, but changed only when the apparent wind is more
-  // than by_the_lee on the boom's side, and once at most in a gybe, so that a dead run's yaw
-  // does not swing it across at every wave of the wind.
-  const double awa = obs.apparent_wind_angle_rad;
-  const int leeward = static_cast<int>(boat::leeward_boom_sign(obs));
-  if (leeward != m_.boom_side && std::abs(awa) < kPi - p_.by_the_lee_rad && !(gybing && m_.boom_crossed)) {
-    m_.boom_side = leeward;
-    if (gybing) m_.boom_crossed = true;
-  }
-
   // Step 6: the rudder. Positive rudder turns the boat to port, so a heading to starboard of
   // theta_bar (theta - theta_bar > 0) takes positive rudder: the printed sign carries over.
   const double err = wrap_pi(theta - theta_bar);
-  double rudder = std::cos(err) >= 0.0 ? p_.rudder_max_rad * std::sin(err)
-                                       : p_.rudder_max_rad * core::sign(std::sin(err));
+  const bool in_irons = m_.manoeuvre == Manoeuvre::kRecover && std::abs(twa) < p_.in_irons_rad;
+  double rudder = std::cos(err) >= 0.0 && !in_irons ? p_.rudder_max_rad * std::sin(err)
+                                                    : p_.rudder_max_rad * core::sign(std::sin(err));
   rudder = std::clamp(rudder + p_.yaw_damping_s * obs.yaw_rate_rps, -p_.rudder_max_rad, p_.rudder_max_rad);
+  // Going astern (blown back in irons) the water meets the rudder from aft and turns the boat
+  // the other way.
+  if (p_.astern_rudder_reversal && obs.surge_water_mps < 0.0) rudder = -rudder;
 
   // Step 7: the sheet, in close hauled and out running; sheeted in through a gybe.
   double sheet = std::min(kPi / 2 * (std::cos(psi - theta_bar) + 1.0) / 2.0, p_.sail_max_rad);
@@ -198,7 +208,11 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
   } else {
     // A boom servo: the sheet's length as a boom angle on the boom's side, never wider than the
     // apparent wind (where a slack sheet would let the sail lie), so the sail is never backed.
-    sail = m_.boom_side * std::min(sheet, std::abs(awa));
+    const double attack = p_.boom_attack_rad > 0.0 ? std::max(std::abs(awa) - p_.boom_attack_rad, 0.0) : std::abs(awa);
+    sail = m_.boom_side * std::min(sheet, attack);
+    // In irons, back the boom: pushed out on the side the wind is to come from, the wind on it
+    // pushes the stern that way and the bow off (to port for recover_side = +1).
+    if (in_irons) sail = -m_.recover_side * p_.backed_boom_rad;
   }
   return {rudder, sail};
 }
@@ -217,7 +231,9 @@ LineFollowerParams read_line_follower_params(core::ParamReader& r, const core::A
   // where a real boom meets the shrouds (its lambda_sat is 110 deg).
   const double rudder_max = m3 ? m3->rudder_max : w4 ? w4->sigma_sat : kPi / 4;
   const double sail_max = m3 ? m3->sail_max : w4 ? std::min(w4->lambda_sat, core::deg2rad(85.0)) : kPi / 2;
-  c.close_hauled_rad = r.degrees("close_hauled_deg", 1, 89, 45.0);
+  // Close hauled: paper 1's boat makes its best VMG at 45 deg (its polar); paper 2's boat beats
+  // fastest at 40 deg (docs/missions.md).
+  c.close_hauled_rad = r.degrees("close_hauled_deg", 1, 89, m3 ? 40.0 : 45.0);
   c.downwind_rad = r.degrees("downwind_deg", 0, 89, 20.0);
   c.rudder_max_rad = r.degrees("rudder_max_deg", 1, 90, core::rad2deg(rudder_max));
   c.yaw_damping_s = r.number("yaw_damping_s", 0, 100, "s", 0.0);
@@ -237,8 +253,15 @@ LineFollowerParams read_line_follower_params(core::ParamReader& r, const core::A
   c.by_the_lee_rad = r.degrees("by_the_lee_deg", 0, 45, 10.0);
   c.manoeuvre_done_rad = r.degrees("manoeuvre_done_deg", 0.1, 89, 15.0);
   c.in_irons_rad = r.degrees("in_irons_deg", 1, 89, 30.0);
-  c.in_irons_timeout_s = r.number("in_irons_timeout_s", 0.1, 600, "s", 8.0);
+  c.in_irons_timeout_s = r.number("in_irons_timeout_s", 0.1, 600, "s", 14.0);
   c.recover_s = r.number("recover_s", 0.1, 600, "s", 10.0);
+  // Paper 1's sail (its foil table) drives best close hauled at about 30 deg of attack, where the
+  // trim law holds the boom near 0 deg; step 7 alone sheets it to 13 deg there (docs/model-notes.md).
+  c.boom_attack_rad = r.degrees("boom_attack_deg", 0, 90, w4 ? 30.0 : 0.0);
+  c.backed_boom_rad = r.degrees("backed_boom_deg", 0, 90, 45.0);
+  // Paper 1's rudder meets the water's own inflow, which turns it round going astern; paper 2's
+  // eq 7 gives the same moment with v^2 either way, so there the rudder is not reversed.
+  c.astern_rudder_reversal = r.boolean("astern_rudder_reversal", !sheeted);
   try {
     LineFollower check(c);
   } catch (const core::InputError& e) {

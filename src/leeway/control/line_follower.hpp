@@ -36,8 +36,13 @@ struct LineFollowerParams {
                                                     // wind is this far on its side (rad, boom only)
   double manoeuvre_done_rad = std::numbers::pi / 12;  // a tack or gybe ends this close to the new heading (rad)
   double in_irons_rad = std::numbers::pi / 6;       // the true wind this close to the bow is "in irons" (rad)
-  double in_irons_timeout_s = 8.0;                  // so long in irons: the tack failed, recover (s)
+  double in_irons_timeout_s = 14.0;                 // so long in irons, or tacking: failed, recover (s)
   double recover_s = 10.0;                          // bear away on a beam reach this long, then retry (s)
+  double boom_attack_rad = 0.0;                     // boom only: no closer than this to the apparent
+                                                    // wind (angle of attack); 0: step 7 alone (rad)
+  double backed_boom_rad = std::numbers::pi / 4;    // in irons, the boom pushed out to windward (rad, boom only)
+  bool astern_rudder_reversal = true;               // reverse the rudder going astern (the water
+                                                    // then meets it from aft)
 };
 
 // What the follower is doing.
