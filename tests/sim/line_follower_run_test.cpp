@@ -32,6 +32,7 @@ struct Case {
   double duration_s = 900.0;
   std::string controller_extra;  // more [controller] keys
   std::uint64_t seed = 1;
+  bool from_rest_head_to_wind = false;  // start at rest 2 deg off the wind, not under way
 };
 
 constexpr double kLength = 500.0;  // the line from (0, 0) north to (500, 0)
@@ -50,10 +51,11 @@ std::string scenario_text(const Case& c) {
                                                  : "model = \"melin3dof\"\npreset = \"viel2018\"\n";
   return fmt::format(
       "[run]\nduration_s = {}\ndt_s = 0.01\ncontrol_dt_s = 0.1\nrecord_dt_s = 0.1\nseed = {}\n"
-      "[boat]\n{}[initial]\nheading_deg = {}\nsurge_mps = 1.5\n[wind]\n{}"
+      "[boat]\n{}[initial]\nheading_deg = {}\nsurge_mps = {}\n[wind]\n{}"
       "[controller]\ntype = \"line_follower\"\na_north_m = 0.0\na_east_m = 0.0\nb_north_m = {}\n"
       "b_east_m = 0.0\ncorridor_m = {}\n{}",
-      c.duration_s, c.seed, boat, beat ? 315.0 : 20.0, wind, kLength, kCorridor, c.controller_extra);
+      c.duration_s, c.seed, boat, c.from_rest_head_to_wind ? 2.0 : beat ? 315.0 : 20.0,
+      c.from_rest_head_to_wind ? 0.0 : 1.5, wind, kLength, kCorridor, c.controller_extra);
 }
 
 struct Track {
@@ -62,6 +64,7 @@ struct Track {
   int tacks = 0, gybes = 0;    // the true wind changing sides across the bow / the stern
   int boom_crossings = 0;      // the boom (sail) changing sides, 1 deg deadband
   double longest_in_irons_s = 0.0;  // longest stretch with the true wind within 30 deg of the bow
+  double longest_later_s = 0.0;     // the same, leaving out a stretch from the start
   double until_s = 0.0;        // the counts are up to here: the reach, or the run's end
 };
 
@@ -92,6 +95,7 @@ Track run(const Case& c) {
     if (std::abs(twa) < deg2rad(30.0)) {
       if (irons_from < 0.0) irons_from = o.t_s;
       t.longest_in_irons_s = std::max(t.longest_in_irons_s, o.t_s - irons_from + tail);
+      if (irons_from > 0.0) t.longest_later_s = std::max(t.longest_later_s, o.t_s - irons_from + tail);
     } else {
       irons_from = -1.0;
     }
@@ -152,6 +156,22 @@ TEST(LineFollowerRun, BeatsUpwindOnThe3DofBoat) {
     EXPECT_TRUE(beat_ok(t)) << describe(c, t);
   }
   EXPECT_FALSE(beat_ok(measured({Boat::k3Dof, Leg::kBeat, 5.0, 900.0, kPinching})));
+}
+
+// From rest head to wind the 4-DOF boat gathers no way for its first tacks: each fails, and the
+// recovery (bear away, boom backed, rudder reversed astern, then gather way) brings it round.
+// The stretch in irons at the start is the drift astern before the bow falls off; after it, no
+// later stretch passes 15 s (the recovery's timeout is 14 s). Without the recovery the boat
+// never reaches b.
+TEST(LineFollowerRun, RecoversFromFailedTacksOnThe4DofBoat) {
+  Case c{Boat::k4Dof, Leg::kBeat, 5.0};
+  c.from_rest_head_to_wind = true;
+  const Track t = measured(c);
+  EXPECT_GT(t.reached_s, 0.0) << describe(c, t);
+  EXPECT_LE(t.longest_later_s, 15.0) << describe(c, t);
+  std::printf("  longest in irons after the start: %.1f s\n", t.longest_later_s);
+  c.controller_extra = "in_irons_timeout_s = 600.0\n";
+  EXPECT_LT(measured(c).reached_s, 0.0);
 }
 
 TEST(LineFollowerRun, RunsDownwindOnThe4DofBoatInGusts) {

@@ -74,6 +74,7 @@ LineFollower::LineFollower(const LineFollowerParams& params) : p_(params) {
   require(p_.gybe_timeout_s > 0.0, "gybe_timeout_s must be > 0", p_.gybe_timeout_s);
   require(p_.in_irons_timeout_s > 0.0, "in_irons_timeout_s must be > 0", p_.in_irons_timeout_s);
   require(p_.recover_s > 0.0, "recover_s must be > 0", p_.recover_s);
+  require(p_.recover_speed_ratio >= 0.0, "recover_speed_ratio must be >= 0", p_.recover_speed_ratio);
   require(p_.backed_boom_rad >= 0.0 && p_.backed_boom_rad <= p_.sail_max_rad, "the backed boom must be in [0, sail_max]",
           core::rad2deg(p_.backed_boom_rad));
 }
@@ -173,7 +174,10 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
       }
       break;
     case Manoeuvre::kRecover:
-      if (m_.timer_s >= p_.recover_s) enter(Manoeuvre::kSail);
+      // Retry with way on: a heavy boat needs more than recover_s to gather it from rest.
+      if (m_.timer_s >= p_.recover_s &&
+          (obs.surge_water_mps >= p_.recover_speed_ratio * obs.true_wind_speed_mps || m_.timer_s >= 3.0 * p_.recover_s))
+        enter(Manoeuvre::kSail);
       break;
   }
   // A failed tack (not done in the timeout, too slow to come round) or any stall head to wind:
@@ -258,6 +262,7 @@ LineFollowerParams read_line_follower_params(core::ParamReader& r, const core::A
   // Paper 1's sail (its foil table) drives best close hauled at about 30 deg of attack, where the
   // trim law holds the boom near 0 deg; step 7 alone sheets it to 13 deg there (docs/model-notes.md).
   c.boom_attack_rad = r.degrees("boom_attack_deg", 0, 90, w4 ? 30.0 : 0.0);
+  c.recover_speed_ratio = r.number("recover_speed_ratio", 0, 2, "", 0.2);
   c.backed_boom_rad = r.degrees("backed_boom_deg", 0, 90, 45.0);
   // Paper 1's rudder meets the water's own inflow, which turns it round going astern; paper 2's
   // eq 7 gives the same moment with v^2 either way, so there the rudder is not reversed.

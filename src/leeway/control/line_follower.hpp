@@ -37,7 +37,9 @@ struct LineFollowerParams {
   double manoeuvre_done_rad = std::numbers::pi / 12;  // a tack or gybe ends this close to the new heading (rad)
   double in_irons_rad = std::numbers::pi / 6;       // the true wind this close to the bow is "in irons" (rad)
   double in_irons_timeout_s = 14.0;                 // so long in irons, or tacking: failed, recover (s)
-  double recover_s = 10.0;                          // bear away on a beam reach this long, then retry (s)
+  double recover_s = 10.0;                          // bear away on a beam reach at least this long (s),
+  double recover_speed_ratio = 0.2;                 // until the speed through the water is this share of
+                                                    // the true wind's (or 3 recover_s), then retry
   double boom_attack_rad = 0.0;                     // boom only: no closer than this to the apparent
                                                     // wind (angle of attack); 0: step 7 alone (rad)
   double backed_boom_rad = std::numbers::pi / 4;    // in irons, the boom pushed out to windward (rad, boom only)
