@@ -52,7 +52,8 @@ boat::Observation seen(double north, double east, double heading_deg, double win
 }
 
 void expect_angle(double got, double want, double tol = 1e-9) {
-  EXPECT_NEAR(wrap_pi(got - want), 0.0, tol) << "got " << core::rad2deg(got) << " deg, want " << core::rad2deg(want);
+  EXPECT_NEAR(wrap_pi(got - want), 0.0, tol)
+      << "got " << core::rad2deg(got) << " deg, want " << core::rad2deg(want);
 }
 
 TEST(LineFollower, MemoryIsTriviallyCopyableAndNamesAreDistinct) {
@@ -119,6 +120,20 @@ TEST(LineFollower, Step5CloseHauledOnTheTackAndStep7Sheet) {
   EXPECT_EQ(run.tack(), -1);  // wind from the starboard quarter: theta_bar = psi + zeta_down
   expect_angle(run.desired_heading(), deg2rad(20.0));
   EXPECT_NEAR(std::abs(d.sail_rad), kPi / 4 * (1 + std::cos(deg2rad(20.0))), 1e-9);
+}
+
+// On the boom servo the sheet becomes a boom angle to leeward, no wider than the apparent wind
+// less boom_attack: close hauled with 30 deg of attack asked, the boom goes to |awa| - 30 deg.
+TEST(LineFollower, SheetToBoomOnTheLeewardSideWithinTheAttack) {
+  auto p = params(SailActuator::kBoom);
+  const auto o = seen(0, 0, 315);  // wind from the starboard bow: boom to port
+  EXPECT_NEAR(LineFollower(p).update(o, 0.1).sail_rad, kPi / 4 * (1 - std::cos(kPi / 4)), 1e-9);
+  p.boom_attack_rad = deg2rad(30.0);
+  const double widest = std::abs(o.apparent_wind_angle_rad) - p.boom_attack_rad;
+  ASSERT_LT(widest, kPi / 4 * (1 - std::cos(kPi / 4)));
+  EXPECT_NEAR(LineFollower(p).update(o, 0.1).sail_rad, widest, 1e-9);
+  const auto port = seen(0, 0, 45);  // wind from the port bow: boom to starboard
+  EXPECT_LT(LineFollower(p).update(port, 0.1).sail_rad, 0.0);
 }
 
 // Step 2's hysteresis: driving e back and forth across the line, and across the r / 2 edge,

@@ -75,7 +75,8 @@ LineFollower::LineFollower(const LineFollowerParams& params) : p_(params) {
   require(p_.in_irons_timeout_s > 0.0, "in_irons_timeout_s must be > 0", p_.in_irons_timeout_s);
   require(p_.recover_s > 0.0, "recover_s must be > 0", p_.recover_s);
   require(p_.recover_speed_ratio >= 0.0, "recover_speed_ratio must be >= 0", p_.recover_speed_ratio);
-  require(p_.backed_boom_rad >= 0.0 && p_.backed_boom_rad <= p_.sail_max_rad, "the backed boom must be in [0, sail_max]",
+  require(p_.backed_boom_rad >= 0.0 && p_.backed_boom_rad <= p_.sail_max_rad,
+          "the backed boom must be in [0, sail_max]",
           core::rad2deg(p_.backed_boom_rad));
 }
 
@@ -157,7 +158,8 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
       // Hold the old course until the sail is in; give up the gybe if it is no longer wanted.
       if (!turn_passes(theta, to_target, psi)) {
         enter(Manoeuvre::kSail);
-      } else if (m_.timer_s >= p_.gybe_sheet_wait_s || std::abs(obs.sail_rad) <= p_.gybe_sheet_rad + core::deg2rad(2.0)) {
+      } else if (m_.timer_s >= p_.gybe_sheet_wait_s ||
+                 std::abs(obs.sail_rad) <= p_.gybe_sheet_rad + core::deg2rad(2.0)) {
         enter(Manoeuvre::kGybeTurn);
       } else {
         theta_bar = m_.theta_bar;
@@ -175,8 +177,8 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
       break;
     case Manoeuvre::kRecover:
       // Retry with way on: a heavy boat needs more than recover_s to gather it from rest.
-      if (m_.timer_s >= p_.recover_s &&
-          (obs.surge_water_mps >= p_.recover_speed_ratio * obs.true_wind_speed_mps || m_.timer_s >= 3.0 * p_.recover_s))
+      if (m_.timer_s >= p_.recover_s && (obs.surge_water_mps >= p_.recover_speed_ratio * obs.true_wind_speed_mps ||
+                                         m_.timer_s >= 3.0 * p_.recover_s))
         enter(Manoeuvre::kSail);
       break;
   }
@@ -211,9 +213,10 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
     sail = leeward * sheet;  // the plant takes |sheet| and lets the wind choose the side
   } else {
     // A boom servo: the sheet's length as a boom angle on the boom's side, never wider than the
-    // apparent wind (where a slack sheet would let the sail lie), so the sail is never backed.
-    const double attack = p_.boom_attack_rad > 0.0 ? std::max(std::abs(awa) - p_.boom_attack_rad, 0.0) : std::abs(awa);
-    sail = m_.boom_side * std::min(sheet, attack);
+    // apparent wind (where a slack sheet would let the sail lie, so never backed), less the
+    // angle of attack boom_attack when one is set.
+    const double widest = std::max(std::abs(awa) - p_.boom_attack_rad, 0.0);
+    sail = m_.boom_side * std::min(sheet, widest);
     // In irons, back the boom: pushed out on the side the wind is to come from, the wind on it
     // pushes the stern that way and the bow off (to port for recover_side = +1).
     if (in_irons) sail = -m_.recover_side * p_.backed_boom_rad;
