@@ -108,9 +108,9 @@ Track run(const Case& c) {
 }
 
 std::string describe(const Case& c, const Track& t) {
-  return fmt::format("{} {} {} m/s: reached {:.1f} s (VMG {:.2f} m/s), {} tacks, {} gybes, {} boom crossings, "
+  return fmt::format("{} {} {} m/s seed {}: reached {:.1f} s (VMG {:.2f} m/s), {} tacks, {} gybes, {} boom crossings, "
                      "longest in irons {:.1f} s",
-                     c.boat == Boat::k4Dof ? "4-DOF" : "3-DOF", c.leg == Leg::kBeat ? "beat" : "run", c.wind_mps,
+                     c.boat == Boat::k4Dof ? "4-DOF" : "3-DOF", c.leg == Leg::kBeat ? "beat" : "run", c.wind_mps, c.seed,
                      t.reached_s, t.reached_s > 0 ? kLength / t.reached_s : 0.0, t.tacks, t.gybes,
                      t.boom_crossings, t.longest_in_irons_s);
 }
@@ -156,6 +156,19 @@ TEST(LineFollowerRun, BeatsUpwindOnThe3DofBoat) {
     EXPECT_TRUE(beat_ok(t)) << describe(c, t);
   }
   EXPECT_FALSE(beat_ok(measured({Boat::k3Dof, Leg::kBeat, 5.0, 900.0, kPinching})));
+}
+
+// The same beats and runs on the 4-DOF boat in the gusts of seeds 2-8.
+TEST(LineFollowerRun, BeatsAndRunsOnThe4DofBoatOverSeeds) {
+  for (std::uint64_t seed = 2; seed <= 8; ++seed) {
+    for (double u : {5.0, 8.0}) {
+      Case beat{Boat::k4Dof, Leg::kBeat, u}, run{Boat::k4Dof, Leg::kRun, u};
+      beat.seed = run.seed = seed;
+      const Track b = measured(beat), r = measured(run);
+      EXPECT_TRUE(beat_ok(b)) << "seed " << seed << ": " << describe(beat, b);
+      EXPECT_TRUE(run_ok(r)) << "seed " << seed << ": " << describe(run, r);
+    }
+  }
 }
 
 // From rest head to wind the 4-DOF boat gathers no way for its first tacks: each fails, and the
