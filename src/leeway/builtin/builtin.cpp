@@ -7,6 +7,7 @@
 #include "leeway/control/open_loop.hpp"
 #include "leeway/control/pd_heading.hpp"
 #include "leeway/control/position_keeping.hpp"
+#include "leeway/control/station_keeper.hpp"
 #include "leeway/sim/registry.hpp"
 
 namespace leeway::sim {
@@ -40,6 +41,8 @@ Registry make_builtin_registry() {
       "course_control", "paper 1's heading and course controllers", control::read_course_control_params));
   r.add(controller_entry<control::PositionKeeping, control::PositionKeepingParams>(
       "position_keeping", "paper 2's strategy to reach a point and keep it", control::read_position_keeping_params));
+  r.add(controller_entry<control::StationKeeper, control::StationKeeperParams>(
+      "station_keeper", "Leeway's station keeper: beam-reach racetrack through the point", control::read_station_keeper_params));
   return r;
 }
 

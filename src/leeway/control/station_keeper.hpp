@@ -30,6 +30,9 @@ struct StationKeeperParams {
   double lookahead_m = 6.0;  // the line is rejoined along atan(cross-track error / lookahead) (m)
   double close_hauled_rad = 50.0 * std::numbers::pi / 180;  // the heading stays this far off the wind (rad)
   double run_limit_rad = 160.0 * std::numbers::pi / 180;    // and no farther off it than this (rad)
+  // A tack is begun only at this speed through the water or more; slower, the boat first sails
+  // 20 deg below close hauled on the side it is on to gather way (m/s).
+  double tack_speed_mps = 0.5;
   // Heading law: rudder = k_heading * (heading error) + k_yaw_rate * (yaw rate), within rudder_max.
   double k_heading = 1.0;     // (rad/rad)
   double k_yaw_rate = 1.0;    // (rad per rad/s)
@@ -37,9 +40,11 @@ struct StationKeeperParams {
   double wind_filter_s = 5.0;   // the true wind direction is low-pass filtered over this (s)
   double drift_filter_s = 5.0;  // and so is the drift angle (course minus heading) (s)
   double drift_max_rad = 30.0 * std::numbers::pi / 180;  // the drift angle trusted up to this (rad)
-  // Sail law: the sail meets the apparent wind at half its angle off the bow (the best for a flat
-  // sail), at most attack_max_rad; eased toward luffing above speed_max_mps through the water
-  // (0: no limit) and in proportion to heel beyond heel_limit_rad.
+  // Sail law: the sail meets the apparent wind at attack_share of its angle off the bow (one half
+  // is the best for a flat sail that pushes only normal to itself, paper 2's), at most
+  // attack_max_rad (a lifting sail's stall); eased toward luffing above speed_max_mps through
+  // the water (0: no limit) and in proportion to heel beyond heel_limit_rad.
+  double attack_share = 0.5;
   double attack_max_rad = std::numbers::pi / 2;
   double sail_max_rad = std::numbers::pi / 2;
   double speed_max_mps = 0.0;
@@ -58,7 +63,10 @@ class StationKeeper {
     bool started = false;
     double wind_n = 0.0, wind_e = 0.0;  // filtered unit vector toward where the true wind comes from
     double drift_rad = 0.0;             // filtered drift angle (rad)
-    int leg = 1;                        // +1: along the axis 90 deg clockwise of upwind, downwind of the target; -1 back
+    // +1: along the axis 90 deg clockwise of upwind, downwind of the target; -1 back; 0 before
+    // the first update, which takes the leg the boat's heading is on.
+    int leg = 0;
+    bool tacking = false;               // a tack begun with way on, held until the bow is through the wind
     int boom_side = 0;                  // the side the boom is on, +1 port, -1 starboard, 0 not yet
     double heading_d_rad = 0.0;         // the desired heading of the last update (rad)
     int legs_sailed = 0;                // leg changes so far (each a tack or a gybe)

@@ -1,0 +1,154 @@
+#include "leeway/control/station_keeper.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "leeway/boat/melin3dof.hpp"
+#include "leeway/boat/wille4dof.hpp"
+#include "leeway/core/angles.hpp"
+#include "leeway/core/error.hpp"
+
+namespace leeway::control {
+
+namespace {
+// Below this speed over ground (m/s) the drift angle is noise: the filtered one is held.
+constexpr double kDriftMinSpeed = 0.3;
+// Through the water slower than this (m/s) in the no-go zone the boat is in irons: a tack is given up.
+constexpr double kStalled = 0.1;
+// Too slow to tack, the boat bears away this far below close hauled to gather way (rad).
+constexpr double kBuildWay = 20.0 * core::kPi / 180.0;
+}  // namespace
+
+StationKeeper::StationKeeper(const StationKeeperParams& params) : p_(params) {
+  const auto& p = p_;
+  if (!(p.leg_half_length_m > 0.0 && p.half_width_m >= 0.0 && p.radius_m > 0.0 &&
+        std::hypot(p.leg_half_length_m, p.half_width_m) < p.radius_m))
+    throw core::InputError(fmt::format(
+        "station keeper: the racetrack's corner (leg_half_length_m = {}, half_width_m = {}) must lie "
+        "inside radius_m = {}",
+        p.leg_half_length_m, p.half_width_m, p.radius_m));
+  if (!(p.lookahead_m > 0.0 && p.k_heading > 0.0 && p.k_yaw_rate >= 0.0 && p.rudder_max_rad > 0.0 &&
+        p.corridor_ratio >= 0.0))
+    throw core::InputError("station keeper: lookahead_m, k_heading and rudder_max must be positive, "
+                           "k_yaw_rate and corridor_ratio not negative");
+  if (!(p.close_hauled_rad > 0.0 && p.close_hauled_rad < p.run_limit_rad && p.run_limit_rad <= core::kPi))
+    throw core::InputError(fmt::format(
+        "station keeper: needs 0 < close_hauled < run_limit <= 180 deg (close_hauled = {:.1f} deg, "
+        "run_limit = {:.1f} deg)",
+        core::rad2deg(p.close_hauled_rad), core::rad2deg(p.run_limit_rad)));
+}
+
+boat::Command StationKeeper::steer(const boat::Observation& obs, double dt_s, const mission::Point& target) {
+  // The wind's direction and the drift angle, filtered; the wind as a unit vector so it never wraps.
+  const double keep_w = m_.started && p_.wind_filter_s > 0.0 ? std::exp(-dt_s / p_.wind_filter_s) : 0.0;
+  m_.wind_n = keep_w * m_.wind_n + (1.0 - keep_w) * std::cos(obs.true_wind_from_rad);
+  m_.wind_e = keep_w * m_.wind_e + (1.0 - keep_w) * std::sin(obs.true_wind_from_rad);
+  if (obs.speed_over_ground_mps > kDriftMinSpeed) {
+    const double beta = std::clamp(boat::drift_angle(obs), -p_.drift_max_rad, p_.drift_max_rad);
+    const double keep_d = m_.started && p_.drift_filter_s > 0.0 ? std::exp(-dt_s / p_.drift_filter_s) : 0.0;
+    m_.drift_rad = keep_d * m_.drift_rad + (1.0 - keep_d) * beta;
+  }
+  m_.started = true;
+  const double upwind = std::atan2(m_.wind_e, m_.wind_n);  // where the wind comes from
+
+  // The racetrack's frame: w points upwind, c across the wind, 90 deg clockwise of it.
+  const double wn = std::cos(upwind), we = std::sin(upwind);
+  const double cn = -we, ce = wn;
+  const double rn = obs.north_m - target.north_m, re = obs.east_m - target.east_m;
+  const double y = rn * wn + re * we;  // upwind of the target (m)
+  // Leg +1 runs along c, half_width downwind of the target; leg -1 back along -c upwind of it.
+  // Past a leg's end the other begins: the boat, downwind of the new line, turns up through the
+  // wind (a tack) at c's end, and bears away through a gybe at the other.
+  const double off_heading = core::wrap_pi(obs.heading_rad - upwind);
+  if (m_.leg == 0) m_.leg = off_heading >= 0.0 ? 1 : -1;
+  auto cross_track = [&] { return y + m_.leg * p_.half_width_m; };  // + upwind of the leg's line
+  double e = cross_track();
+  const double along = m_.leg * (rn * cn + re * ce);
+  if (along > std::max(p_.leg_half_length_m, p_.corridor_ratio * std::abs(e))) {
+    m_.leg = -m_.leg;
+    ++m_.legs_sailed;
+    e = cross_track();
+  }
+
+  // The course over the ground back onto the line, the heading that makes it good, kept out of
+  // the no-go zone and off a dead run on the side it lies.
+  const double chi_d = std::atan2(m_.leg * ce * p_.lookahead_m - e * we, m_.leg * cn * p_.lookahead_m - e * wn);
+  double off = core::wrap_pi(chi_d - m_.drift_rad - upwind);
+  const double side = off != 0.0 ? core::sign(off) : m_.leg;
+  off = side * std::clamp(std::abs(off), p_.close_hauled_rad, p_.run_limit_rad);
+  // The shortest turn to it goes through the wind: a tack, begun only with way on and then held
+  // until the bow is through, unless the boat stops in irons.
+  const bool through_wind = core::sign(off_heading) != side && std::abs(off_heading) + std::abs(off) < core::kPi;
+  if (!through_wind)
+    m_.tacking = false;
+  else if (!m_.tacking || (obs.surge_water_mps < kStalled && std::abs(off_heading) < p_.close_hauled_rad))
+    m_.tacking = obs.surge_water_mps >= p_.tack_speed_mps;
+  if (through_wind && !m_.tacking) off = (off_heading >= 0.0 ? 1.0 : -1.0) * (p_.close_hauled_rad + kBuildWay);
+  m_.heading_d_rad = core::wrap_pi(upwind + off);
+
+  // Rudder + turns to port: a heading to starboard of the desired one, or a turn to starboard,
+  // asks for port rudder.
+  const double error = core::wrap_pi(obs.heading_rad - m_.heading_d_rad);
+  const double rudder =
+      std::clamp(p_.k_heading * error + p_.k_yaw_rate * obs.yaw_rate_rps, -p_.rudder_max_rad, p_.rudder_max_rad);
+  return {rudder, sail(obs)};
+}
+
+double StationKeeper::sail(const boat::Observation& obs) {
+  const double awa = obs.apparent_wind_angle_rad, a = std::abs(awa);
+  double attack = std::min(p_.attack_max_rad, p_.attack_share * a);
+  if (p_.speed_max_mps > 0.0 && obs.surge_water_mps > p_.speed_max_mps)
+    attack *= std::max(0.0, 1.0 - p_.speed_ease_per_mps * (obs.surge_water_mps - p_.speed_max_mps));
+  double boom = a - attack + p_.heel_ease_gain * std::max(0.0, std::abs(obs.roll_rad) - p_.heel_limit_rad);
+  boom = std::clamp(boom, 0.0, std::min(p_.sail_max_rad, a));
+  // To leeward; within the margin of dead aft the boom stays where it is.
+  const int leeward = awa >= 0.0 ? 1 : -1;
+  if (m_.boom_side == 0 || a < core::kPi - p_.gybe_margin_rad) m_.boom_side = leeward;
+  return m_.boom_side * boom;
+}
+
+StationKeeperParams read_station_keeper_params(core::ParamReader& r, const core::AnyParams& plant) {
+  StationKeeperParams c;
+  double rudder_max_deg = 45.0, sail_max_deg = 90.0;
+  if (const auto* m3 = plant.get_if<boat::melin3dof::Params>()) {
+    rudder_max_deg = core::rad2deg(m3->rudder_max);
+    sail_max_deg = core::rad2deg(m3->sail_max);
+  } else if (const auto* w4 = plant.get_if<boat::wille4dof::Params>()) {
+    rudder_max_deg = core::rad2deg(w4->sigma_sat);
+    sail_max_deg = core::rad2deg(w4->lambda_sat);
+  }
+  c.target.north_m = r.number("target_north_m", -1e7, 1e7, "m", 0.0);
+  c.target.east_m = r.number("target_east_m", -1e7, 1e7, "m", 0.0);
+  c.radius_m = r.number("radius_m", 0.1, 1e5, "m", c.radius_m);
+  c.leg_half_length_m = r.number("leg_half_length_m", 0.1, 1e5, "m", c.leg_half_length_m);
+  c.half_width_m = r.number("half_width_m", 0, 1e5, "m", c.half_width_m);
+  c.corridor_ratio = r.number("corridor_ratio", 0, 100, "", c.corridor_ratio);
+  c.lookahead_m = r.number("lookahead_m", 0.1, 1e5, "m", c.lookahead_m);
+  c.close_hauled_rad = r.degrees("close_hauled_deg", 1, 179, core::rad2deg(c.close_hauled_rad));
+  c.run_limit_rad = r.degrees("run_limit_deg", 2, 180, core::rad2deg(c.run_limit_rad));
+  c.tack_speed_mps = r.number("tack_speed_mps", 0, 100, "m/s", c.tack_speed_mps);
+  c.k_heading = r.number("k_heading", 1e-6, 1e3, "rad/rad", c.k_heading);
+  c.k_yaw_rate = r.number("k_yaw_rate", 0, 1e3, "s", c.k_yaw_rate);
+  c.rudder_max_rad = r.degrees("rudder_max_deg", 1, 90, rudder_max_deg);
+  c.wind_filter_s = r.number("wind_filter_s", 0, 1000, "s", c.wind_filter_s);
+  c.drift_filter_s = r.number("drift_filter_s", 0, 1000, "s", c.drift_filter_s);
+  c.drift_max_rad = r.degrees("drift_max_deg", 0, 90, core::rad2deg(c.drift_max_rad));
+  c.attack_share = r.number("attack_share", 0, 1, "", c.attack_share);
+  c.attack_max_rad = r.degrees("attack_max_deg", 0, 90, core::rad2deg(c.attack_max_rad));
+  c.sail_max_rad = r.degrees("sail_max_deg", 1, 180, sail_max_deg);
+  c.speed_max_mps = r.number("speed_max_mps", 0, 100, "m/s", c.speed_max_mps);
+  c.speed_ease_per_mps = r.number("speed_ease_per_mps", 0, 100, "s/m", c.speed_ease_per_mps);
+  c.heel_limit_rad = r.degrees("heel_limit_deg", 0, 90, core::rad2deg(c.heel_limit_rad));
+  c.heel_ease_gain = r.number("heel_ease_gain", 0, 100, "rad/rad", c.heel_ease_gain);
+  c.gybe_margin_rad = r.degrees("gybe_margin_deg", 0, 90, core::rad2deg(c.gybe_margin_rad));
+  try {
+    StationKeeper check(c);
+  } catch (const core::InputError& e) {
+    throw core::InputError(r.where("") + ": " + e.what());
+  }
+  return c;
+}
+
+}  // namespace leeway::control

@@ -1,0 +1,182 @@
+#include "leeway/control/station_keeper.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "leeway/core/angles.hpp"
+#include "leeway/core/error.hpp"
+#include "leeway/io/scenario_loader.hpp"
+
+namespace leeway {
+namespace {
+
+using control::StationKeeper;
+using control::StationKeeperParams;
+using core::deg2rad;
+using core::kPi;
+
+// What the sensors report, set field by field: the keeper reads nothing else. Wind from north
+// unless given: upwind is north, the racetrack's legs run east (leg +1, 3 m south of the target)
+// and west (leg -1, 3 m north).
+boat::Observation seen(double north, double east, double heading_deg, double wind_from_deg = 0.0,
+                       double speed = 1.0, double drift_deg = 0.0) {
+  boat::Observation o;
+  o.north_m = north;
+  o.east_m = east;
+  o.heading_rad = deg2rad(heading_deg);
+  o.course_rad = deg2rad(heading_deg + drift_deg);
+  o.speed_over_ground_mps = speed;
+  o.surge_water_mps = speed;
+  o.true_wind_speed_mps = 6.0;
+  o.true_wind_from_rad = deg2rad(wind_from_deg);
+  o.apparent_wind_angle_rad = core::wrap_pi(deg2rad(wind_from_deg - heading_deg));
+  return o;
+}
+
+double off_wind_deg(double heading_rad, double wind_from_deg) {
+  return std::abs(core::rad2deg(core::wrap_pi(heading_rad - deg2rad(wind_from_deg))));
+}
+
+TEST(StationKeeper, ValidatesTheRacetrack) {
+  EXPECT_NO_THROW(StationKeeper{StationKeeperParams{}});
+  auto big = StationKeeperParams{};
+  big.leg_half_length_m = 14.0;
+  big.half_width_m = 6.0;  // corner at 15.2 m, outside the 15 m area
+  EXPECT_THROW(StationKeeper{big}, core::InputError);
+  auto nogo = StationKeeperParams{};
+  nogo.close_hauled_rad = nogo.run_limit_rad;
+  EXPECT_THROW(StationKeeper{nogo}, core::InputError);
+  EXPECT_NO_THROW(io::load_scenario("station_keeper_4dof"));
+  EXPECT_NO_THROW(io::load_scenario("station_keeper_3dof"));
+  EXPECT_THROW(io::load_scenario("station_keeper_3dof", {"controller.leg_half_length_m=15"}), core::InputError);
+  // The limits default to the boat's: paper 1's sigma_sat = 35 deg, paper 2's pi/4.
+  const auto four = io::load_scenario("station_keeper_4dof").controller.get<StationKeeperParams>();
+  const auto three = io::load_scenario("station_keeper_3dof").controller.get<StationKeeperParams>();
+  EXPECT_NEAR(core::rad2deg(four.rudder_max_rad), 35.0, 1e-9);
+  EXPECT_NEAR(core::rad2deg(three.rudder_max_rad), 45.0, 1e-9);
+}
+
+// Wherever the boat is and whatever the wind, the heading asked for lies between close hauled
+// (50 deg) and the run limit (160 deg) off the wind, and the rudder within its limit.
+TEST(StationKeeper, NeverAsksForTheNoGoZoneOrADeadRun) {
+  const StationKeeperParams p;
+  int n = 0;
+  for (double wind = 0.0; wind < 360.0; wind += 45.0)
+    for (double b = 0.0; b < 360.0; b += 30.0)
+      for (double d : {0.0, 2.0, 5.0, 14.0, 60.0, 120.0}) {
+        StationKeeper k(p);
+        const auto cmd = k.update(seen(d * std::cos(deg2rad(b)), d * std::sin(deg2rad(b)), b + 17.0, wind), 0.05);
+        const double off = off_wind_deg(k.memory().heading_d_rad, wind);
+        EXPECT_GE(off, 50.0 - 1e-9) << wind << " " << b << " " << d;
+        EXPECT_LE(off, 160.0 + 1e-9) << wind << " " << b << " " << d;
+        EXPECT_LE(std::abs(cmd.rudder_rad), p.rudder_max_rad);
+        ++n;
+      }
+  EXPECT_EQ(n, 8 * 12 * 6);
+}
+
+// The ends of the racetrack: past the east end of leg +1 the keeper changes leg and turns up
+// through the wind (a tack: port rudder from east toward north); past the west end of leg -1 it
+// bears away through a gybe (port rudder from west toward south). Before the end, no change.
+TEST(StationKeeper, TacksAtOneEndAndGybesAtTheOther) {
+  StationKeeper k({});
+  k.update(seen(-3.0, 5.0, 90.0), 0.05);  // on leg +1's line, before its end (6 m)
+  EXPECT_EQ(k.memory().leg, 1);
+  EXPECT_EQ(k.memory().legs_sailed, 0);
+  auto cmd = k.update(seen(-3.0, 7.0, 90.0), 0.05);  // past it
+  EXPECT_EQ(k.memory().leg, -1);
+  EXPECT_EQ(k.memory().legs_sailed, 1);
+  EXPECT_NEAR(core::rad2deg(core::wrap_pi(k.memory().heading_d_rad)), -50.0, 1e-9);  // close hauled, port tack
+  EXPECT_GT(cmd.rudder_rad, 0.0);  // turning to port, toward the wind
+  StationKeeper g({});
+  auto m = g.memory();
+  m.leg = -1;
+  g.restore(m);
+  cmd = g.update(seen(3.0, -7.0, 270.0), 0.05);
+  EXPECT_EQ(g.memory().leg, 1);
+  // Back onto leg +1's line 6 m to leeward along the 6 m lookahead: a course of 135 deg.
+  EXPECT_NEAR(core::rad2deg(g.memory().heading_d_rad), 135.0, 1e-9);
+  EXPECT_GT(cmd.rudder_rad, 0.0);  // port from west: through south, a gybe
+}
+
+// Far from the target the corridor widens with the distance off the line, so a beat from 100 m
+// downwind does not tack every 12 m: 30 m along the axis it holds its tack.
+TEST(StationKeeper, TheCorridorWidensFarAway) {
+  StationKeeper k({});
+  k.update(seen(-100.0, 30.0, 50.0), 0.05);
+  EXPECT_EQ(k.memory().leg, 1);
+  EXPECT_NEAR(core::rad2deg(k.memory().heading_d_rad), 50.0, 1e-9);  // close hauled, starboard tack
+  k.update(seen(-100.0, 50.0, 50.0), 0.05);  // past 0.5 * 97 m: tack
+  EXPECT_EQ(k.memory().leg, -1);
+}
+
+// Over the ground: with the drift angle steady at +10 deg (set to starboard), the heading asked
+// for is the course back to the line less 10 deg (the filter starts from the first reading).
+TEST(StationKeeper, TakesTheDriftOutOfTheHeading) {
+  StationKeeper plain({}), drifting({});
+  for (int i = 0; i < 400; ++i) {
+    plain.update(seen(-3.0, 0.0, 90.0, 0.0, 1.0, 0.0), 0.05);
+    drifting.update(seen(-3.0, 0.0, 90.0, 0.0, 1.0, 10.0), 0.05);
+  }
+  EXPECT_NEAR(core::rad2deg(drifting.memory().heading_d_rad - plain.memory().heading_d_rad), -10.0, 0.02);
+  // At rest the drift is noise and is not taken in.
+  StationKeeper still({});
+  still.update(seen(-3.0, 0.0, 90.0, 0.0, 0.1, 40.0), 0.05);
+  EXPECT_EQ(still.memory().drift_rad, 0.0);
+}
+
+// The sail: to leeward at half the apparent wind angle, the angle of attack at most attack_max,
+// eased with heel beyond the limit, never past the wind.
+TEST(StationKeeper, SailToLeewardAtHalfTheApparentAngle) {
+  StationKeeper k({});
+  auto o = seen(0.0, 0.0, 0.0);
+  o.apparent_wind_angle_rad = deg2rad(60.0);  // from starboard: boom to port (+)
+  EXPECT_NEAR(core::rad2deg(k.update(o, 0.05).sail_rad), 30.0, 1e-9);
+  o.apparent_wind_angle_rad = deg2rad(-100.0);
+  EXPECT_NEAR(core::rad2deg(k.update(o, 0.05).sail_rad), -50.0, 1e-9);
+  StationKeeperParams lift;
+  lift.attack_max_rad = deg2rad(20.0);
+  StationKeeper l(lift);
+  o.apparent_wind_angle_rad = deg2rad(100.0);
+  EXPECT_NEAR(core::rad2deg(l.update(o, 0.05).sail_rad), 80.0, 1e-9);
+  o.apparent_wind_angle_rad = deg2rad(40.0);
+  o.roll_rad = deg2rad(25.0);  // 5 deg past the limit, eased 2 x 5 deg
+  EXPECT_NEAR(core::rad2deg(l.update(o, 0.05).sail_rad), 30.0, 1e-9);
+  o.roll_rad = deg2rad(60.0);  // eased all the way: the boom lies along the wind
+  EXPECT_NEAR(core::rad2deg(l.update(o, 0.05).sail_rad), 40.0, 1e-9);
+}
+
+// On a run the boom crosses once: within 10 deg of dead aft it stays where it is, then crosses
+// when the wind is clearly on the other side. Must fail: the bare leeward rule would have crossed
+// at 179 deg.
+TEST(StationKeeper, TheBoomCrossesOncePerGybe) {
+  StationKeeper k({});
+  auto o = seen(0.0, 0.0, 0.0);
+  std::vector<double> awa = {160.0, 175.0, -179.0, 178.0, -175.0, -172.0, -165.0, -171.0};
+  std::vector<int> side;
+  for (double a : awa) {
+    o.apparent_wind_angle_rad = deg2rad(a);
+    side.push_back(static_cast<int>(core::sign(k.update(o, 0.05).sail_rad)));
+  }
+  EXPECT_EQ(side, (std::vector<int>{1, 1, 1, 1, 1, 1, -1, -1}));
+  EXPECT_NE(side[2], -1);
+}
+
+// Memory restores: the same observations after a restore give the same commands.
+TEST(StationKeeper, RestoreReplays) {
+  StationKeeper a({}), b({});
+  for (int i = 0; i < 50; ++i) a.update(seen(-3.0 + 0.1 * i, 0.2 * i, 80.0 + i, 10.0, 1.2, 5.0), 0.05);
+  b.restore(a.memory());
+  for (int i = 0; i < 50; ++i) {
+    const auto o = seen(2.0 - 0.1 * i, 8.0 - 0.3 * i, 200.0 - i, 20.0, 1.0, -3.0);
+    const auto ca = a.update(o, 0.05), cb = b.update(o, 0.05);
+    EXPECT_EQ(ca.rudder_rad, cb.rudder_rad);
+    EXPECT_EQ(ca.sail_rad, cb.sail_rad);
+  }
+}
+
+}  // namespace
+}  // namespace leeway
