@@ -103,13 +103,15 @@ TEST(StationKeeper, TacksAtOneEndAndGybesAtTheOther) {
 }
 
 // Far from the target the corridor widens with the distance off the line, so a beat from 100 m
-// downwind does not tack every 12 m: 30 m along the axis it holds its tack.
+// downwind does not tack every 12 m: 50 m along the axis it holds its tack.
 TEST(StationKeeper, TheCorridorWidensFarAway) {
   StationKeeper k({});
   k.update(seen(-100.0, 30.0, 50.0), 0.05);
   EXPECT_EQ(k.memory().leg, 1);
   EXPECT_NEAR(core::rad2deg(k.memory().heading_d_rad), 50.0, 1e-9);  // close hauled, starboard tack
-  k.update(seen(-100.0, 50.0, 50.0), 0.05);  // past 0.5 * 97 m: tack
+  k.update(seen(-100.0, 50.0, 50.0), 0.05);
+  EXPECT_EQ(k.memory().leg, 1);
+  k.update(seen(-100.0, 56.0, 50.0), 0.05);  // past 6 + 0.5 x 97 m: tack
   EXPECT_EQ(k.memory().leg, -1);
 }
 

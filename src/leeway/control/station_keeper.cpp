@@ -17,13 +17,11 @@ namespace {
 constexpr double kDriftMinSpeed = 0.3;
 // Through the water slower than this (m/s) in the no-go zone the boat is in irons: a tack is given up.
 constexpr double kStalled = 0.1;
-// Too slow to tack, the boat bears away this far below close hauled to gather way (rad).
-constexpr double kBuildWay = 20.0 * core::kPi / 180.0;
 }  // namespace
 
 StationKeeper::StationKeeper(const StationKeeperParams& params) : p_(params) {
   const auto& p = p_;
-  if (!(p.leg_half_length_m > 0.0 && p.half_width_m >= 0.0 && p.radius_m > 0.0 &&
+  if (!(p.leg_half_length_m > -p.radius_m && p.half_width_m >= 0.0 && p.radius_m > 0.0 &&
         std::hypot(p.leg_half_length_m, p.half_width_m) < p.radius_m))
     throw core::InputError(fmt::format(
         "station keeper: the racetrack's corner (leg_half_length_m = {}, half_width_m = {}) must lie "
@@ -66,7 +64,7 @@ boat::Command StationKeeper::steer(const boat::Observation& obs, double dt_s, co
   auto cross_track = [&] { return y + m_.leg * p_.half_width_m; };  // + upwind of the leg's line
   double e = cross_track();
   const double along = m_.leg * (rn * cn + re * ce);
-  if (along > std::max(p_.leg_half_length_m, p_.corridor_ratio * std::abs(e))) {
+  if (along > p_.leg_half_length_m + p_.corridor_ratio * std::abs(e)) {
     m_.leg = -m_.leg;
     ++m_.legs_sailed;
     e = cross_track();
@@ -75,17 +73,26 @@ boat::Command StationKeeper::steer(const boat::Observation& obs, double dt_s, co
   // The course over the ground back onto the line, the heading that makes it good, kept out of
   // the no-go zone and off a dead run on the side it lies.
   const double chi_d = std::atan2(m_.leg * ce * p_.lookahead_m - e * we, m_.leg * cn * p_.lookahead_m - e * wn);
+  // The side of the wind is the course's: the drift, large and erratic on a run in a current,
+  // must not flip the tack when the course lies near the wind.
+  const double course_off = core::wrap_pi(chi_d - upwind);
+  const double side = course_off != 0.0 ? core::sign(course_off) : m_.leg;
   double off = core::wrap_pi(chi_d - m_.drift_rad - upwind);
-  const double side = off != 0.0 ? core::sign(off) : m_.leg;
+  if (core::sign(off) != side) off = 0.0;
   off = side * std::clamp(std::abs(off), p_.close_hauled_rad, p_.run_limit_rad);
   // The shortest turn to it goes through the wind: a tack, begun only with way on and then held
-  // until the bow is through, unless the boat stops in irons.
+  // until the bow is through, unless the boat stops in irons. Too slow to tack, it wears round
+  // instead (turns the long way, through a gybe), which needs no way on.
   const bool through_wind = core::sign(off_heading) != side && std::abs(off_heading) + std::abs(off) < core::kPi;
-  if (!through_wind)
-    m_.tacking = false;
-  else if (!m_.tacking || (obs.surge_water_mps < kStalled && std::abs(off_heading) < p_.close_hauled_rad))
+  // Either manoeuvre, once begun, is held until the turn no longer goes through the wind.
+  if (!through_wind) {
+    m_.tacking = m_.wearing = false;
+  } else if (!m_.wearing &&
+             (!m_.tacking || (obs.surge_water_mps < kStalled && std::abs(off_heading) < p_.close_hauled_rad))) {
     m_.tacking = obs.surge_water_mps >= p_.tack_speed_mps;
-  if (through_wind && !m_.tacking) off = (off_heading >= 0.0 ? 1.0 : -1.0) * (p_.close_hauled_rad + kBuildWay);
+    m_.wearing = !m_.tacking;
+  }
+  if (m_.wearing) off = (off_heading >= 0.0 ? 1.0 : -1.0) * p_.run_limit_rad;
   m_.heading_d_rad = core::wrap_pi(upwind + off);
 
   // Rudder + turns to port: a heading to starboard of the desired one, or a turn to starboard,
@@ -122,7 +129,7 @@ StationKeeperParams read_station_keeper_params(core::ParamReader& r, const core:
   c.target.north_m = r.number("target_north_m", -1e7, 1e7, "m", 0.0);
   c.target.east_m = r.number("target_east_m", -1e7, 1e7, "m", 0.0);
   c.radius_m = r.number("radius_m", 0.1, 1e5, "m", c.radius_m);
-  c.leg_half_length_m = r.number("leg_half_length_m", 0.1, 1e5, "m", c.leg_half_length_m);
+  c.leg_half_length_m = r.number("leg_half_length_m", -1e5, 1e5, "m", c.leg_half_length_m);
   c.half_width_m = r.number("half_width_m", 0, 1e5, "m", c.half_width_m);
   c.corridor_ratio = r.number("corridor_ratio", 0, 100, "", c.corridor_ratio);
   c.lookahead_m = r.number("lookahead_m", 0.1, 1e5, "m", c.lookahead_m);

@@ -20,18 +20,19 @@ namespace leeway::control {
 struct StationKeeperParams {
   mission::Point target;  // the point to hold (m)
   double radius_m = 15.0;  // the area to hold it within; the racetrack must fit inside (m)
-  // The racetrack: legs along the cross-wind axis out to +-leg_half_length_m from the target,
-  // half_width_m upwind and downwind of it (m).
+  // The racetrack: legs along the cross-wind axis, half_width_m upwind and downwind of the
+  // target, each ending leg_half_length_m past the target's cross-wind line (negative: before it,
+  // so that the turn, which carries the boat about a turning radius on, is centred on it) (m).
   double leg_half_length_m = 6.0;
   double half_width_m = 3.0;
-  // Far from the target the legs lengthen to corridor_ratio times the distance off the leg's line,
-  // so a beat or a run from afar takes few tacks or gybes.
+  // Off the leg's line the leg lengthens by corridor_ratio times the distance off it, so a beat
+  // or a run from afar takes few tacks or gybes.
   double corridor_ratio = 0.5;
   double lookahead_m = 6.0;  // the line is rejoined along atan(cross-track error / lookahead) (m)
   double close_hauled_rad = 50.0 * std::numbers::pi / 180;  // the heading stays this far off the wind (rad)
   double run_limit_rad = 160.0 * std::numbers::pi / 180;    // and no farther off it than this (rad)
-  // A tack is begun only at this speed through the water or more; slower, the boat first sails
-  // 20 deg below close hauled on the side it is on to gather way (m/s).
+  // A tack is begun only at this speed through the water or more; slower, the boat wears round
+  // (turns away from the wind, through a gybe) instead (m/s).
   double tack_speed_mps = 0.5;
   // Heading law: rudder = k_heading * (heading error) + k_yaw_rate * (yaw rate), within rudder_max.
   double k_heading = 1.0;     // (rad/rad)
@@ -67,6 +68,7 @@ class StationKeeper {
     // the first update, which takes the leg the boat's heading is on.
     int leg = 0;
     bool tacking = false;               // a tack begun with way on, held until the bow is through the wind
+    bool wearing = false;               // too slow to tack: turning the long way, through a gybe
     int boom_side = 0;                  // the side the boom is on, +1 port, -1 starboard, 0 not yet
     double heading_d_rad = 0.0;         // the desired heading of the last update (rad)
     int legs_sailed = 0;                // leg changes so far (each a tack or a gybe)
