@@ -102,6 +102,25 @@ TEST(StationKeeper, TacksAtOneEndAndGybesAtTheOther) {
   EXPECT_GT(cmd.rudder_rad, 0.0);  // port from west: through south, a gybe
 }
 
+// Too slow to tack (0.3 m/s, below tack_speed 0.5 m/s), the same leg change wears round: the
+// heading asked for is 160 deg off on the side the boat is on, reached by starboard rudder away
+// from the wind; the manoeuvre is held as the boat gathers way. Must fail: at 1 m/s it tacks.
+TEST(StationKeeper, WearsRoundWhenTooSlowToTack) {
+  StationKeeper k({});
+  auto cmd = k.update(seen(-3.0, 7.0, 90.0, 0.0, 0.3), 0.05);
+  EXPECT_EQ(k.memory().leg, -1);
+  EXPECT_TRUE(k.memory().wearing);
+  EXPECT_NEAR(core::rad2deg(k.memory().heading_d_rad), 160.0, 1e-9);
+  EXPECT_LT(cmd.rudder_rad, 0.0);
+  cmd = k.update(seen(-3.0, 7.2, 100.0, 0.0, 1.0), 0.05);
+  EXPECT_TRUE(k.memory().wearing);
+  EXPECT_LT(cmd.rudder_rad, 0.0);
+  StationKeeper fast({});
+  fast.update(seen(-3.0, 7.0, 90.0, 0.0, 1.0), 0.05);
+  EXPECT_TRUE(fast.memory().tacking);
+  EXPECT_FALSE(fast.memory().wearing);
+}
+
 // Far from the target the corridor widens with the distance off the line, so a beat from 100 m
 // downwind does not tack every 12 m: 50 m along the axis it holds its tack.
 TEST(StationKeeper, TheCorridorWidensFarAway) {
