@@ -61,7 +61,9 @@ TEST(RoutePlan, AMarkIsRoundedOnAnArcOnItsSide) {
     // Kept to port, the way in passes east of it (on the boat's right).
     EXPECT_NEAR(plan[0].at.east_m, side == mission::Side::kPort ? 10.0 : -10.0, 1e-9);
     EXPECT_NEAR(plan[2].at.north_m, 110.0, 1e-9);
-    EXPECT_TRUE(plan[5].must_reach);
+    EXPECT_GT(plan[5].reach_m, 0.0);
+    EXPECT_GT(plan[0].reach_m, 0.0) << "the way round a mark starts on its side";
+    EXPECT_EQ(plan[1].reach_m, 0.0);
     EXPECT_EQ(sail(m, plan, {0, 0}).legs_done, 2);
   }
 }

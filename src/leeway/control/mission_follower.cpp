@@ -31,7 +31,7 @@ void MissionFollower::make_plan() {
 
 bool MissionFollower::reached(const mission::Target& t, mission::Point p) const {
   using mission::dot;
-  if (t.must_reach) return mission::distance(p, t.at) <= p_.reach_share * mission_.acceptance_radius_m;
+  if (t.reach_m > 0.0) return mission::distance(p, t.at) <= p_.reach_share * t.reach_m;
   const mission::Point along = t.at - m_.leg_from;
   if (mission::norm(along) < 1e-9) return true;
   return dot(p - t.at, along) >= 0.0;  // abeam of it or past
@@ -66,11 +66,11 @@ boat::Command MissionFollower::update(const boat::Observation& obs, double dt_s)
   }
   const mission::Target& t = plan_[m_.target];
   // Past a waypoint without having come close enough: start the line to it afresh from here.
-  if (t.must_reach && mission::dot(p - t.at, t.at - m_.leg_from) > 0.0) m_.leg_from = p;
+  if (t.reach_m > 0.0 && mission::dot(p - t.at, t.at - m_.leg_from) > 0.0) m_.leg_from = p;
   const mission::Segment line{m_.leg_from, t.at};
-  if (t.must_reach && p_.narrow_corridor) {
+  if (t.reach_m > 0.0 && p_.narrow_corridor) {
     const double left = mission::distance(p, t.at);
-    const double corridor = std::clamp(0.5 * left, mission_.acceptance_radius_m, p_.line.corridor_m);
+    const double corridor = std::clamp(0.5 * left, std::min(t.reach_m, p_.line.corridor_m), p_.line.corridor_m);
     return line_.steer(obs, dt_s, line, corridor);
   }
   return line_.steer(obs, dt_s, line);

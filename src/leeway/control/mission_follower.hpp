@@ -23,11 +23,11 @@ struct MissionFollowerParams {
   LineFollowerParams line;         // [controller.line]
   StationKeeperParams keeper;      // [controller.keeper]; its target is the mission's anchor
   double rounding_radius_m = 10.0; // marks are rounded on an arc this far off (m)
-  // A waypoint counts as reached this far inside the mission's acceptance radius (a share of it),
-  // so that the referee, judging the same track at its own period, agrees.
+  // A point to reach counts as reached this far inside its radius (a share of it), so that the
+  // referee, judging the same track at its own period, agrees.
   double reach_share = 0.7;
-  // Toward a waypoint the corridor narrows to half the distance left (no less than the acceptance
-  // radius), so that the last tack lays the waypoint instead of passing it a corridor off.
+  // Toward a point to reach the corridor narrows to half the distance left (no less than the
+  // point's radius), so that the last tack lays it instead of passing it a corridor off.
   bool narrow_corridor = true;
   double scan_overrun_m = 15.0;    // area-scanning rows run this far past the area before turning (m)
 };

@@ -119,12 +119,23 @@ double StationKeeper::sail(const boat::Observation& obs) {
 StationKeeperParams read_station_keeper_params(core::ParamReader& r, const core::AnyParams& plant) {
   StationKeeperParams c;
   double rudder_max_deg = 45.0, sail_max_deg = 90.0;
+  // Each built-in boat gets the racetrack and laws its runs were tuned with (docs/model-notes.md,
+  // section 14), so that a mission follower's keeper holds as the keeper's own scenarios do.
   if (const auto* m3 = plant.get_if<boat::melin3dof::Params>()) {
     rudder_max_deg = core::rad2deg(m3->rudder_max);
     sail_max_deg = core::rad2deg(m3->sail_max);
+    c.leg_half_length_m = -1.0;
+    c.half_width_m = 2.0;
+    c.k_heading = 2.0;
+    c.speed_max_mps = 1.0;
   } else if (const auto* w4 = plant.get_if<boat::wille4dof::Params>()) {
     rudder_max_deg = core::rad2deg(w4->sigma_sat);
     sail_max_deg = core::rad2deg(w4->lambda_sat);
+    c.leg_half_length_m = -2.0;
+    c.half_width_m = 6.0;
+    c.attack_share = 1.0;
+    c.attack_max_rad = core::deg2rad(35.0);
+    c.tack_speed_mps = 1.0;
   }
   c.target.north_m = r.number("target_north_m", -1e7, 1e7, "m", 0.0);
   c.target.east_m = r.number("target_east_m", -1e7, 1e7, "m", 0.0);

@@ -251,6 +251,7 @@ mission::Mission read_mission(TomlReader& scenario) {
 
   m.no_go_deg = r.number("no_go_deg", 0, 90, "deg", m.no_go_deg);
   m.time_limit_s = r.number("time_limit_s", 0, sim::kMaxDurationS, "s", m.time_limit_s);
+  m.stop_when_done = r.boolean("stop_when_done", m.stop_when_done);
   if (is_route_task(m.task)) {
     m.acceptance_radius_m = r.number("acceptance_radius_m", kMinSizeM, kMaxOffsetM, "m", m.acceptance_radius_m);
     std::vector<TomlReader> readers;

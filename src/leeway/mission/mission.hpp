@@ -72,6 +72,8 @@ struct Mission {
   double no_go_deg = 30.0;
   // The task is scored up to this time (s) and incomplete if unfinished by then; 0: the run's end.
   double time_limit_s = 0.0;
+  // The run ends once the task is done (Referee::done()), rather than at its duration.
+  bool stop_when_done = true;
 };
 
 }  // namespace leeway::mission

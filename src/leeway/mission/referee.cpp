@@ -92,7 +92,7 @@ Point Referee::rounding_direction(std::size_t i) const {
 }
 
 void Referee::add(const boat::Observation& obs) {
-  if (m_.time_limit_s > 0.0 && obs.t_s > m_.time_limit_s + 1e-9) return;
+  if (done_ || (m_.time_limit_s > 0.0 && obs.t_s > m_.time_limit_s + 1e-9)) return;
   const Point p{obs.north_m, obs.east_m};
   if (first_) {
     leg_from_ = p;
@@ -151,7 +151,10 @@ void Referee::add_leg_progress(const boat::Observation& obs, Point p) {
   ++s_.legs_done;
   leg_from_ = leg_point(i);
   winding_ = 0;
-  if (static_cast<std::size_t>(s_.legs_done) == m_.legs.size()) s_.elapsed_s = t - s_.start_s;
+  if (static_cast<std::size_t>(s_.legs_done) == m_.legs.size()) {
+    s_.elapsed_s = t - s_.start_s;
+    done_ = true;
+  }
 }
 
 void Referee::add_station(const boat::Observation& obs, Point p) {
@@ -160,11 +163,11 @@ void Referee::add_station(const boat::Observation& obs, Point p) {
     if (d > m_.station.radius_m) return;
     s_.start_s = obs.t_s;
   }
-  if (obs.t_s > s_.start_s + m_.station.window_s + 1e-9) return;
   station_sum_ += d;
   ++station_rows_;
   if (d > m_.station.radius_m) ++station_outside_;
   station_end_ = obs.t_s;
+  if (obs.t_s >= s_.start_s + m_.station.window_s - 1e-6) done_ = true;
 }
 
 void Referee::add_area(Point p) {
@@ -173,7 +176,10 @@ void Referee::add_area(Point p) {
   const double ce = (p.east_m - a.corner.east_m) / a.east_size_m * a.columns;
   if (!(rn >= 0.0 && rn < a.rows && ce >= 0.0 && ce < a.columns)) return;
   const std::size_t k = static_cast<std::size_t>(rn) * static_cast<std::size_t>(a.columns) + static_cast<std::size_t>(ce);
-  s_.cells_visited[k] = true;
+  if (!s_.cells_visited[k]) {
+    s_.cells_visited[k] = true;
+    done_ = std::find(s_.cells_visited.begin(), s_.cells_visited.end(), false) == s_.cells_visited.end();
+  }
 }
 
 void Referee::add_manoeuvres(const boat::Observation& obs, Point p) {

@@ -51,6 +51,9 @@ class Referee {
   void add(const boat::Observation& obs);
   // The score of the rows so far; the run may go on.
   Score score() const;
+  // The task is over: every leg done, the station window run to its end, every cell visited.
+  // Manoeuvres and no-go stretches are counted up to here.
+  bool done() const { return done_; }
 
  private:
   void add_leg_progress(const boat::Observation& obs, Point p);
@@ -64,6 +67,7 @@ class Referee {
   Mission m_;
   Score s_;
   bool first_ = true;
+  bool done_ = false;
   double t_prev_ = 0.0;
   Point p_prev_;
   Point leg_from_;        // where the current leg began: the previous leg's point, or the start

@@ -1,7 +1,7 @@
 #pragma once
 // How a route is sailed, as points to steer for in turn: a waypoint itself; a line's middle,
 // pushed through the line so that the way to it crosses it; for a mark, points on an arc round
-// it on the side it is to be kept, from abeam of the way in to abeam of the way out; for area
+// it on the side it is to be kept, from abeam of the way in (reached) to abeam of the way out; for area
 // scanning, the ends of rows across the wind, row after row. control/mission_follower steers
 // from one to the next; the referee judges the track against the mission itself, not this plan.
 
@@ -13,9 +13,11 @@ namespace leeway::mission {
 
 struct Target {
   Point at;
-  // True: come within the acceptance radius (a waypoint). False: passing abeam of it is enough
-  // (past the perpendicular through it to the line sailed), as for the points round a mark.
-  bool must_reach = false;
+  // > 0: come within this distance of it (m): a waypoint's acceptance radius, and the rounding
+  // radius for the first point round a mark, so that the boat is on the mark's side before it
+  // turns round it. 0: passing abeam of it is enough (past the perpendicular through it to the
+  // line sailed), as for the other points round a mark.
+  double reach_m = 0.0;
   int leg = 0;  // the mission's leg it belongs to
 };
 

@@ -15,6 +15,7 @@ class RefereeObserver final : public Observer {
   void on_step(const StepView& s) override { referee_.add(s.observation); }
   bool needs_forces() const override { return false; }
   mission::Score score() const { return referee_.score(); }
+  bool done() const { return referee_.done(); }
 
  private:
   mission::Referee referee_;
@@ -31,7 +32,8 @@ ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* 
   sim->add_observer(metrics, sc.run.record_dt_s);
   if (also) sim->add_observer(*also, sc.run.record_dt_s);
   RefereeObserver referee(sc.mission);
-  if (sc.mission.task != mission::Task::kNone) sim->add_observer(referee, sc.run.record_dt_s);
+  const bool judged = sc.mission.task != mission::Task::kNone;
+  if (judged) sim->add_observer(referee, sc.run.record_dt_s);
   ScenarioResult r;
   // Control period by control period (the steps run() takes), asking between them whether to stop.
   const double t0 = sim->time(), total = sim->end_time() - t0;
@@ -41,6 +43,8 @@ ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* 
       break;
     }
     sim->step();
+    // A task done ends the run on the row that finished it (the referee has just seen it).
+    if (judged && sc.mission.stop_when_done && referee.done()) break;
     if (progress && k % 32 == 0) progress->tell(sim->time() - t0, total);
   }
   if (progress && !r.interrupted) progress->tell(total, total);

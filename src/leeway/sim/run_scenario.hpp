@@ -30,6 +30,8 @@ struct ScenarioResult {
                                         // recorded row
 };
 
+// A scenario with a [mission] ends on the row its task is done (mission.stop_when_done, the
+// default), not at its duration.
 // Throws InputError for parameters the boat rejects; a run that goes bad returns failed = true.
 // `also`, when given, sees the same steps as the recording (at the record period), as they come:
 // e.g. a writer that streams trajectory.csv.

@@ -8,10 +8,13 @@
 
 #include <fmt/format.h>
 
+#include "leeway/control/mission_follower.hpp"
 #include "leeway/core/rng.hpp"
 #include "leeway/io/atomic_file.hpp"
 #include "leeway/io/scenario_loader.hpp"
 #include "leeway/mission/geometry.hpp"
+#include "leeway/report/gnuplot.hpp"
+#include "leeway/report/mission_figure.hpp"
 #include "leeway/sim/run_scenario.hpp"
 #include "leeway/study/parallel.hpp"
 
@@ -190,8 +193,40 @@ std::string group_figure(const Group& g) {
   return fmt::format("cells {:.0f} % mean, {:.0f} % worst", -100 * mean, -100 * neg_worst);
 }
 
-std::string case_name(const MissionRun& r) {
-  return fmt::format("{}_{}", r.c.task, r.c.boat);
+// The mean direction the true wind came from over a recording (rad).
+double mean_wind_from(const sim::Recording& rec) {
+  double n = 0, e = 0;
+  for (const auto& row : rec.rows) {
+    n += std::cos(row.obs.true_wind_from_rad);
+    e += std::sin(row.obs.true_wind_from_rad);
+  }
+  return std::atan2(e, n);
+}
+
+void add_figures(report::FigureBatch& batch, const std::vector<MissionRun>& runs, const std::string& out_dir) {
+  std::filesystem::create_directories(out_dir + "/figures");
+  for (const auto& r : runs) {
+    if (r.recording.rows.empty()) continue;
+    const bool keeper = r.c.task == kKeeperStarts;
+    std::vector<std::string> o = r.c.overrides;
+    const sim::Scenario sc = io::load_scenario(keeper ? "wrsc_station_keeping" : r.c.task, o);
+    const auto& params = sc.controller.get<control::MissionFollowerParams>();
+    report::MissionFigure f;
+    f.title = fmt::format("{}, {} boat, U_m10 = {:g} m/s{}, seed {}", sc.name, r.c.boat, r.c.wind_mps,
+                          r.c.current_mps > 0 ? fmt::format(", current {:g} m/s toward {:g} deg", r.c.current_mps,
+                                                            r.c.current_toward_deg)
+                                              : "",
+                          r.c.seed);
+    f.mission = &sc.mission;
+    f.score = &r.score;
+    f.recording = &r.recording;
+    f.wind_from_rad = mean_wind_from(r.recording);
+    if (sc.mission.task != mission::Task::kStationKeeping) {
+      f.corridor_m = params.line.corridor_m;
+      f.close_hauled_rad = params.line.close_hauled_rad;
+    }
+    report::add_mission_figure(batch, fmt::format("{}/figures/{}_{}.png", out_dir, r.c.task, r.c.boat), f);
+  }
 }
 
 }  // namespace
@@ -241,8 +276,11 @@ std::string write_mission_study(const std::vector<MissionRun>& runs, const std::
                       gybes_max, nogo_max, failed);
   }
   io::write_file_atomically(out_dir + "/missions.md", md);
-  (void)figures;
-  (void)case_name;
+  if (figures) {
+    report::FigureBatch batch;
+    add_figures(batch, runs, out_dir);
+    batch.draw();
+  }
   return md;
 }
 
