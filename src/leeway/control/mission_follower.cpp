@@ -31,6 +31,9 @@ void MissionFollower::make_plan() {
 
 bool MissionFollower::reached(const mission::Target& t, mission::Point p) const {
   using mission::dot;
+  if (t.through_line)
+    return mission::crossing_fraction(m_.last, p, t.line) >= 0.0 &&
+           (mission::signed_distance(t.line, p) > 0.0) == (mission::signed_distance(t.line, t.at) > 0.0);
   if (t.reach_m > 0.0) return mission::distance(p, t.at) <= p_.reach_share * t.reach_m;
   const mission::Point along = t.at - m_.leg_from;
   if (mission::norm(along) < 1e-9) return true;
@@ -43,6 +46,7 @@ boat::Command MissionFollower::update(const boat::Observation& obs, double dt_s)
     m_.started = true;
     m_.start = p;
     m_.leg_from = p;
+    m_.last = p;
     m_.scan_along_east = mission::scan_along_east(obs.true_wind_from_rad);
     m_.target = 0;
     plan_made_ = false;
@@ -55,6 +59,7 @@ boat::Command MissionFollower::update(const boat::Observation& obs, double dt_s)
     m_.leg_from = plan_[m_.target].at;
     ++m_.target;
   }
+  m_.last = p;
   if (m_.target >= plan_.size()) {
     if (mission_.task == mission::Task::kAreaScanning) {
       m_.target = 0;  // scan again, from here
@@ -65,8 +70,20 @@ boat::Command MissionFollower::update(const boat::Observation& obs, double dt_s)
     }
   }
   const mission::Target& t = plan_[m_.target];
-  // Past a waypoint without having come close enough: start the line to it afresh from here.
-  if (t.reach_m > 0.0 && mission::dot(p - t.at, t.at - m_.leg_from) > 0.0) m_.leg_from = p;
+  if (t.through_line) {
+    // Over the line's side without having crossed the line itself (round its end): back to the
+    // near side, to the mirror image of the target, then across.
+    const double d = mission::signed_distance(t.line, t.at);
+    if ((mission::signed_distance(t.line, p) > 0.0) == (d > 0.0)) {
+      const mission::Point n = mission::unit(mission::right_of(t.line.b - t.line.a));
+      const mission::Point near = t.at - (2.0 * d) * n;
+      m_.leg_from = p;
+      return line_.steer(obs, dt_s, {p, near});
+    }
+  }
+  // Past a point to reach without having come close enough, or past a line's target without
+  // having crossed the line: start the line to it afresh from here.
+  if ((t.reach_m > 0.0 || t.through_line) && mission::dot(p - t.at, t.at - m_.leg_from) > 0.0) m_.leg_from = p;
   const mission::Segment line{m_.leg_from, t.at};
   if (t.reach_m > 0.0 && p_.narrow_corridor) {
     const double left = mission::distance(p, t.at);

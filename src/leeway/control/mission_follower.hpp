@@ -42,6 +42,7 @@ class MissionFollower {
     bool scan_along_east = true;     // the rows' axis, chosen across the wind at the start
     std::uint32_t target = 0;        // the plan's target steered for
     mission::Point leg_from;         // where the present line begins
+    mission::Point last;             // where the last update found the boat
     LineFollower::Memory line;
     StationKeeper::Memory keeper;
   };

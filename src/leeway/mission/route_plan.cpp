@@ -25,7 +25,7 @@ std::vector<Target> plan_route(const Mission& m, Point start, double rho) {
     const int leg = static_cast<int>(i);
     switch (l.kind) {
       case Leg::Kind::kWaypoint:
-        out.push_back({l.at, m.acceptance_radius_m, leg});
+        out.push_back({l.at, m.acceptance_radius_m, false, {}, leg});
         break;
       case Leg::Kind::kLine: {
         // Through the middle, toward the side the route goes on to (away from where it came
@@ -34,7 +34,7 @@ std::vector<Target> plan_route(const Mission& m, Point start, double rho) {
         Point n = unit(right_of(l.line.b - l.line.a));
         const Point toward = i + 1 < m.legs.size() ? leg_point(m.legs[i + 1]) - mid : mid - from;
         if (dot(n, toward) < 0) n = -1.0 * n;
-        out.push_back({mid + rho * n, 0.0, leg});
+        out.push_back({mid + rho * n, 0.0, true, l.line, leg});
         break;
       }
       case Leg::Kind::kMark: {
@@ -48,13 +48,13 @@ std::vector<Target> plan_route(const Mission& m, Point start, double rho) {
         const double sweep = rounding_sweep(b_in, b_out, port);
         if (sweep > kPassingSweep) {
           const double across = bearing(leg_point(m.legs[i + 1]) - from) + (port ? kPi / 2 : -kPi / 2);
-          out.push_back({l.at + rho * from_bearing(across), rho, leg});
+          out.push_back({l.at + rho * from_bearing(across), rho, false, {}, leg});
           break;
         }
         const int n = std::max(1, static_cast<int>(std::ceil(sweep / (kPi / 4) - 1e-9)));
         for (int k = 0; k <= n; ++k) {
           const double b = b_in + (port ? -1.0 : 1.0) * sweep * k / n;
-          out.push_back({l.at + rho * from_bearing(b), k == 0 ? rho : 0.0, leg});
+          out.push_back({l.at + rho * from_bearing(b), k == 0 ? rho : 0.0, false, {}, leg});
         }
         break;
       }
@@ -86,8 +86,8 @@ std::vector<Target> plan_scan(const ScanArea& a, bool along_east, Point start, d
     const double v = across0 + (row + 0.5) * across / rows;
     const double u0 = forward ? along0 - overrun_m : along0 + along + overrun_m;
     const double u1 = forward ? along0 + along + overrun_m : along0 - overrun_m;
-    out.push_back({point(u0, v), 0.0, row});
-    out.push_back({point(u1, v), 0.0, row});
+    out.push_back({point(u0, v), 0.0, false, {}, row});
+    out.push_back({point(u1, v), 0.0, false, {}, row});
     forward = !forward;
   }
   return out;

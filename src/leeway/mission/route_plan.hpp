@@ -18,6 +18,10 @@ struct Target {
   // turns round it. 0: passing abeam of it is enough (past the perpendicular through it to the
   // line sailed), as for the other points round a mark.
   double reach_m = 0.0;
+  // A line's target, past the line: done once the track has crossed `line` itself toward it
+  // (beside the line's ends does not count, as for the referee).
+  bool through_line = false;
+  Segment line;
   int leg = 0;  // the mission's leg it belongs to
 };
 
