@@ -105,16 +105,28 @@ TEST(RoutePlan, AScanCoversEveryCell) {
   a.east_size_m = 120;
   a.rows = 4;
   a.columns = 6;
-  for (bool along_east : {true, false}) {
-    const auto plan = mission::plan_scan(a, along_east, {-20, -20}, 15.0);
+  // Winds from the north, the south, the east and the west.
+  for (double from_deg : {0.0, 180.0, 90.0, 270.0}) {
+    const double from = from_deg * std::numbers::pi / 180;
+    const bool along_east = mission::scan_along_east(from);
+    const auto plan = mission::plan_scan(a, from, {-20, -20}, 15.0);
     EXPECT_EQ(plan.size(), 2u * (along_east ? 4 : 6));
     mission::Mission m;
     m.task = mission::Task::kAreaScanning;
     m.area = a;
     EXPECT_TRUE(sail(m, plan, {-20, -20}).completed);
-    // Rows start at the corner nearest the start.
-    EXPECT_LT(plan.front().at.north_m, 20.0);
-    EXPECT_LT(plan.front().at.east_m, 0.0 + (along_east ? 0.0 : 20.0));
+    // The upwind row first, from its end nearer the start (south-west of the area).
+    const Point first = plan.front().at;
+    if (from_deg == 0.0) EXPECT_NEAR(first.north_m, 70.0, 1e-9);  // the northmost row's centre
+    if (from_deg == 180.0) EXPECT_NEAR(first.north_m, 10.0, 1e-9);
+    if (from_deg == 90.0) EXPECT_NEAR(first.east_m, 110.0, 1e-9);
+    if (from_deg == 270.0) EXPECT_NEAR(first.east_m, 10.0, 1e-9);
+    EXPECT_LT(along_east ? first.east_m : first.north_m, 0.0) << "begun from the end nearer the start";
+    // Every step to the next row is downwind.
+    for (std::size_t k = 2; k < plan.size(); k += 2) {
+      const Point step = plan[k].at - plan[k - 1].at;
+      EXPECT_LT(std::cos(mission::bearing(step) - from), -0.99) << from_deg;
+    }
   }
   // Wind from the north: rows along east are beam reaches.
   EXPECT_TRUE(mission::scan_along_east(0.0));

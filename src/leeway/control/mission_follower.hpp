@@ -39,7 +39,7 @@ class MissionFollower {
   struct Memory {
     bool started = false;
     mission::Point start;            // where the first update found the boat
-    bool scan_along_east = true;     // the rows' axis, chosen across the wind at the start
+    double scan_wind_from = 0.0;     // the true wind at the start, which sets the scan's rows (rad)
     std::uint32_t target = 0;        // the plan's target steered for
     mission::Point leg_from;         // where the present line begins
     mission::Point last;             // where the last update found the boat

@@ -66,7 +66,8 @@ std::vector<Target> plan_route(const Mission& m, Point start, double rho) {
 
 bool scan_along_east(double wind_from_rad) { return std::abs(std::cos(wind_from_rad)) >= std::abs(std::sin(wind_from_rad)); }
 
-std::vector<Target> plan_scan(const ScanArea& a, bool along_east, Point start, double overrun_m) {
+std::vector<Target> plan_scan(const ScanArea& a, double wind_from_rad, Point start, double overrun_m) {
+  const bool along_east = scan_along_east(wind_from_rad);
   const int rows = along_east ? a.rows : a.columns;
   const double across = along_east ? a.north_size_m : a.east_size_m;  // the rows are spaced along this
   const double along = along_east ? a.east_size_m : a.north_size_m;
@@ -75,10 +76,10 @@ std::vector<Target> plan_scan(const ScanArea& a, bool along_east, Point start, d
   auto point = [&](double u_along, double v_across) {
     return along_east ? Point{v_across, u_along} : Point{u_along, v_across};
   };
-  // Start from the row and the end nearer the start.
-  const double s_across = along_east ? start.north_m : start.east_m;
+  // The upwind row first (the wind from the north is upwind of the northmost row), from its end
+  // nearer the start.
   const double s_along = along_east ? start.east_m : start.north_m;
-  const bool from_low_row = std::abs(s_across - across0) <= std::abs(s_across - (across0 + across));
+  const bool from_low_row = (along_east ? std::cos(wind_from_rad) : std::sin(wind_from_rad)) < 0.0;
   bool forward = std::abs(s_along - along0) <= std::abs(s_along - (along0 + along));
   std::vector<Target> out;
   for (int k = 0; k < rows; ++k) {

@@ -29,10 +29,12 @@ struct Target {
 // `rounding_radius_m` off, in steps of at most 45 deg of the arc.
 std::vector<Target> plan_route(const Mission& mission, Point start, double rounding_radius_m);
 
-// The targets of an area scan: rows through the cells' centres, along east when `along_east`
-// (else along north), each crossing the whole area and `overrun_m` beyond it so that the turn to
-// the next row is made outside, alternately one way and the other, from the row nearest `start`.
-std::vector<Target> plan_scan(const ScanArea& area, bool along_east, Point start, double overrun_m);
+// The targets of an area scan in the wind from `wind_from_rad`: rows through the cells' centres
+// across the wind (scan_along_east), each crossing the whole area and `overrun_m` beyond it so
+// that the turn to the next row is made outside, alternately one way and the other. The first row
+// is the most upwind, begun from its end nearer `start`: one beat to it, and every step to the
+// next row is then downwind (a boat that bears away cannot stall in irons doing it).
+std::vector<Target> plan_scan(const ScanArea& area, double wind_from_rad, Point start, double overrun_m);
 
 // Rows along east are beam reaches when the wind blows along north: the axis closer to square
 // across the wind from `wind_from_rad` (clockwise from north).
