@@ -68,6 +68,22 @@ TEST(RoutePlan, AMarkIsRoundedOnAnArcOnItsSide) {
   }
 }
 
+TEST(RoutePlan, PointsUpwindRoundAWindwardMarkMustBeReached) {
+  // Up to a mark dead upwind (wind from the north) and back: kept to port, the arc runs from
+  // east of it over its top to its west. The points climbing to the top are upwind of the ones
+  // before them; those coming down are not.
+  const auto m = mark_then(mission::Side::kPort, {0, 0});
+  const auto plan = mission::plan_route(m, {0, 0}, 10.0, 0.0);
+  ASSERT_EQ(plan.size(), 6u);
+  EXPECT_GT(plan[0].reach_m, 0.0);
+  EXPECT_GT(plan[1].reach_m, 0.0);  // east to north-east: the chord heads north-north-west
+  EXPECT_EQ(plan[2].reach_m, 0.0);  // to the top: 67.5 deg off the wind, a close reach
+  EXPECT_EQ(plan[3].reach_m, 0.0);  // down the other side
+  EXPECT_EQ(plan[4].reach_m, 0.0);
+  // Without a wind, only the first.
+  EXPECT_EQ(mission::plan_route(m, {0, 0}, 10.0)[1].reach_m, 0.0);
+}
+
 TEST(RoutePlan, ARoundingAgainstTheTurnGoesTheLongWay) {
   // The next waypoint is to the west (a left turn); kept to starboard, the mark must be wound
   // clockwise: 270 deg of arc.

@@ -23,9 +23,9 @@ void MissionFollower::make_plan() {
   using mission::Task;
   plan_.clear();
   if (mission_.task == Task::kRoute || mission_.task == Task::kFleetRace || mission_.task == Task::kUpwindBeat)
-    plan_ = mission::plan_route(mission_, m_.start, p_.rounding_radius_m);
+    plan_ = mission::plan_route(mission_, m_.start, p_.rounding_radius_m, m_.wind_from_at_start);
   else if (mission_.task == Task::kAreaScanning)
-    plan_ = mission::plan_scan(mission_.area, m_.scan_wind_from, m_.start, p_.scan_overrun_m);
+    plan_ = mission::plan_scan(mission_.area, m_.wind_from_at_start, m_.start, p_.scan_overrun_m);
   plan_made_ = true;
 }
 
@@ -47,7 +47,7 @@ boat::Command MissionFollower::update(const boat::Observation& obs, double dt_s)
     m_.start = p;
     m_.leg_from = p;
     m_.last = p;
-    m_.scan_wind_from = obs.true_wind_from_rad;
+    m_.wind_from_at_start = obs.true_wind_from_rad;
     m_.target = 0;
     plan_made_ = false;
   }

@@ -39,7 +39,8 @@ class MissionFollower {
   struct Memory {
     bool started = false;
     mission::Point start;            // where the first update found the boat
-    double scan_wind_from = 0.0;     // the true wind at the start, which sets the scan's rows (rad)
+    double wind_from_at_start = 0.0; // the true wind at the start (rad): it sets a scan's rows and
+                                     // which points round a mark are upwind
     std::uint32_t target = 0;        // the plan's target steered for
     mission::Point leg_from;         // where the present line begins
     mission::Point last;             // where the last update found the boat

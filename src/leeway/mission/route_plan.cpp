@@ -17,7 +17,7 @@ Point from_bearing(double b) { return {std::cos(b), std::sin(b)}; }
 
 }  // namespace
 
-std::vector<Target> plan_route(const Mission& m, Point start, double rho) {
+std::vector<Target> plan_route(const Mission& m, Point start, double rho, double wind_from_rad) {
   std::vector<Target> out;
   Point from = start;
   for (std::size_t i = 0; i < m.legs.size(); ++i) {
@@ -54,7 +54,11 @@ std::vector<Target> plan_route(const Mission& m, Point start, double rho) {
         const int n = std::max(1, static_cast<int>(std::ceil(sweep / (kPi / 4) - 1e-9)));
         for (int k = 0; k <= n; ++k) {
           const double b = b_in + (port ? -1.0 : 1.0) * sweep * k / n;
-          out.push_back({l.at + rho * from_bearing(b), k == 0 ? rho : 0.0, false, {}, leg});
+          const Point at = l.at + rho * from_bearing(b);
+          bool reach = k == 0;
+          if (k > 0 && !std::isnan(wind_from_rad))
+            reach = std::cos(bearing(at - out.back().at) - wind_from_rad) > std::cos(kUpwindChord);
+          out.push_back({at, reach ? rho : 0.0, false, {}, leg});
         }
         break;
       }

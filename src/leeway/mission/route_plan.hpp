@@ -5,6 +5,8 @@
 // scanning, the ends of rows across the wind, row after row. control/mission_follower steers
 // from one to the next; the referee judges the track against the mission itself, not this plan.
 
+#include <limits>
+#include <numbers>
 #include <vector>
 
 #include "leeway/mission/mission.hpp"
@@ -26,8 +28,13 @@ struct Target {
 };
 
 // The targets of a route (kRoute, kFleetRace, kUpwindBeat) sailed from `start`, rounding marks
-// `rounding_radius_m` off, in steps of at most 45 deg of the arc.
-std::vector<Target> plan_route(const Mission& mission, Point start, double rounding_radius_m);
+// `rounding_radius_m` off, in steps of at most 45 deg of the arc. In the wind from
+// `wind_from_rad` (when given), a point of the arc that lies upwind of the one before it (the
+// chord within kUpwindChord of the wind) must be reached too: a boat beating round the top of a
+// windward mark may otherwise tack across the mark's wrong side between two points it passes.
+inline constexpr double kUpwindChord = 60.0 * std::numbers::pi / 180.0;  // close hauled + shifts
+std::vector<Target> plan_route(const Mission& mission, Point start, double rounding_radius_m,
+                               double wind_from_rad = std::numeric_limits<double>::quiet_NaN());
 
 // The targets of an area scan in the wind from `wind_from_rad`: rows through the cells' centres
 // across the wind (scan_along_east), each crossing the whole area and `overrun_m` beyond it so
