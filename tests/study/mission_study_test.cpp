@@ -1,0 +1,78 @@
+// The missions benchmark (leeway mission) over its full matrix: what the issue asks of each task on
+// both boats, asserted as measured (docs/missions.md gives the table and what is not met).
+#include "leeway/study/missions.hpp"
+
+#include <algorithm>
+#include <map>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace leeway;
+
+std::vector<study::MissionRun> run(std::vector<std::string> tasks) {
+  study::MissionStudyOptions o;
+  o.tasks = std::move(tasks);
+  return study::run_mission_study(study::mission_cases(o), 0);
+}
+
+TEST(MissionStudy, FleetRaceAndBeatAreCompletedByBothBoatsFromEverySeedAtFiveAndEight) {
+  const auto runs = run({"fleet_race", "upwind_beat"});
+  ASSERT_EQ(runs.size(), 2u * 2 * 2 * 8);  // tasks x boats x winds x seeds
+  for (const auto& r : runs) {
+    const std::string id = r.c.task + " " + r.c.boat + " " + std::to_string(r.c.wind_mps) + " seed " + std::to_string(r.c.seed);
+    EXPECT_FALSE(r.failed) << id << ": " << r.failure;
+    EXPECT_TRUE(r.score.completed) << id << ": " << r.score.status;
+    EXPECT_GT(r.score.tacks, 2) << id << ": both go upwind";
+    // Paper 1's boat never lies more than 20 s inside the no-go zone; paper 2's, which has no
+    // steerage when it stops, can stall in a tack near the windward mark (docs/missions.md).
+    if (r.c.boat == "4dof") EXPECT_LE(r.score.longest_no_go_s, 20.0) << id;
+    if (r.c.task == "upwind_beat") EXPECT_GT(r.score.mean_vmg_mps, 0.5) << id;
+  }
+}
+
+TEST(MissionStudy, WrscStationKeepingIsCompletedInACurrentFromFourDirections) {
+  const auto runs = run({"wrsc_station_keeping"});
+  ASSERT_EQ(runs.size(), 2u * 4 * 8);  // boats x current directions x seeds
+  std::map<std::string, double> sum;
+  for (const auto& r : runs) {
+    const std::string id = r.c.boat + " toward " + std::to_string(r.c.current_toward_deg) + " seed " + std::to_string(r.c.seed);
+    EXPECT_TRUE(r.score.completed) << id << ": " << r.score.status;
+    EXPECT_LT(r.score.mean_distance_m, 15.0) << id;
+    sum[r.c.boat] += r.score.mean_distance_m / 32.0;
+  }
+  EXPECT_LT(sum["4dof"], 10.0);
+  EXPECT_LT(sum["3dof"], 6.0);
+}
+
+TEST(MissionStudy, TheKeeperReachesTheAreaFromEveryStart) {
+  const auto runs = run({study::kKeeperStarts});
+  ASSERT_EQ(runs.size(), 2u * 16);
+  for (const auto& r : runs) {
+    EXPECT_TRUE(r.settled) << r.c.boat << " start " << r.c.seed;
+    // Paper 2's boat never leaves the 15 m area once settled; paper 1's swings out of it in
+    // gusts, by a few metres (docs/missions.md).
+    EXPECT_LE(r.max_distance_settled_m, r.c.boat == "3dof" ? 15.0 : 20.0) << r.c.boat << " start " << r.c.seed;
+  }
+}
+
+TEST(MissionStudy, AreaScanningVisitsEveryCell) {
+  for (const auto& r : run({"area_scanning"})) EXPECT_TRUE(r.score.completed) << r.c.boat << " " << r.c.wind_mps << " seed " << r.c.seed << ": " << r.score.status;
+}
+
+TEST(MissionStudy, CasesAreSeededAndTheStartsLieWhereTheIssueSays) {
+  study::MissionStudyOptions o;
+  o.tasks = {study::kKeeperStarts};
+  const auto a = study::mission_cases(o), b = study::mission_cases(o);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].overrides, b[i].overrides);
+    const double d = std::hypot(a[i].start_north_m, a[i].start_east_m);
+    EXPECT_GE(d, 30.0);
+    EXPECT_LE(d, 120.0);
+  }
+}
+
+}  // namespace
