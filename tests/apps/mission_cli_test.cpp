@@ -1,7 +1,4 @@
 // leeway mission and a mission scenario under leeway run, as separate processes.
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -13,14 +10,10 @@
 
 namespace {
 
-using leeway::testing::quote;
 using leeway::testing::slurp;
 
 int leeway(const leeway::testing::TempDir& dir, const std::string& args) {
-  const std::string cmd = "cd " + quote(dir.path().string()) + " && " + quote(LEEWAY_BINARY) + " " + args +
-                          " >out.txt 2>err.txt";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + status;
+  return leeway::testing::run_leeway_in(dir.path(), args);
 }
 
 TEST(MissionCli, RunPrintsAndSummarisesTheScore) {

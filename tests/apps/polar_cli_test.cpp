@@ -18,10 +18,7 @@ using leeway::testing::quote;
 using leeway::testing::slurp;
 
 int leeway(const leeway::testing::TempDir& dir, const std::string& args) {
-  const std::string cmd = "cd " + quote(dir.path().string()) + " && " + quote(LEEWAY_BINARY) + " " + args +
-                          " >out.txt 2>err.txt";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + status;
+  return leeway::testing::run_leeway_in(dir.path(), args);
 }
 
 TEST(PolarCli, WritesTheRoutingTableTheJsonAndTheFigure) {
