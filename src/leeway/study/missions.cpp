@@ -212,7 +212,10 @@ void add_figures(report::FigureBatch& batch, const std::vector<MissionRun>& runs
     const sim::Scenario sc = io::load_scenario(keeper ? "wrsc_station_keeping" : r.c.task, o);
     const auto& params = sc.controller.get<control::MissionFollowerParams>();
     report::MissionFigure f;
-    f.title = fmt::format("{}, {} boat, U_m10 = {:g} m/s{}, seed {}", sc.name, r.c.boat, r.c.wind_mps,
+    const std::string what = keeper ? fmt::format("station keeper from start {} ({:.0f} m off)", r.c.seed,
+                                                  std::hypot(r.c.start_north_m, r.c.start_east_m))
+                                    : sc.name;
+    f.title = fmt::format("{}, {} boat, U_m10 = {:g} m/s{}, seed {}", what, r.c.boat, r.c.wind_mps,
                           r.c.current_mps > 0 ? fmt::format(", current {:g} m/s toward {:g} deg", r.c.current_mps,
                                                             r.c.current_toward_deg)
                                               : "",
