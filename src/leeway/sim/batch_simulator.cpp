@@ -72,7 +72,8 @@ std::unique_ptr<Simulator> BatchSimulator::make(const BatchBoat& b) const {
         }
       },
       sc.wind);
-  auto sim = make_simulator(sc);
+  // One model for the whole batch: N copies of its tables would leave the caches.
+  auto sim = sims_.empty() ? make_simulator(sc) : make_simulator(sc, *sims_.front());
   if (!b.initial_state.empty()) sim->reset(b.seed, b.initial_state);
   return sim;
 }

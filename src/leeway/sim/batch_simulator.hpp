@@ -8,7 +8,8 @@
 // Boat k is a Simulator of its own (sim/simulator.hpp) made from the scenario with boat k's seed,
 // wind and start: stepping it in the batch is bit for bit the same as stepping that simulator
 // alone. Boats step one after the other on the calling thread: the results do not depend on
-// how the batch is cut.
+// how the batch is cut. The boats share one boat model (parameters, foil and hull tables), which
+// is read-only: what each boat owns is its state, controller and environment.
 
 #include <array>
 #include <cstddef>

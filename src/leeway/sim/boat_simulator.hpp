@@ -48,6 +48,10 @@ class BoatSimulator final : public Simulator {
 
   // Throws InputError for run settings or a start the boat refuses.
   BoatSimulator(M model, const SimulatorSetup& setup, std::unique_ptr<control::ControllerBase> controller)
+      : BoatSimulator(std::make_shared<const M>(std::move(model)), setup, std::move(controller)) {}
+  // The same with a model that other simulators may share (a model is read-only once built).
+  BoatSimulator(std::shared_ptr<const M> model, const SimulatorSetup& setup,
+                std::unique_ptr<control::ControllerBase> controller)
       : model_(std::move(model)), setup_(setup) {
     validate(setup_.run);
     check_step_limit();
@@ -55,7 +59,7 @@ class BoatSimulator final : public Simulator {
     n_steps_ = std::lround(s.duration_s / s.dt_s);
     control_every_ = std::lround(s.control_dt_s / s.dt_s);
     build_environment(setup_.seed);
-    x0_ = initial_state(model_, setup_.initial, env_->current_n());
+    x0_ = initial_state(*model_, setup_.initial, env_->current_n());
     set_controller(std::move(controller));
     reset_to(x0_);
   }
@@ -65,7 +69,7 @@ class BoatSimulator final : public Simulator {
   // (reset with another seed throws std::logic_error).
   BoatSimulator(M model, env::Environment environment, const State& x0, const RunSettings& run,
                 std::unique_ptr<control::ControllerBase> controller)
-      : model_(std::move(model)), env_(std::move(environment)), given_environment_(true) {
+      : model_(std::make_shared<const M>(std::move(model))), env_(std::move(environment)), given_environment_(true) {
     setup_.run = run;
     validate(setup_.run);
     check_step_limit();
@@ -119,13 +123,13 @@ class BoatSimulator final : public Simulator {
       if constexpr (kObservesDeriv) {
         // Keep the derivative the observation computes: it is the next step's k1 when the
         // state, command, time and environment are still these (checked bit for bit there).
-        obs_ = observe(model_, time(), x_, command_, sample(), obs_deriv_);
+        obs_ = observe(*model_, time(), x_, command_, sample(), obs_deriv_);
         obs_deriv_x_ = x_;
         obs_deriv_command_ = command_;
         obs_deriv_t_ = time();
         obs_deriv_env_ = env_generation_;
       } else {
-        obs_ = observe(model_, time(), x_, command_, sample());
+        obs_ = observe(*model_, time(), x_, command_, sample());
       }
       obs_step_ = k_;
     }
@@ -135,9 +139,9 @@ class BoatSimulator final : public Simulator {
     state_buf_ = core::to_array(x_);
     return state_buf_;
   }
-  std::span<const boat::StateField> state_fields() const override { return detail::fields_of(model_); }
+  std::span<const boat::StateField> state_fields() const override { return detail::fields_of(*model_); }
   const boat::Command& command() const override { return command_; }
-  boat::ForceBreakdown forces() const override { return force_breakdown(model_, x_, command_, sample()); }
+  boat::ForceBreakdown forces() const override { return force_breakdown(*model_, x_, command_, sample()); }
   const RunSettings& settings() const override { return setup_.run; }
   std::uint64_t seed() const override { return setup_.seed; }
   const std::string& boat_kind() const override { return setup_.boat_kind; }
@@ -193,7 +197,8 @@ class BoatSimulator final : public Simulator {
     for (auto& o : observers_) o.last_step = -1;
   }
 
-  const M& model() const { return model_; }
+  const M& model() const { return *model_; }
+  const std::shared_ptr<const M>& shared_model() const { return model_; }
   const env::Environment& environment() const { return *env_; }
 
  private:
@@ -204,19 +209,19 @@ class BoatSimulator final : public Simulator {
   };
 
   double time_at(long k) const { return setup_.run.t0_s + static_cast<double>(k) * setup_.run.dt_s; }  // never t += dt
-  env::EnvSample sample() const { return env_->sample(time(), wind_height(model_, x_)); }
+  env::EnvSample sample() const { return env_->sample(time(), wind_height(*model_, x_)); }
 
   void build_environment(std::uint64_t seed) {
     if (given_environment_)
       throw std::logic_error("this simulator was given its environment: it cannot draw one for another seed");
     setup_.seed = seed;
-    env_.emplace(setup_.wind, setup_.current, setup_.run.t0_s + setup_.run.duration_s, wind_heights(model_), seed);
+    env_.emplace(setup_.wind, setup_.current, setup_.run.t0_s + setup_.run.duration_s, wind_heights(*model_), seed);
     ++env_generation_;
   }
 
   // Boats that know their fastest mode refuse a step RK4 cannot integrate stably.
   void check_step_limit() const {
-    if constexpr (requires { max_stable_step(model_); }) boat::check_step(max_stable_step(model_), setup_.run.dt_s);
+    if constexpr (requires { max_stable_step(*model_); }) boat::check_step(max_stable_step(*model_), setup_.run.dt_s);
   }
 
   void require_controller(const char* what) const {
@@ -243,7 +248,7 @@ class BoatSimulator final : public Simulator {
     start_checked_ = true;
     if (!core::all_finite(x_)) {
       fail(setup_.run.t0_s, "the initial state is not finite");
-    } else if (auto why = check(model_, x_); !why.empty()) {
+    } else if (auto why = check(*model_, x_); !why.empty()) {
       fail(setup_.run.t0_s, "initial state: " + why);
       keep_last();
     }
@@ -302,12 +307,12 @@ class BoatSimulator final : public Simulator {
 
   void integrate() {
     const double t = time(), dt = setup_.run.dt_s;
-    const auto rhs = [&](double ts, const State& s) { return deriv(model_, s, command_, *env_, ts); };
+    const auto rhs = [&](double ts, const State& s) { return deriv(*model_, s, command_, *env_, ts); };
     const State next = kObservesDeriv && reusable_k1() ? rk4_step_from(rhs, t, x_, dt, obs_deriv_) : rk4_step(rhs, t, x_, dt);
     if (!core::all_finite(next)) {
       fail(t + dt, "the state became NaN or infinite (numerical divergence; try a smaller dt_s)");
       keep_last();
-    } else if (auto why = check(model_, next); !why.empty()) {
+    } else if (auto why = check(*model_, next); !why.empty()) {
       fail(t + dt, why);
       keep_last();
     } else {
@@ -331,8 +336,8 @@ class BoatSimulator final : public Simulator {
           std::memcmp(&obs_deriv_x_, &x_, sizeof x_) != 0)
         return false;
       if (std::memcmp(&obs_deriv_command_, &command_, sizeof command_) == 0) return true;
-      if constexpr (requires(State& d) { rederive_for_command(model_, x_, command_, command_, d); }) {
-        if (rederive_for_command(model_, x_, obs_deriv_command_, command_, obs_deriv_)) {
+      if constexpr (requires(State& d) { rederive_for_command(*model_, x_, command_, command_, d); }) {
+        if (rederive_for_command(*model_, x_, obs_deriv_command_, command_, obs_deriv_)) {
           obs_deriv_command_ = command_;
           return true;
         }
@@ -343,12 +348,14 @@ class BoatSimulator final : public Simulator {
 
   // The last sound state, shown to every observer that has not seen it, with the command in force.
   void keep_last() {
-    obs_ = observe(model_, time(), x_, command_, sample());
+    obs_ = observe(*model_, time(), x_, command_, sample());
     obs_step_ = k_;
     notify_observers(true, true);
   }
 
-  M model_;
+  // Shared by the boats of a batch (sim/batch_simulator.hpp): one copy of the parameters and
+  // tables in the caches for N boats.
+  std::shared_ptr<const M> model_;
   SimulatorSetup setup_;
   std::optional<env::Environment> env_;
   bool given_environment_ = false;

@@ -35,7 +35,8 @@ const ControllerEntry* Registry::controller(const std::string& name) const { ret
 std::vector<std::string> Registry::boat_names() const { return names(boats_); }
 std::vector<std::string> Registry::controller_names() const { return names(controllers_); }
 
-std::unique_ptr<Simulator> make_simulator(const Scenario& sc) {
+namespace {
+std::unique_ptr<Simulator> make(const Scenario& sc, const Simulator* model_of) {
   const BoatEntry* boat = registry().boat(sc.boat.kind);
   if (!boat) throw core::InputError("boat.model = \"" + sc.boat.kind + "\" is not a registered boat");
   std::unique_ptr<control::ControllerBase> controller;
@@ -47,7 +48,11 @@ std::unique_ptr<Simulator> make_simulator(const Scenario& sc) {
     controller = c->make(sc.controller);
     if (sc.mission.task != mission::Task::kNone) controller->set_mission(sc.mission);
   }
-  return boat->make(sc, std::move(controller));
+  return boat->make(sc, std::move(controller), model_of);
 }
+}  // namespace
+
+std::unique_ptr<Simulator> make_simulator(const Scenario& sc) { return make(sc, nullptr); }
+std::unique_ptr<Simulator> make_simulator(const Scenario& sc, const Simulator& model_of) { return make(sc, &model_of); }
 
 }  // namespace leeway::sim

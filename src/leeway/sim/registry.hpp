@@ -11,6 +11,7 @@
 #include <any>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,11 @@ struct BoatEntry {
   std::vector<boat::ParamInfo> parameters;  // its numeric [boat] keys, for listings
   // The [boat] section, its preset merged in, to the boat's Params (in a std::any).
   std::function<std::any(core::ParamReader&)> read;
-  // The simulator for a scenario whose boat is this one, with `controller` (may be null).
-  std::function<std::unique_ptr<Simulator>(const Scenario&, std::unique_ptr<control::ControllerBase>)> make;
+  // The simulator for a scenario whose boat is this one, with `controller` (may be null), and
+  // the model of `model_of` when given (see make_simulator).
+  std::function<std::unique_ptr<Simulator>(const Scenario&, std::unique_ptr<control::ControllerBase>,
+                                           const Simulator* model_of)>
+      make;
 };
 
 struct ControllerEntry {
@@ -78,8 +82,16 @@ BoatEntry boat_entry(std::string name, std::string default_preset, std::string d
   e.description = std::move(description);
   e.parameters = std::move(parameters);
   e.read = [read = std::move(read)](core::ParamReader& r) { return std::any(read(r)); };
-  e.make = [name](const Scenario& sc, std::unique_ptr<control::ControllerBase> controller) -> std::unique_ptr<Simulator> {
-    M model(sc.boat.get<typename M::Params>());
+  e.make = [name](const Scenario& sc, std::unique_ptr<control::ControllerBase> controller,
+                  const Simulator* model_of) -> std::unique_ptr<Simulator> {
+    std::shared_ptr<const M> model;
+    if (model_of) {
+      const auto* other = dynamic_cast<const BoatSimulator<M>*>(model_of);
+      if (!other) throw std::invalid_argument("make_simulator: the simulator to share a model with is not a " + name);
+      model = other->shared_model();
+    } else {
+      model = std::make_shared<const M>(sc.boat.get<typename M::Params>());
+    }
     const SimulatorSetup setup{sc.wind, sc.current, sc.initial, sc.run, sc.seed, name};
     return std::make_unique<BoatSimulator<M>>(std::move(model), setup, std::move(controller));
   };

@@ -113,5 +113,10 @@ class Simulator {
 // The simulator for a loaded scenario: its boat and controller as registered
 // (sim/registry.hpp). Throws InputError for parameters the boat or controller refuses.
 std::unique_ptr<Simulator> make_simulator(const Scenario& scenario);
+// The same with the boat's model (parameters, foil and hull tables: read-only once built) of
+// `model_of`, a simulator made by make_simulator from a scenario with the same [boat] section:
+// the boats of a batch then keep one copy of it in the caches. Throws std::invalid_argument when
+// `model_of` sails another boat model.
+std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const Simulator& model_of);
 
 }  // namespace leeway::sim
