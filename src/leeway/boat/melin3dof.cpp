@@ -181,7 +181,9 @@ Observation observe(const Model& m, double t, const State& s, const Command& c,
 }
 
 std::string check(const Model&, const State& s) {
-  // Faster than any sailing boat: the integration has diverged.
+  // Faster than any sailing boat: the integration has diverged. Below 70 m/s in both components
+  // the speed is below 99 m/s: no hypot (the same verdicts, the check runs every step).
+  if (std::abs(s.v) < 70.0 && std::abs(s.u) < 70.0) return {};
   if (std::hypot(s.v, s.u) > 100.0)
     return fmt::format("the state diverged (speed {:.3g} m/s): try a smaller run.dt_s", std::hypot(s.v, s.u));
   return {};

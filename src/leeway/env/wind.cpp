@@ -23,6 +23,11 @@ Wind::Wind(const WindParams& params, double duration_s, std::vector<double> heig
     log_factor_ = p->U_m10 * 2.5 * std::sqrt(kSurfaceDragCoefficient);
     log_roughness_ = std::log(roughness_length());
     toward_ = core::polar_toward(1.0, p->from_rad + core::kPi);
+    if (heights_m.size() == 1) {
+      fixed_height_ = true;
+      fixed_height_bits_ = std::bit_cast<std::uint64_t>(heights_m.front());
+      fixed_height_mean_ = mean_at(heights_m.front());
+    }
     if (p->gusts) {
       core::Rng rng = core::make_rng(seed, kGustStream);
       gusts_ = GustField({p->U_m10, p->gust_f_max_hz, p->gust_frequencies, grid_dt_s, duration_s,
@@ -51,11 +56,17 @@ double Wind::gust(double t_s, double height_m) const {
   return gusts_.empty() ? 0.0 : gusts_(t_s, height_m);
 }
 
+double Wind::mean_at(double height_m) const {
+  // eq 40 as mean_wind_speed() computes it, with its constants taken out of the loop
+  const double log_h = height_m > 0.0 ? std::log(height_m) : log_roughness_;
+  return log_h > log_roughness_ ? log_factor_ * (log_h - log_roughness_) : 0.0;
+}
+
 core::Vec2 Wind::at(double t_s, double height_m) const {
   if (const auto* p = std::get_if<NorsokWindParams>(&params_)) {
-    // eq 40 as mean_wind_speed() computes it, with its constants taken out of the loop
-    const double log_h = height_m > 0.0 ? std::log(height_m) : log_roughness_;
-    const double mean = log_h > log_roughness_ ? log_factor_ * (log_h - log_roughness_) : 0.0;
+    const double mean = fixed_height_ && std::bit_cast<std::uint64_t>(height_m) == fixed_height_bits_
+                            ? fixed_height_mean_
+                            : mean_at(height_m);
     const double speed = mean + gust(t_s, height_m);  // eq 41
     if (flux_.empty()) return speed * toward_;  // eq 42, steady direction
     // Eqs 42-43. RK4's k2 and k3 ask at the same time, and so do a step's k4 and the next

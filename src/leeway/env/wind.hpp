@@ -57,6 +57,12 @@ class Wind {
   WindParams params_;
   double log_factor_ = 0.0;     // U_m10 (5/2) sqrt(k) of eq 40 (m/s)
   double log_roughness_ = 0.0;  // ln z0
+  // A boat that takes its wind at one height (paper 2's) asks for it there at every stage: the
+  // mean speed there is computed once (by mean_at, so the same bits) instead of a log a sample.
+  double mean_at(double height_m) const;
+  std::uint64_t fixed_height_bits_ = 0;
+  bool fixed_height_ = false;
+  double fixed_height_mean_ = 0.0;
   core::Vec2 toward_{1.0, 0.0};  // unit vector of the mean direction the wind blows toward
   GustField gusts_;
   DirectionFlux flux_;
