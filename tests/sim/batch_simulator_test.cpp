@@ -15,7 +15,9 @@
 #include <gtest/gtest.h>
 
 #include "leeway/core/error.hpp"
+#include "leeway/boat/wille4dof.hpp"
 #include "leeway/io/scenario_loader.hpp"
+#include "leeway/sim/boat_simulator.hpp"
 
 namespace leeway::sim {
 namespace {
@@ -159,6 +161,23 @@ TEST(BatchSimulator, ResettingOneBoatLeavesTheOthers) {
   EXPECT_EQ(after[1], before[1]);
   EXPECT_GT(before[1], 0.0);
   EXPECT_EQ(batch.setup(0).seed, 99u);
+}
+
+// One read-only model for the whole batch (what keeps N boats' tables in the caches), also for
+// a boat made anew by reset(k, boat); a model of another boat type is refused.
+TEST(BatchSimulator, BoatsShareOneModel) {
+  using M = boat::wille4dof::Model;
+  const Scenario sc = io::load_scenario("course_control", {"run.duration_s=2"});
+  BatchSimulator batch(sc, std::vector<BatchBoat>(3));
+  BatchBoat other;
+  other.wind_speed_mps = 7.0;
+  batch.reset(2, other);
+  const auto& first = dynamic_cast<const BoatSimulator<M>&>(batch.boat(0)).shared_model();
+  for (std::size_t k = 1; k < 3; ++k)
+    EXPECT_EQ(dynamic_cast<const BoatSimulator<M>&>(batch.boat(k)).shared_model(), first) << k;
+  const auto alone = make_simulator(sc);
+  EXPECT_NE(dynamic_cast<const BoatSimulator<M>&>(*alone).shared_model(), first);
+  EXPECT_THROW(make_simulator(io::load_scenario("position_keeping"), batch.boat(0)), std::invalid_argument);
 }
 
 }  // namespace
