@@ -187,6 +187,21 @@ TEST(LineFollowerRun, RecoversFromFailedTacksOnThe4DofBoat) {
   EXPECT_LT(measured(c).reached_s, 0.0);
 }
 
+// The same on the 3-DOF boat, whose sail is on a sheet (it cannot be backed) and whose rudder
+// force goes with the speed squared: at rest head to wind the slack sheet lets the sail lie
+// along the wind and neither sail nor rudder turns the bow. The recovery sheets in to draw, and
+// no stretch in irons after the start passes 20 s (the limit); with the sheet eased to
+// the beam reach's length in irons (the old recovery) the boat lay head to wind much longer.
+TEST(LineFollowerRun, RecoversFromAStallOnThe3DofBoat) {
+  Case c{Boat::k3Dof, Leg::kBeat, 5.0};
+  c.from_rest_head_to_wind = true;
+  const Track t = measured(c);
+  EXPECT_GT(t.reached_s, 0.0) << describe(c, t);
+  EXPECT_LE(t.longest_in_irons_s, 20.0) << describe(c, t);
+  c.controller_extra = "in_irons_timeout_s = 600.0\n";
+  EXPECT_GT(measured(c).longest_in_irons_s, 20.0);
+}
+
 TEST(LineFollowerRun, RunsDownwindOnThe4DofBoatInGusts) {
   for (double u : {5.0, 8.0}) {
     const Case c{Boat::k4Dof, Leg::kRun, u};
