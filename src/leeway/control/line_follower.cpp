@@ -215,11 +215,11 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
   if (gybing) sheet = std::min(sheet, p_.gybe_sheet_rad);
   double sail;
   if (p_.sail_actuator == SailActuator::kSheet) {
-    // In irons a sheet eased to the beam reach's length lets the sail lie along the wind, slack:
-    // no drive, and the rudder (whose force goes with the speed) has nothing to turn with. Sheeted
-    // to half the apparent wind's angle off the bow the sail draws (the most drive for that angle)
-    // and the boat gathers way to bear away.
-    if (in_irons) sheet = std::abs(awa) / 2.0;
+    // Tacking or in irons, a sheet eased to the new course's length lets the sail lie along the
+    // wind, slack: no drive, the boat stops, and the rudder (whose force goes with the speed) has
+    // nothing to turn with. Held to half the apparent wind's angle off the bow the sail draws
+    // (the most drive for that angle) and the boat keeps or gathers way.
+    if (in_irons || m_.manoeuvre == Manoeuvre::kTack) sheet = std::min(sheet, std::abs(awa) / 2.0);
     sail = leeward * sheet;  // the plant takes |sheet| and lets the wind choose the side
   } else {
     // A boom servo: the sheet's length as a boom angle on the boom's side, never wider than the
