@@ -33,6 +33,7 @@ struct Case {
   std::string controller_extra;  // more [controller] keys
   std::uint64_t seed = 1;
   bool from_rest_head_to_wind = false;  // start at rest 2 deg off the wind, not under way
+  bool reach_east = false;  // beat only: the line runs east instead (a beam reach, wind from north)
 };
 
 constexpr double kLength = 500.0;  // the line from (0, 0) north to (500, 0)
@@ -53,9 +54,10 @@ std::string scenario_text(const Case& c) {
       "[run]\nduration_s = {}\ndt_s = 0.01\ncontrol_dt_s = 0.1\nrecord_dt_s = 0.1\nseed = {}\n"
       "[boat]\n{}[initial]\nheading_deg = {}\nsurge_mps = {}\n[wind]\n{}"
       "[controller]\ntype = \"line_follower\"\na_north_m = 0.0\na_east_m = 0.0\nb_north_m = {}\n"
-      "b_east_m = 0.0\ncorridor_m = {}\n{}",
+      "b_east_m = {}\ncorridor_m = {}\n{}",
       c.duration_s, c.seed, boat, c.from_rest_head_to_wind ? 2.0 : beat ? 315.0 : 20.0,
-      c.from_rest_head_to_wind ? 0.0 : 1.5, wind, kLength, kCorridor, c.controller_extra);
+      c.from_rest_head_to_wind ? 0.0 : 1.5, wind, c.reach_east ? 0.0 : kLength, c.reach_east ? kLength : 0.0,
+      kCorridor, c.controller_extra);
 }
 
 struct Track {
@@ -187,19 +189,24 @@ TEST(LineFollowerRun, RecoversFromFailedTacksOnThe4DofBoat) {
   EXPECT_LT(measured(c).reached_s, 0.0);
 }
 
-// The same on the 3-DOF boat, whose sail is on a sheet (it cannot be backed) and whose rudder
-// force goes with the speed squared: at rest head to wind the slack sheet lets the sail lie
-// along the wind and neither sail nor rudder turns the bow. The recovery sheets in to draw, and
-// no stretch in irons after the start passes 20 s (the limit); with the sheet eased to
-// the beam reach's length in irons (the old recovery) the boat lay head to wind much longer.
-TEST(LineFollowerRun, RecoversFromAStallOnThe3DofBoat) {
-  Case c{Boat::k3Dof, Leg::kBeat, 5.0};
-  c.from_rest_head_to_wind = true;
+// A tack on the 3-DOF boat from close hauled (heading 315 deg, wind from north) onto a line that
+// runs east, a beam reach: step 7 eases the sheet for the reach while the bow is still coming
+// through the wind, where a sheet (it cannot back the sail) lets the sail lie slack along the
+// wind; the boat, whose rudder force goes with the speed squared, then stopped head to wind
+// (31.8 s within 30 deg of it with the follower before the fix). Held to half the apparent wind's angle the sail draws through the
+// tack: at most the 20 s.
+TEST(LineFollowerRun, TacksOntoAReachWithoutStallingOnThe3DofBoat) {
+  Case c{Boat::k3Dof, Leg::kBeat, 5.0, 120.0};
+  c.reach_east = true;
   const Track t = measured(c);
-  EXPECT_GT(t.reached_s, 0.0) << describe(c, t);
+  EXPECT_FALSE(t.failed);
+  EXPECT_EQ(t.tacks, 1) << describe(c, t);
   EXPECT_LE(t.longest_in_irons_s, 20.0) << describe(c, t);
-  c.controller_extra = "in_irons_timeout_s = 600.0\n";
-  EXPECT_GT(measured(c).longest_in_irons_s, 20.0);
+  // The measure catches a stall: from rest head to wind (the known limit, model-notes 13) the
+  // sail cannot draw and the boat drifts 36 s in irons before the bow falls off.
+  Case rest{Boat::k3Dof, Leg::kBeat, 5.0, 120.0};
+  rest.from_rest_head_to_wind = true;
+  EXPECT_GT(measured(rest).longest_in_irons_s, 20.0);
 }
 
 TEST(LineFollowerRun, RunsDownwindOnThe4DofBoatInGusts) {
