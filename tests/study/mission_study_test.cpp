@@ -26,9 +26,7 @@ TEST(MissionStudy, FleetRaceAndBeatAreCompletedByBothBoatsFromEverySeedAtFiveAnd
     EXPECT_FALSE(r.failed) << id << ": " << r.failure;
     EXPECT_TRUE(r.score.completed) << id << ": " << r.score.status;
     EXPECT_GT(r.score.tacks, 2) << id << ": both go upwind";
-    // Paper 1's boat never lies more than 20 s inside the no-go zone; paper 2's, which has no
-    // steerage when it stops, can stall in a tack near the windward mark (docs/missions.md).
-    if (r.c.boat == "4dof") EXPECT_LE(r.score.longest_no_go_s, 20.0) << id;
+    EXPECT_LE(r.score.longest_no_go_s, 20.0) << id << ": no stretch over 20 s in the no-go zone";
     if (r.c.task == "upwind_beat") EXPECT_GT(r.score.mean_vmg_mps, 0.5) << id;
   }
 }
