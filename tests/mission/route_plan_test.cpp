@@ -133,10 +133,9 @@ TEST(RoutePlan, AScanCoversEveryCell) {
     EXPECT_TRUE(sail(m, plan, {-20, -20}).completed);
     // The upwind row first, from its end nearer the start (south-west of the area).
     const Point first = plan.front().at;
-    if (from_deg == 0.0) EXPECT_NEAR(first.north_m, 70.0, 1e-9);  // the northmost row's centre
-    if (from_deg == 180.0) EXPECT_NEAR(first.north_m, 10.0, 1e-9);
-    if (from_deg == 90.0) EXPECT_NEAR(first.east_m, 110.0, 1e-9);
-    if (from_deg == 270.0) EXPECT_NEAR(first.east_m, 10.0, 1e-9);
+    // The northmost row's centre is 70 m north, the southmost 10 m; the eastmost column 110 m east.
+    const double want = from_deg == 0.0 ? 70.0 : from_deg == 180.0 ? 10.0 : from_deg == 90.0 ? 110.0 : 10.0;
+    EXPECT_NEAR(along_east ? first.north_m : first.east_m, want, 1e-9) << from_deg;
     EXPECT_LT(along_east ? first.east_m : first.north_m, 0.0) << "begun from the end nearer the start";
     // Every step to the next row is downwind.
     for (std::size_t k = 2; k < plan.size(); k += 2) {

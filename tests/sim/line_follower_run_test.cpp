@@ -30,7 +30,7 @@ struct Case {
   Leg leg = Leg::kBeat;
   double wind_mps = 5.0;         // U_m10 (4-DOF, NORSOK gusts) or the steady speed (3-DOF)
   double duration_s = 900.0;
-  std::string controller_extra;  // more [controller] keys
+  std::string controller_extra = {};  // more [controller] keys
   std::uint64_t seed = 1;
   bool from_rest_head_to_wind = false;  // start at rest 2 deg off the wind, not under way
   bool reach_east = false;  // beat only: the line runs east instead (a beam reach, wind from north)

@@ -27,7 +27,9 @@ TEST(MissionStudy, FleetRaceAndBeatAreCompletedByBothBoatsFromEverySeedAtFiveAnd
     EXPECT_TRUE(r.score.completed) << id << ": " << r.score.status;
     EXPECT_GT(r.score.tacks, 2) << id << ": both go upwind";
     EXPECT_LE(r.score.longest_no_go_s, 20.0) << id << ": no stretch over 20 s in the no-go zone";
-    if (r.c.task == "upwind_beat") EXPECT_GT(r.score.mean_vmg_mps, 0.5) << id;
+    if (r.c.task == "upwind_beat") {
+      EXPECT_GT(r.score.mean_vmg_mps, 0.5) << id;
+    }
   }
 }
 
