@@ -298,7 +298,8 @@ std::string mission_figure_script(const std::string& png_path, const MissionFigu
        {x0 + box_w / 2, y0 + box_w / 2}, {x1 - box_w / 2, y0 + box_w / 2}}};
   std::size_t best = 0, best_count = std::numeric_limits<std::size_t>::max();
   for (std::size_t k = 0; k < corners.size(); ++k) {
-    const auto [ce, cn] = corners[k];
+    // Plain copies, not a structured binding: a lambda may not capture one before clang 16.
+    const double ce = corners[k].first, cn = corners[k].second;
     const auto count = static_cast<std::size_t>(std::count_if(crowd.begin(), crowd.end(), [&](const Point& p) {
       return std::abs(p.east_m - ce) < box_w / 2 && std::abs(p.north_m - cn) < box_w / 2;
     }));
