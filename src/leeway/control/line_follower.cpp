@@ -256,14 +256,7 @@ LineFollowerParams read_line_follower_params(core::ParamReader& r, const core::A
   c.yaw_damping_s = r.number("yaw_damping_s", 0, 100, "s", 0.0);
   c.sail_max_rad = r.degrees("sail_max_deg", 1, 180, core::rad2deg(sail_max));
   const bool sheeted = m3 != nullptr;
-  c.sail_actuator = r.string("sail_actuator", {"sheet", "boom"}, sheeted ? "sheet" : "boom") == "sheet"
-                        ? SailActuator::kSheet
-                        : SailActuator::kBoom;
-  if (!sheeted && c.sail_actuator == SailActuator::kSheet)
-    throw core::InputError(fmt::format(
-        "{}: controller.sail_actuator = \"sheet\" is not allowed for boat.model = \"{}\": "
-        "its boom is set by a servo (give \"boom\")",
-        r.where("sail_actuator"), plant.kind));
+  c.sail_actuator = read_sail_actuator(r, plant);
   c.gybe_sheet_rad = r.degrees("gybe_sheet_deg", 0, 90, 10.0);
   c.gybe_sheet_wait_s = r.number("gybe_sheet_wait_s", 0, 60, "s", 3.0);
   c.gybe_timeout_s = r.number("gybe_timeout_s", 0.1, 600, "s", 30.0);

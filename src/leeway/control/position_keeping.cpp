@@ -121,15 +121,7 @@ PositionKeepingParams read_position_keeping_params(core::ParamReader& r, const c
   // sends eq 20's angle itself as the sheet (the held sheet of docs/model-notes.md, kept for
   // comparison); a boat without a sheet has none to pay out.
   const auto* m3 = plant.get_if<boat::melin3dof::Params>();
-  const bool sheeted = m3 != nullptr;
-  c.sail_actuator = r.string("sail_actuator", {"sheet", "boom"}, sheeted ? "sheet" : "boom") == "sheet"
-                        ? SailActuator::kSheet
-                        : SailActuator::kBoom;
-  if (!sheeted && c.sail_actuator == SailActuator::kSheet)
-    throw core::InputError(fmt::format(
-        "{}: controller.sail_actuator = \"sheet\" is not allowed for boat.model = \"{}\": "
-        "its boom is set by a servo (give \"boom\")",
-        r.where("sail_actuator"), plant.kind));
+  c.sail_actuator = read_sail_actuator(r, plant);
   c.rudder.rudder_max_rad = r.degrees("rudder_max_deg", 1, 90, 45.0);
   c.rudder.eps_theta_rad = r.degrees("eps_theta_deg", 0, 90, 22.5);
   c.sail.k_s = r.number("k_s", 0, 1e3, "rad s/m", 5.0);

@@ -23,6 +23,9 @@ inline double cross_chart(Point p, Point q) { return p.east_m * q.north_m - p.no
 // p turned 90 deg clockwise on the chart (to the right of a boat heading along p).
 inline Point right_of(Point p) { return {-p.east_m, p.north_m}; }
 
+// The point a leg is sailed toward: a line's middle, else the leg's point.
+inline Point leg_point(const Leg& l) { return l.kind == Leg::Kind::kLine ? 0.5 * (l.line.a + l.line.b) : l.at; }
+
 // p scaled to unit length; (1, 0) (north) for a zero vector.
 Point unit(Point p);
 

@@ -61,11 +61,6 @@ Referee::Referee(const Mission& mission) : m_(mission) {
     s_.cells_visited.assign(static_cast<std::size_t>(m_.area.rows) * static_cast<std::size_t>(m_.area.columns), false);
 }
 
-Point Referee::leg_point(std::size_t i) const {
-  const Leg& l = m_.legs[i];
-  return l.kind == Leg::Kind::kLine ? 0.5 * (l.line.a + l.line.b) : l.at;
-}
-
 Point Referee::rounding_direction(std::size_t i) const {
   // The string rule, checked at one half-line from the mark: the boat passes abeam of the mark on
   // the side that keeps it to port (or starboard) on the way in and on the way out, and goes
@@ -74,7 +69,7 @@ Point Referee::rounding_direction(std::size_t i) const {
   // round counter-clockwise, the way round a mark kept to port.
   const Leg& l = m_.legs[i];
   const double in = bearing(l.at - leg_from_);
-  const double out = i + 1 < m_.legs.size() ? bearing(leg_point(i + 1) - l.at) : in + kPi;
+  const double out = i + 1 < m_.legs.size() ? bearing(leg_point(m_.legs[i + 1]) - l.at) : in + kPi;
   const bool port = l.side == Side::kPort;
   const double b_in = in + (port ? kPi / 2 : -kPi / 2);
   const double b_out = out + (port ? kPi / 2 : -kPi / 2);
@@ -83,7 +78,7 @@ Point Referee::rounding_direction(std::size_t i) const {
   // (the taut string from the way in to the way out already leaves it on its side), abeam of
   // the straight line between them.
   if (sweep > kPassingSweep) {
-    const Point next = i + 1 < m_.legs.size() ? leg_point(i + 1) : l.at;
+    const Point next = i + 1 < m_.legs.size() ? leg_point(m_.legs[i + 1]) : l.at;
     const double across = bearing(next - leg_from_) + (port ? kPi / 2 : -kPi / 2);
     return {std::cos(across), std::sin(across)};
   }
@@ -98,7 +93,7 @@ void Referee::add(const boat::Observation& obs) {
     leg_from_ = p;
     p_prev_ = p;
     t_prev_ = obs.t_s;
-    if (m_.task == Task::kUpwindBeat && !m_.legs.empty()) d0_ = distance(p, leg_point(0));
+    if (m_.task == Task::kUpwindBeat && !m_.legs.empty()) d0_ = distance(p, leg_point(m_.legs[0]));
     if (is_route(m_.task) && (m_.legs.empty() || m_.legs[0].kind != Leg::Kind::kLine)) s_.start_s = obs.t_s;
   }
   if (is_route(m_.task)) add_leg_progress(obs, p);
@@ -137,7 +132,7 @@ void Referee::add_leg_progress(const boat::Observation& obs, Point p) {
       const double f = crossing_fraction(p_prev_, p, leg.line);
       if (f < 0.0) break;
       // The side the route goes on to: the next leg's, else away from where this one began.
-      const double want = i + 1 < m_.legs.size() ? signed_distance(leg.line, leg_point(i + 1))
+      const double want = i + 1 < m_.legs.size() ? signed_distance(leg.line, leg_point(m_.legs[i + 1]))
                                                  : -signed_distance(leg.line, leg_from_);
       const double now = signed_distance(leg.line, p);
       if (now != 0.0 && (now > 0.0) == (want > 0.0)) done_at = f;
@@ -149,7 +144,7 @@ void Referee::add_leg_progress(const boat::Observation& obs, Point p) {
   s_.leg_times_s.push_back(t);
   if (i == 0 && leg.kind == Leg::Kind::kLine) s_.start_s = t;
   ++s_.legs_done;
-  leg_from_ = leg_point(i);
+  leg_from_ = leg_point(leg);
   winding_ = 0;
   if (static_cast<std::size_t>(s_.legs_done) == m_.legs.size()) {
     s_.elapsed_s = t - s_.start_s;

@@ -60,8 +60,7 @@ class Referee {
   void add_station(const boat::Observation& obs, Point p);
   void add_area(Point p);
   void add_manoeuvres(const boat::Observation& obs, Point p);
-  // The point a route leg is sailed toward (a line's middle), and the outward half-line of a mark.
-  Point leg_point(std::size_t i) const;
+  // The outward half-line of the mark of leg i.
   Point rounding_direction(std::size_t i) const;
 
   Mission m_;

@@ -11,8 +11,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-Point leg_point(const Leg& l) { return l.kind == Leg::Kind::kLine ? 0.5 * (l.line.a + l.line.b) : l.at; }
-
 Point from_bearing(double b) { return {std::cos(b), std::sin(b)}; }
 
 }  // namespace
