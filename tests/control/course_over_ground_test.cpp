@@ -238,6 +238,28 @@ TEST(CourseOverGround, HoldsTheGroundTrackInACrossCurrent) {
   }
 }
 
+// Where course 0 is fetchable with the heading it needs (the drift stemmed) clear of the wind
+// guard: a close reach (the wind from 290 deg, 70 deg off), the beam (270), a broad reach (240)
+// and nearly a run (200, 160 deg off), with 0.5 m/s straight across to either side: ground track
+// within 0.5 deg over 100-200 s (measured: within 0.10 deg) and every 20 s stretch within 1 deg
+// (measured: 0.51 deg at most, on the close reach set to leeward; 0.13-0.34 deg elsewhere).
+// Paper 1's mode in the same runs is set off by 7-15 deg.
+TEST(CourseOverGround, HoldsTheGroundTrackOnEveryFetchablePointOfSail) {
+  for (double from : {290.0, 270.0, 240.0, 200.0}) {
+    for (double toward : {90.0, 270.0}) {
+      const std::string wind = "wind.from_deg=" + text(from);
+      const auto& g = ground_track("over_ground", 0.5, toward, wind);
+      record("over_ground_from_" + text(from) + "_toward_" + text(toward), g);
+      ASSERT_FALSE(g.failed) << from << ' ' << toward;
+      EXPECT_LT(std::abs(g.error_deg), 0.5) << from << ' ' << toward;
+      EXPECT_LT(g.worst_window_deg, 1.0) << from << ' ' << toward;
+      const auto& paper = ground_track("course", 0.5, toward, wind);
+      ASSERT_FALSE(paper.failed) << from << ' ' << toward;
+      EXPECT_GT(std::abs(paper.error_deg), 5.0) << from << ' ' << toward;
+    }
+  }
+}
+
 // No oscillation: the heading over the settled window varies as the gusts make it (measured
 // 0.60 deg at k_i = 0.2 /s, 0.17 deg for paper 1's mode). The case that must fail: ten times the
 // integral gain, 2 /s, meets the heading loop and swings the heading with an 8 s period (2.8 deg).
