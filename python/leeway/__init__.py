@@ -21,6 +21,7 @@ from ._leeway import (
     Command,
     NativeScenario,
     Observation,
+    Referee,
     Simulator,
     Snapshot,
     boat_models,
@@ -35,6 +36,6 @@ __version__ = _leeway.__version__
 
 __all__ = [
     "BatchSimulator", "Command", "InputError", "NativeScenario", "OBSERVATION_FIELDS", "Observation",
-    "Scenario", "Simulator", "Snapshot", "SweepResult", "TRAJECTORY_COLUMNS", "Trajectory",
+    "Referee", "Scenario", "Simulator", "Snapshot", "SweepResult", "TRAJECTORY_COLUMNS", "Trajectory",
     "boat_models", "builtin_scenarios", "controllers", "load_scenario", "parse_scenario", "sweep",
 ]

@@ -92,6 +92,14 @@ class Simulator:
     record_dt_s: float
     scenario: NativeScenario
 
+class Referee:
+    def __init__(self, scenario: ScenarioLike, overrides: Overrides = None) -> None: ...
+    def add(self, observation: Observation) -> None: ...
+    def score(self) -> dict[str, Any]: ...  # summary.json's "mission" block
+    def describe(self) -> str: ...
+    done: bool
+    mission: dict[str, Any]  # task, legs, acceptance_radius_m, station, area, no_go_deg, ...
+
 class BatchSimulator:
     def __init__(self, scenario: ScenarioLike, overrides: Overrides = None, n: Optional[int] = None,
                  seeds: Optional[Sequence[int]] = None, initial_states: Optional[npt.ArrayLike] = None,

@@ -32,7 +32,9 @@
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
 #include "leeway/io/scenario_loader.hpp"
+#include "leeway/io/summary_json.hpp"
 #include "leeway/io/trajectory_csv.hpp"
+#include "leeway/mission/referee.hpp"
 #include "leeway/sim/batch_simulator.hpp"
 #include "leeway/sim/recorder.hpp"
 #include "leeway/sim/registry.hpp"
@@ -245,6 +247,101 @@ sim::Scenario scenario_of(const py::object& s, const py::object& overrides) {
     return io::load_scenario(py::str(native).cast<std::string>(), to_overrides(overrides));
   throw py::type_error("scenario: give a built-in name, a file path or a leeway.Scenario");
 }
+
+// --- Missions --------------------------------------------------------------------------------
+
+py::dict point_dict(const mission::Point& p) {
+  py::dict d;
+  d["north_m"] = p.north_m;
+  d["east_m"] = p.east_m;
+  return d;
+}
+
+// The mission as the loader made it (north/east in m, latitudes and longitudes converted), so a
+// Python controller can sail it.
+py::dict mission_dict(const mission::Mission& m) {
+  py::dict d;
+  d["task"] = mission::to_string(m.task);
+  py::list legs;
+  for (const auto& leg : m.legs) {
+    py::dict l;
+    switch (leg.kind) {
+      case mission::Leg::Kind::kWaypoint:
+        l["kind"] = "waypoint";
+        l["at"] = point_dict(leg.at);
+        break;
+      case mission::Leg::Kind::kMark:
+        l["kind"] = "mark";
+        l["at"] = point_dict(leg.at);
+        l["side"] = leg.side == mission::Side::kPort ? "port" : "starboard";
+        break;
+      case mission::Leg::Kind::kLine:
+        l["kind"] = "line";
+        l["a"] = point_dict(leg.line.a);
+        l["b"] = point_dict(leg.line.b);
+        break;
+    }
+    legs.append(l);
+  }
+  d["legs"] = legs;
+  d["acceptance_radius_m"] = m.acceptance_radius_m;
+  if (m.task == mission::Task::kStationKeeping) {
+    py::dict st;
+    st["anchor"] = point_dict(m.station.anchor);
+    st["radius_m"] = m.station.radius_m;
+    st["window_s"] = m.station.window_s;
+    d["station"] = st;
+  }
+  if (m.task == mission::Task::kAreaScanning) {
+    py::dict a;
+    a["corner"] = point_dict(m.area.corner);
+    a["north_size_m"] = m.area.north_size_m;
+    a["east_size_m"] = m.area.east_size_m;
+    a["rows"] = m.area.rows;
+    a["columns"] = m.area.columns;
+    d["area"] = a;
+  }
+  d["no_go_deg"] = m.no_go_deg;
+  d["time_limit_s"] = m.time_limit_s;
+  d["stop_when_done"] = m.stop_when_done;
+  return d;
+}
+
+// The referee of `leeway run`, fed from Python: the observations in time order, scored as
+// summary.json's "mission" block (same keys, same rules).
+class PyReferee {
+ public:
+  PyReferee(const py::object& scenario, const py::object& overrides)
+      : scenario_(scenario_of(scenario, overrides)), referee_(scenario_.mission) {
+    if (scenario_.mission.task == mission::Task::kNone)
+      throw py::value_error(fmt::format("Referee: scenario {} has no [mission] section: nothing to score",
+                                        scenario_.source));
+  }
+  void add(const boat::Observation& o) {
+    for (double v : {o.t_s, o.north_m, o.east_m, o.heading_rad, o.true_wind_from_rad})
+      if (!std::isfinite(v))
+        throw py::value_error(fmt::format("Referee.add: the observation at t = {} s is not finite "
+                                          "(t_s, north_m, east_m, heading_rad, true_wind_from_rad)", o.t_s));
+    if (added_ && !(o.t_s > last_t_s_))
+      throw py::value_error(fmt::format("Referee.add: t = {} s is not after the last observation's {} s "
+                                        "(give them in time order)", o.t_s, last_t_s_));
+    referee_.add(o);
+    added_ = true;
+    last_t_s_ = o.t_s;
+  }
+  py::object score() const {
+    return py::module_::import("json").attr("loads")(io::mission_score_json(referee_.score()).dump());
+  }
+  std::string describe() const { return mission::describe(referee_.score()); }
+  bool done() const { return referee_.done(); }
+  py::dict mission() const { return mission_dict(scenario_.mission); }
+
+ private:
+  sim::Scenario scenario_;
+  mission::Referee referee_;
+  bool added_ = false;
+  double last_t_s_ = 0.0;
+};
 
 class PySimulator {
  public:
@@ -904,14 +1001,38 @@ step(commands=None): one control period for every boat still running.
     return rows[1];
   });
 
+  py::class_<PyReferee>(m, "Referee", R"doc(
+The judge of a scenario's [mission] (fleet race, upwind beat, WRSC station keeping, area scanning,
+route): the referee `leeway run` uses, fed with observations from Python.
+
+Referee(scenario, overrides=None)   # as Simulator(...); ValueError if it has no [mission]
+    ref.add(sim.observation)        # each observation in time order (e.g. after every step)
+    ref.score()                     # dict: summary.json's "mission" block (task, completed, ...)
+    ref.done                        # the task is over (leeway run stops there)
+    ref.mission                     # the mission's geometry (north/east, m) for a controller
+)doc")
+      .def(py::init<const py::object&, const py::object&>(), py::arg("scenario"), py::arg("overrides") = py::none())
+      .def("add", &PyReferee::add, py::arg("observation"),
+           "add(observation): the next observation (leeway.Observation), later than the last one.")
+      .def("score", &PyReferee::score, "score() -> dict: the score of the observations so far, as summary.json's \"mission\".")
+      .def("describe", &PyReferee::describe, "describe() -> str: the score in one line, as `leeway run` prints it.")
+      .def("__str__", &PyReferee::describe)
+      .def_property_readonly("done", &PyReferee::done, "True once the task is over (every leg, the window, every cell).")
+      .def_property_readonly("mission", &PyReferee::mission,
+                             "The mission as loaded: task, legs (waypoint/mark/line, north/east in m), station, area, ...");
+
   // pybind11 2.10 aborts the interpreter on the default protocol-0/1 reduction of its objects
   // (copyreg._reduce_ex: pickle.dumps(obj, 0), obj.__reduce__()): the classes above define their
-  // own __reduce__; these two cannot be pickled and say so.
-  for (const char* name : {"Simulator", "BatchSimulator"}) {
+  // own __reduce__; these three cannot be pickled and say so.
+  const std::pair<const char*, const char*> unpicklable[] = {
+      {"Simulator", "it holds a running simulation (pickle a snapshot())"},
+      {"BatchSimulator", "it holds a running simulation (pickle a snapshot())"},
+      {"Referee", "it holds a run's judging so far (pickle its score())"}};
+  for (const auto& [name, why] : unpicklable) {
     py::object cls = m.attr(name);
     cls.attr("__reduce__") = py::cpp_function(
-        [name](const py::object&) -> py::object {
-          throw py::type_error(fmt::format("cannot pickle leeway.{}: it holds a running simulation (pickle a snapshot())", name));
+        [name = std::string(name), why = std::string(why)](const py::object&) -> py::object {
+          throw py::type_error(fmt::format("cannot pickle leeway.{}: {}", name, why));
         },
         py::is_method(cls), py::name("__reduce__"));
   }
