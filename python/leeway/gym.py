@@ -29,7 +29,7 @@ Observation (float32, shape (13,), each entry in [-1, 1]; clipped):
 Reward per step (dt_env = 0.2 s by default):
   course:   -(course error / pi)^2 - 0.01 a[0]^2 (the course over ground, as paper 1 scores it)
   station:  1 inside d_T of the target (7 m 3dof, 13 m 4dof, paper 2), else -(distance - d_T)/d_M;
-            (the missions issue's score replaces this when it lands)
+            (a dense signal; the WRSC station-keeping score is leeway.Referee's)
   waypoint: the metres gained toward the point; +100 and terminated within 5 m.
 A run that goes bad (capsize, divergence) terminates with reward -100. Episodes end truncated at
 the task's duration (course 60 s, station 120 s, waypoint 150 s by default).
