@@ -35,6 +35,18 @@ TEST(MissionRun, TheScoreIsTheRefereesOfTheRecordedRows) {
   EXPECT_GT(r.score.tacks, 0);
 }
 
+// With the wind from 225 deg the leg from the windward mark to the wing mark is a beat; paper
+// 1's boat tacking round the wing mark at 8 m/s went once round it the wrong way, and the
+// follower, its plan used up, sailed on for 5 km (2 of 5 legs done). It now sails the leg again
+// until the referee credits it (measured: done in 332 s, 10 tacks, 4 gybes).
+TEST(MissionRun, AMarkRoundedTheWrongWayIsRoundedAgain) {
+  const sim::Scenario sc = io::load_scenario("fleet_race", {"wind.from_deg=225", "wind.speed_10m_mps=8"});
+  const sim::ScenarioResult r = sim::run_scenario(sc);
+  ASSERT_FALSE(r.failed) << r.failure;
+  EXPECT_TRUE(r.score.completed) << r.score.status;
+  EXPECT_LT(r.score.elapsed_s, 600.0);
+}
+
 TEST(MissionRun, AScenarioWithoutAMissionScoresNothing) {
   const sim::ScenarioResult r = sim::run_scenario(io::load_scenario("course_control", {"run.duration_s=5"}));
   EXPECT_EQ(r.score.task, mission::Task::kNone);

@@ -55,11 +55,14 @@ boat::Command MissionFollower::update(const boat::Observation& obs, double dt_s)
   if (!plan_made_) make_plan();
   if (plan_.empty()) return line_.steer(obs, dt_s, {p, {p.north_m + 1.0, p.east_m}});
 
+  m_.judge.add(mission_, p);
+  const int credited = m_.judge.legs_done();
   while (m_.target < plan_.size() && reached(plan_[m_.target], p)) {
     m_.leg_from = plan_[m_.target].at;
     ++m_.target;
   }
   m_.last = p;
+  if (mission_.task != mission::Task::kAreaScanning) sail_leg(credited, p);
   if (m_.target >= plan_.size()) {
     if (mission_.task == mission::Task::kAreaScanning) {
       m_.target = 0;  // scan again, from here
@@ -91,6 +94,20 @@ boat::Command MissionFollower::update(const boat::Observation& obs, double dt_s)
     return line_.steer(obs, dt_s, line, corridor);
   }
   return line_.steer(obs, dt_s, line);
+}
+
+void MissionFollower::sail_leg(int credited, mission::Point p) {
+  // The referee's rules, not the plan, say when a leg is done. Past every point the plan gives
+  // for a leg they do not credit (a mark wound round the wrong way, as a boat tacking round it
+  // can): back to that leg's first point. A leg credited before its last point (a mark wound
+  // round half way along the arc): on to the next leg.
+  const std::uint32_t n = static_cast<std::uint32_t>(plan_.size());
+  const int leg = m_.target < n ? plan_[m_.target].leg : static_cast<int>(mission_.legs.size());
+  if (leg == credited) return;
+  std::uint32_t k = 0;
+  while (k < n && plan_[k].leg < credited) ++k;
+  m_.target = k;
+  m_.leg_from = p;
 }
 
 mission::Segment MissionFollower::current_line() const {

@@ -3,13 +3,15 @@
 // (mission/route_plan: waypoints, the arcs round marks, through lines, the rows of an area scan)
 // with Jaulin and Le Bars' line follower, and holds station with Leeway's station keeper. Model-
 // free like both, so it runs on either boat. The referee judges what it does against the mission,
-// not against its plan.
+// not against its plan; the follower moves on from a leg only when the referee's rules
+// (mission/leg_judge) credit it, and sails a leg they do not credit again.
 
 #include <cstdint>
 #include <vector>
 
 #include "leeway/boat/command.hpp"
 #include "leeway/boat/observation.hpp"
+#include "leeway/mission/leg_judge.hpp"
 #include "leeway/control/line_follower.hpp"
 #include "leeway/control/station_keeper.hpp"
 #include "leeway/core/any_params.hpp"
@@ -44,6 +46,7 @@ class MissionFollower {
     std::uint32_t target = 0;        // the plan's target steered for
     mission::Point leg_from;         // where the present line begins
     mission::Point last;             // where the last update found the boat
+    mission::LegJudge judge;         // the legs done, by the referee's rules
     LineFollower::Memory line;
     StationKeeper::Memory keeper;
   };
@@ -63,6 +66,8 @@ class MissionFollower {
  private:
   void make_plan();
   bool reached(const mission::Target& t, mission::Point p) const;
+  // Keeps the target within the first leg the referee has not credited.
+  void sail_leg(int credited, mission::Point p);
 
   MissionFollowerParams p_;
   mission::Mission mission_;

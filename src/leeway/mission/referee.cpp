@@ -22,75 +22,16 @@ bool is_route(Task t) { return t == Task::kRoute || t == Task::kFleetRace || t =
 
 }  // namespace
 
-double rounding_sweep(double from_rad, double to_rad, bool port) {
-  const double d = port ? from_rad - to_rad : to_rad - from_rad;
-  const double w = std::fmod(d, 2 * kPi);
-  return w < 0 ? w + 2 * kPi : w;
-}
-
-Point unit(Point p) {
-  const double n = norm(p);
-  return n > 0.0 ? Point{p.north_m / n, p.east_m / n} : Point{1.0, 0.0};
-}
-
-double signed_distance(const Segment& line, Point p) {
-  return dot(p - line.a, unit(right_of(line.b - line.a)));
-}
-
-double crossing_fraction(Point p0, Point p1, const Segment& line) {
-  const Point r = p1 - p0, s = line.b - line.a, q = line.a - p0;
-  const double den = cross_chart(r, s);
-  if (den == 0.0) return -1.0;
-  const double t = cross_chart(q, s) / den;  // along p0 -> p1
-  const double u = cross_chart(q, r) / den;  // along the line
-  return (t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0) ? t : -1.0;
-}
-
-double ray_crossing_fraction(Point p0, Point p1, Point origin, Point direction) {
-  const Point r = p1 - p0, q = origin - p0;
-  const double den = cross_chart(r, direction);
-  if (den == 0.0) return -1.0;
-  const double t = cross_chart(q, direction) / den;
-  const double u = cross_chart(q, r) / den;
-  return (t >= 0.0 && t <= 1.0 && u >= 0.0) ? t : -1.0;
-}
-
 Referee::Referee(const Mission& mission) : m_(mission) {
   s_.task = m_.task;
   if (m_.task == Task::kAreaScanning)
     s_.cells_visited.assign(static_cast<std::size_t>(m_.area.rows) * static_cast<std::size_t>(m_.area.columns), false);
 }
 
-Point Referee::rounding_direction(std::size_t i) const {
-  // The string rule, checked at one half-line from the mark: the boat passes abeam of the mark on
-  // the side that keeps it to port (or starboard) on the way in and on the way out, and goes
-  // round from the one to the other; the half-line is half way round that arc (abeam for a mark
-  // sailed straight past, beyond it for one turned back from). Bearings from the mark fall going
-  // round counter-clockwise, the way round a mark kept to port.
-  const Leg& l = m_.legs[i];
-  const double in = bearing(l.at - leg_from_);
-  const double out = i + 1 < m_.legs.size() ? bearing(leg_point(m_.legs[i + 1]) - l.at) : in + kPi;
-  const bool port = l.side == Side::kPort;
-  const double b_in = in + (port ? kPi / 2 : -kPi / 2);
-  const double b_out = out + (port ? kPi / 2 : -kPi / 2);
-  const double sweep = rounding_sweep(b_in, b_out, port);
-  // A course bending against the side by less than 90 deg: the mark is passed, not wound round
-  // (the taut string from the way in to the way out already leaves it on its side), abeam of
-  // the straight line between them.
-  if (sweep > kPassingSweep) {
-    const Point next = i + 1 < m_.legs.size() ? leg_point(m_.legs[i + 1]) : l.at;
-    const double across = bearing(next - leg_from_) + (port ? kPi / 2 : -kPi / 2);
-    return {std::cos(across), std::sin(across)};
-  }
-  const double mid = b_in + (port ? -0.5 : 0.5) * sweep;
-  return {std::cos(mid), std::sin(mid)};
-}
-
 void Referee::add(const boat::Observation& obs) {
   if (done_ || (m_.time_limit_s > 0.0 && obs.t_s > m_.time_limit_s + 1e-9)) return;
   const Point p{obs.north_m, obs.east_m};
   if (first_) {
-    leg_from_ = p;
     p_prev_ = p;
     t_prev_ = obs.t_s;
     if (m_.task == Task::kUpwindBeat && !m_.legs.empty()) d0_ = distance(p, leg_point(m_.legs[0]));
@@ -106,46 +47,13 @@ void Referee::add(const boat::Observation& obs) {
 }
 
 void Referee::add_leg_progress(const boat::Observation& obs, Point p) {
-  const std::size_t i = static_cast<std::size_t>(s_.legs_done);
-  if (i >= m_.legs.size()) return;
-  const Leg& leg = m_.legs[i];
-  double done_at = -1.0;  // fraction of this step at which the leg was done
-  switch (leg.kind) {
-    case Leg::Kind::kWaypoint:
-      if (distance(p, leg.at) <= m_.acceptance_radius_m) done_at = 1.0;
-      break;
-    case Leg::Kind::kMark: {
-      if (first_) break;
-      const Point dir = rounding_direction(i);
-      const double f = ray_crossing_fraction(p_prev_, p, leg.at, dir);
-      if (f >= 0.0) {
-        // Counter-clockwise on the chart is the sense of a mark kept to port.
-        const double turn = cross_chart(p_prev_ - leg.at, p - leg.at);
-        const int sense = (turn > 0.0) == (leg.side == Side::kPort) ? 1 : -1;
-        winding_ += sense;
-        if (winding_ >= 1) done_at = f;
-      }
-      break;
-    }
-    case Leg::Kind::kLine: {
-      if (first_) break;
-      const double f = crossing_fraction(p_prev_, p, leg.line);
-      if (f < 0.0) break;
-      // The side the route goes on to: the next leg's, else away from where this one began.
-      const double want = i + 1 < m_.legs.size() ? signed_distance(leg.line, leg_point(m_.legs[i + 1]))
-                                                 : -signed_distance(leg.line, leg_from_);
-      const double now = signed_distance(leg.line, p);
-      if (now != 0.0 && (now > 0.0) == (want > 0.0)) done_at = f;
-      break;
-    }
-  }
+  const std::size_t i = static_cast<std::size_t>(legs_.legs_done());
+  const double done_at = legs_.add(m_, p);  // fraction of this step at which leg i was done
   if (done_at < 0.0) return;
   const double t = first_ ? obs.t_s : t_prev_ + done_at * (obs.t_s - t_prev_);
   s_.leg_times_s.push_back(t);
-  if (i == 0 && leg.kind == Leg::Kind::kLine) s_.start_s = t;
-  ++s_.legs_done;
-  leg_from_ = leg_point(leg);
-  winding_ = 0;
+  if (i == 0 && m_.legs[i].kind == Leg::Kind::kLine) s_.start_s = t;
+  s_.legs_done = legs_.legs_done();
   if (static_cast<std::size_t>(s_.legs_done) == m_.legs.size()) {
     s_.elapsed_s = t - s_.start_s;
     done_ = true;

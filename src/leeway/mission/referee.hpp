@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "leeway/boat/observation.hpp"
+#include "leeway/mission/leg_judge.hpp"
 #include "leeway/mission/mission.hpp"
 
 namespace leeway::mission {
@@ -60,8 +61,6 @@ class Referee {
   void add_station(const boat::Observation& obs, Point p);
   void add_area(Point p);
   void add_manoeuvres(const boat::Observation& obs, Point p);
-  // The outward half-line of the mark of leg i.
-  Point rounding_direction(std::size_t i) const;
 
   Mission m_;
   Score s_;
@@ -69,8 +68,7 @@ class Referee {
   bool done_ = false;
   double t_prev_ = 0.0;
   Point p_prev_;
-  Point leg_from_;        // where the current leg began: the previous leg's point, or the start
-  int winding_ = 0;       // crossings of the current mark's half-line, + in the rounding's sense
+  LegJudge legs_;         // the route's legs done
   int wind_side_ = 0;     // +1 true wind from starboard, -1 from port, 0 not yet known
   double no_go_since_ = -1.0;
   double station_sum_ = 0.0;
