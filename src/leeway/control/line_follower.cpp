@@ -75,6 +75,7 @@ LineFollower::LineFollower(const LineFollowerParams& params) : p_(params) {
   require(p_.in_irons_timeout_s > 0.0, "in_irons_timeout_s must be > 0", p_.in_irons_timeout_s);
   require(p_.recover_s > 0.0, "recover_s must be > 0", p_.recover_s);
   require(p_.recover_speed_ratio >= 0.0, "recover_speed_ratio must be >= 0", p_.recover_speed_ratio);
+  require(p_.tack_speed_mps >= 0.0, "tack_speed_mps must be >= 0", p_.tack_speed_mps);
   require(p_.backed_boom_rad >= 0.0 && p_.backed_boom_rad <= p_.sail_max_rad,
           "the backed boom must be in [0, sail_max]",
           core::rad2deg(p_.backed_boom_rad));
@@ -146,11 +147,20 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
   double theta_bar = target;
   switch (m_.manoeuvre) {
     case Manoeuvre::kSail:
-      if (turn_passes(theta, to_target, wind_from)) {
+      if (!turn_passes(theta, to_target, wind_from)) {
+        m_.tack_held_s = 0.0;
+        if (turn_passes(theta, to_target, psi)) {
+          enter(Manoeuvre::kGybeSheetIn);
+          theta_bar = m_.theta_bar;
+        }
+      } else if (obs.surge_water_mps < p_.tack_speed_mps && m_.tack_held_s < 3.0 * p_.recover_s) {
+        // Too slow to come through the wind (a heavy boat out of a failed tack, or started head
+        // to wind): close hauled on this tack until it has way on.
+        m_.tack_held_s += dt_s;
+        theta_bar = wind_from - (twa >= 0.0 ? 1.0 : -1.0) * p_.close_hauled_rad;
+      } else {
+        m_.tack_held_s = 0.0;
         enter(Manoeuvre::kTack);
-      } else if (turn_passes(theta, to_target, psi)) {
-        enter(Manoeuvre::kGybeSheetIn);
-        theta_bar = m_.theta_bar;
       }
       break;
     case Manoeuvre::kTack:
@@ -269,6 +279,9 @@ LineFollowerParams read_line_follower_params(core::ParamReader& r, const core::A
   // trim law holds the boom near 0 deg; step 7 alone sheets it to 13 deg there (docs/model-notes.md).
   c.boom_attack_rad = r.degrees("boom_attack_deg", 0, 90, w4 ? 30.0 : 0.0);
   c.recover_speed_ratio = r.number("recover_speed_ratio", 0, 2, "", 0.2);
+  // Paper 1's boat (5.3 t) stalls in tacks begun below about 1.5 m/s in 5 m/s of wind (the area scan
+  // started head to wind, docs/model-notes.md 13); paper 2's light boat tacks from 0.5 m/s.
+  c.tack_speed_mps = r.number("tack_speed_mps", 0, 100, "m/s", w4 ? 1.5 : m3 ? 0.5 : 0.0);
   c.backed_boom_rad = r.degrees("backed_boom_deg", 0, 90, 45.0);
   // Paper 1's rudder meets the water's own inflow, which turns it round going astern; paper 2's
   // eq 7 gives the same moment with v^2 either way, so there the rudder is not reversed.

@@ -40,6 +40,9 @@ struct LineFollowerParams {
   double recover_s = 10.0;                          // bear away on a beam reach at least this long (s),
   double recover_speed_ratio = 0.2;                 // until the speed through the water is this share of
                                                     // the true wind's (or 3 recover_s), then retry
+  double tack_speed_mps = 0.0;                      // a tack begins only this fast through the water:
+                                                    // slower, close hauled on this tack first (at
+                                                    // most 3 recover_s) (m/s)
   double boom_attack_rad = 0.0;                     // boom only: no closer than this to the apparent
                                                     // wind (angle of attack); 0: step 7 alone (rad)
   double backed_boom_rad = std::numbers::pi / 4;    // in irons, the boom pushed out to windward (rad, boom only)
@@ -71,6 +74,7 @@ class LineFollower {
     int boom_side = 0;                 // +1 boom to port, -1 to starboard (boom actuator)
     bool boom_crossed = false;         // the boom has crossed in the present gybe
     int recover_side = 0;              // +1: recover with the wind from starboard, -1 from port
+    double tack_held_s = 0.0;          // time a wanted tack has waited for way on (s)
     int tacks = 0, gybes = 0, failed_tacks = 0;  // manoeuvres completed, tacks recovered
   };
 

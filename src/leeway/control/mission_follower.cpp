@@ -88,6 +88,7 @@ boat::Command MissionFollower::update(const boat::Observation& obs, double dt_s)
   // having crossed the line: start the line to it afresh from here.
   if ((t.reach_m > 0.0 || t.through_line) && mission::dot(p - t.at, t.at - m_.leg_from) > 0.0) m_.leg_from = p;
   const mission::Segment line{m_.leg_from, t.at};
+  if (t.corridor_m > 0.0) return line_.steer(obs, dt_s, line, std::min(t.corridor_m, p_.line.corridor_m));
   if (t.reach_m > 0.0 && p_.narrow_corridor) {
     const double left = mission::distance(p, t.at);
     const double corridor = std::clamp(0.5 * left, std::min(t.reach_m, p_.line.corridor_m), p_.line.corridor_m);

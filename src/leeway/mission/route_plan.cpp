@@ -89,8 +89,9 @@ std::vector<Target> plan_scan(const ScanArea& a, double wind_from_rad, Point sta
     const double v = across0 + (row + 0.5) * across / rows;
     const double u0 = forward ? along0 - overrun_m : along0 + along + overrun_m;
     const double u1 = forward ? along0 + along + overrun_m : along0 - overrun_m;
-    out.push_back({point(u0, v), 0.0, false, {}, row});
-    out.push_back({point(u1, v), 0.0, false, {}, row});
+    const double corridor = 0.5 * across / rows;
+    out.push_back({point(u0, v), 0.0, false, {}, row, corridor});
+    out.push_back({point(u1, v), 0.0, false, {}, row, corridor});
     forward = !forward;
   }
   return out;

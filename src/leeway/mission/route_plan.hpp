@@ -25,6 +25,9 @@ struct Target {
   bool through_line = false;
   Segment line;
   int leg = 0;  // the mission's leg it belongs to
+  // > 0: the line follower's corridor toward it (m), for a line that must be held closely (a
+  // scan's row, within its cells); 0: the follower's own.
+  double corridor_m = 0.0;
 };
 
 // The targets of a route (kRoute, kFleetRace, kUpwindBeat) sailed from `start`, rounding marks
@@ -40,7 +43,9 @@ std::vector<Target> plan_route(const Mission& mission, Point start, double round
 // across the wind (scan_along_east), each crossing the whole area and `overrun_m` beyond it so
 // that the turn to the next row is made outside, alternately one way and the other. The first row
 // is the most upwind, begun from its end nearer `start`: one beat to it, and every step to the
-// next row is then downwind (a boat that bears away cannot stall in irons doing it).
+// next row is then downwind (a boat that bears away cannot stall in irons doing it). A row is
+// sailed in a corridor of half the rows' spacing, so that a close-hauled row, tacked along, stays
+// within a quarter of it (the line follower tacks at half its corridor off the line).
 std::vector<Target> plan_scan(const ScanArea& area, double wind_from_rad, Point start, double overrun_m);
 
 // Rows along east are beam reaches when the wind blows along north: the axis closer to square
