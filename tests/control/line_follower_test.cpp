@@ -195,6 +195,31 @@ TEST(LineFollower, TackAndRecoveryFromIrons) {
   EXPECT_EQ(f.memory().tacks, 1);
 }
 
+// A tack waits for way on: too slow through the water, the boat stays close hauled on the tack it
+// is on; fast enough, it tacks; slow for 3 recover_s, it tacks anyway. The case that must fail:
+// tack_speed_mps = 0 (the test above) tacks at once, at any speed.
+TEST(LineFollower, ATackWaitsForWayOn) {
+  auto p = params();
+  p.tack_speed_mps = 1.5;
+  LineFollower f(p);
+  f.update(seen(0, -25, 45, 0.0, 2.0), 0.1);    // q = -1, close hauled on port tack (heading 45)
+  f.update(seen(10, 25, 45, 0.0, 1.0), 0.1);    // q = +1 wanted, but at 1 m/s
+  EXPECT_EQ(f.manoeuvre(), Manoeuvre::kSail);
+  expect_angle(f.desired_heading(), kPi / 4);  // close hauled on the tack it is on
+  f.update(seen(11, 25, 45, 0.0, 1.6), 0.1);    // way on: tack to 315
+  EXPECT_EQ(f.manoeuvre(), Manoeuvre::kTack);
+  expect_angle(f.desired_heading(), -kPi / 4);
+
+  LineFollower slow(p);
+  slow.update(seen(0, -25, 45, 0.0, 1.0), 0.1);
+  double t = 0.0;
+  for (; t < 3.0 * p.recover_s - 0.15; t += 0.1) slow.update(seen(10, 25, 45, 0.0, 1.0), 0.1);
+  EXPECT_EQ(slow.manoeuvre(), Manoeuvre::kSail);
+  slow.update(seen(10, 25, 45, 0.0, 1.0), 0.1);
+  slow.update(seen(10, 25, 45, 0.0, 1.0), 0.1);
+  EXPECT_EQ(slow.manoeuvre(), Manoeuvre::kTack);  // waited 30 s: tacks anyway
+}
+
 // The gybe schedule on the boom servo: hold the old broad reach while the boom comes in to the
 // gybe sheet, then turn with the boom sheeted in; the boom crosses once even when the wind
 // swings back and forth across the stern; eased out on the new side once on the new course.
@@ -280,6 +305,7 @@ TEST(LineFollower, ReaderTakesItsDefaultsFromThePlant) {
   EXPECT_NEAR(m3.close_hauled_rad, deg2rad(40.0), 1e-9);
   EXPECT_EQ(m3.boom_attack_rad, 0.0);
   EXPECT_FALSE(m3.astern_rudder_reversal);
+  EXPECT_EQ(m3.tack_speed_mps, 0.5);
   const auto w4 = load("wille4dof", "wille2017");
   EXPECT_EQ(w4.sail_actuator, SailActuator::kBoom);
   EXPECT_NEAR(w4.rudder_max_rad, deg2rad(35.0), 1e-9);
@@ -287,6 +313,7 @@ TEST(LineFollower, ReaderTakesItsDefaultsFromThePlant) {
   EXPECT_NEAR(w4.close_hauled_rad, deg2rad(45.0), 1e-9);
   EXPECT_NEAR(w4.boom_attack_rad, deg2rad(30.0), 1e-9);
   EXPECT_TRUE(w4.astern_rudder_reversal);
+  EXPECT_EQ(w4.tack_speed_mps, 1.5);
   EXPECT_THROW(load("wille4dof", "wille2017", "sail_actuator = \"sheet\"\n"), core::InputError);
   EXPECT_THROW(load("melin3dof", "viel2018", "b_north_m = 0.0\n"), core::InputError);  // a = b
 }
