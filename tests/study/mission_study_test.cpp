@@ -62,6 +62,25 @@ TEST(MissionStudy, AreaScanningVisitsEveryCell) {
   for (const auto& r : run({"area_scanning"})) EXPECT_TRUE(r.score.completed) << r.c.boat << " " << r.c.wind_mps << " seed " << r.c.seed << ": " << r.score.status;
 }
 
+// The study's own overrides come after each case's and win; the table's labels say what ran. The
+// case that must fail: before, a wind set for the whole study was labelled with each case's.
+TEST(MissionStudy, TheLabelsAreTheValuesRun) {
+  study::MissionStudyOptions o;
+  o.tasks = {"upwind_beat"};
+  o.seeds = 1;
+  auto cases = study::mission_cases(o);
+  ASSERT_EQ(cases.size(), 4u);  // two boats at 5 and 8 m/s
+  for (auto& c : cases) c.overrides.push_back("run.duration_s=5");
+  const auto runs = study::run_mission_study(cases, 0, {"wind.speed_10m_mps=6.5", "boat.model=\"melin3dof\"",
+                                                        "boat.preset=\"viel2018\"", "current.speed_mps=0.2"});
+  for (const auto& r : runs) {
+    EXPECT_EQ(r.c.wind_mps, 6.5);
+    EXPECT_EQ(r.c.boat, "3dof");
+    EXPECT_EQ(r.c.current_mps, 0.2);
+    EXPECT_EQ(r.c.overrides.back(), "current.speed_mps=0.2");
+  }
+}
+
 TEST(MissionStudy, CasesAreSeededAndTheStartsLieWhereTheIssueSays) {
   study::MissionStudyOptions o;
   o.tasks = {study::kKeeperStarts};

@@ -5,10 +5,12 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <variant>
 
 #include <fmt/format.h>
 
 #include "leeway/control/mission_follower.hpp"
+#include "leeway/core/angles.hpp"
 #include "leeway/core/rng.hpp"
 #include "leeway/io/atomic_file.hpp"
 #include "leeway/io/scenario_loader.hpp"
@@ -38,6 +40,9 @@ bool wanted(const MissionStudyOptions& o, const std::string& task) {
 }
 
 std::string num(double x) { return fmt::format("{}", x); }
+
+double mean_speed(const env::NorsokWindParams& w) { return w.U_m10; }
+double mean_speed(const env::ScriptedWindParams& w) { return w.speed_mean; }
 
 void add_common(MissionCase& c) {
   const BoatChoice& b = boat_choice(c.boat);
@@ -132,6 +137,15 @@ std::vector<MissionRun> run_mission_study(const std::vector<MissionCase>& cases,
         const bool station = sc.mission.task == mission::Task::kStationKeeping;
         const bool figure = r.c.seed == 1 && r.c.wind_mps == 5.0 &&
                             (r.c.current_mps == 0.0 || (station && r.c.current_toward_deg == 90.0));
+        // The table and the figures say what was run: the caller's overrides come last and win.
+        r.c.overrides = o;
+        r.c.seed = sc.seed;
+        r.c.boat = sc.boat.kind;
+        for (const auto& b : kMissionBoats)
+          if (sc.boat.kind == b.model) r.c.boat = b.name;
+        r.c.wind_mps = std::visit([](const auto& w) { return mean_speed(w); }, sc.wind);
+        r.c.current_mps = sc.current.speed_mps;
+        r.c.current_toward_deg = sc.current.speed_mps > 0.0 ? std::fmod(core::rad2deg(sc.current.toward_rad) + 360.0, 360.0) : 0.0;
         sim::ScenarioResult res = sim::run_scenario(sc, nullptr, nullptr, station || figure);
         r.score = res.score;
         r.failed = res.failed;
@@ -208,8 +222,7 @@ void add_figures(report::FigureBatch& batch, const std::vector<MissionRun>& runs
   for (const auto& r : runs) {
     if (r.recording.rows.empty()) continue;
     const bool keeper = r.c.task == kKeeperStarts;
-    std::vector<std::string> o = r.c.overrides;
-    const sim::Scenario sc = io::load_scenario(keeper ? "wrsc_station_keeping" : r.c.task, o);
+    const sim::Scenario sc = io::load_scenario(keeper ? "wrsc_station_keeping" : r.c.task, r.c.overrides);
     const auto& params = sc.controller.get<control::MissionFollowerParams>();
     report::MissionFigure f;
     const std::string what = keeper ? fmt::format("station keeper from start {} ({:.0f} m off)", r.c.seed,

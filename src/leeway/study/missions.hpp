@@ -34,7 +34,8 @@ struct MissionCase {
   double current_toward_deg = 0.0;
   std::uint64_t seed = 1;
   double start_north_m = 0.0, start_east_m = 0.0;  // kKeeperStarts only
-  std::vector<std::string> overrides;               // what the case sets on the task's scenario
+  std::vector<std::string> overrides;               // what the case sets on the task's scenario (in a
+                                                    // MissionRun: and the study's, as run)
 };
 
 struct MissionRun {
