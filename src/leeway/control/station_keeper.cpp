@@ -31,6 +31,9 @@ StationKeeper::StationKeeper(const StationKeeperParams& params) : p_(params) {
         p.corridor_ratio >= 0.0))
     throw core::InputError("station keeper: lookahead_m, k_heading and rudder_max must be positive, "
                            "k_yaw_rate and corridor_ratio not negative");
+  if (!(p.hover_radius_m >= 0.0 && p.hover_exit_m >= p.hover_radius_m))
+    throw core::InputError(fmt::format("station keeper: needs 0 <= hover_radius_m ({}) <= hover_exit_m ({})",
+                                       p.hover_radius_m, p.hover_exit_m));
   if (!(p.close_hauled_rad > 0.0 && p.close_hauled_rad < p.run_limit_rad && p.run_limit_rad <= core::kPi))
     throw core::InputError(fmt::format(
         "station keeper: needs 0 < close_hauled < run_limit <= 180 deg (close_hauled = {:.1f} deg, "
@@ -50,6 +53,10 @@ boat::Command StationKeeper::steer(const boat::Observation& obs, double dt_s, co
   }
   m_.started = true;
   const double upwind = std::atan2(m_.wind_e, m_.wind_n);  // where the wind comes from
+  if (p_.hover_radius_m > 0.0) {
+    boat::Command held;
+    if (hover(obs, dt_s, target, upwind, held)) return held;
+  }
 
   // The racetrack's frame: w points upwind, c across the wind, 90 deg clockwise of it.
   const double wn = std::cos(upwind), we = std::sin(upwind);
@@ -116,6 +123,67 @@ double StationKeeper::sail(const boat::Observation& obs) {
   return m_.boom_side * boom;
 }
 
+bool StationKeeper::hover(const boat::Observation& obs, double dt_s, const mission::Point& target, double upwind,
+                          boat::Command& out) {
+  // The current: the velocity over the ground less that through the water, both in body axes.
+  const double ch = std::cos(obs.heading_rad), sh = std::sin(obs.heading_rad);
+  const double du = obs.surge_mps - obs.surge_water_mps, dv = obs.sway_mps - obs.sway_water_mps;
+  const double keep = p_.current_filter_s > 0.0 ? std::exp(-dt_s / p_.current_filter_s) : 0.0;
+  m_.current_n = keep * m_.current_n + (1.0 - keep) * (du * ch - dv * sh);
+  m_.current_e = keep * m_.current_e + (1.0 - keep) * (du * sh + dv * ch);
+  const double current = std::hypot(m_.current_n, m_.current_e);
+  const double to_n = target.north_m - obs.north_m, to_e = target.east_m - obs.east_m;
+  const double dist = std::hypot(to_n, to_e);
+  // Stemming the current must be a course well out of the no-go zone: a hover cannot tack.
+  const double stem_off = std::abs(core::wrap_pi(std::atan2(-m_.current_e, -m_.current_n) - upwind));
+  if (m_.hovering)
+    m_.hovering = dist <= p_.hover_exit_m && current >= 0.5 * p_.hover_current_min_mps &&
+                  stem_off >= p_.close_hauled_rad + 0.5 * p_.hover_margin_rad;
+  else if (dist <= p_.hover_radius_m && current >= p_.hover_current_min_mps &&
+           stem_off >= p_.close_hauled_rad + p_.hover_margin_rad) {
+    m_.hovering = true;
+    m_.hover_side = 0;
+  }
+  if (!m_.hovering) {
+    if (m_.hover_side != 0) {  // just left: the racetrack takes the leg the heading is on
+      m_.leg = 0;
+      m_.tacking = m_.wearing = false;
+      m_.hover_side = 0;
+    }
+    return false;
+  }
+  // Over the ground toward the target, slower than the current so that the course through the
+  // water stays within asin(share) of stemming it; through the water, that less the current.
+  double gn = p_.hover_gain_ps * to_n, ge = p_.hover_gain_ps * to_e;
+  const double g = std::hypot(gn, ge), g_max = std::min(p_.hover_speed_mps, p_.hover_speed_share * current);
+  if (g > g_max) gn *= g_max / g, ge *= g_max / g;
+  const double wn = gn - m_.current_n, we = ge - m_.current_e;
+  const double speed_d = std::max(p_.hover_min_speed_mps, std::hypot(wn, we));
+  const double off = core::wrap_pi(std::atan2(we, wn) - upwind);
+  // The side changes only across the run (a gybe), and only once the course asked for is clearly
+  // over: the boat is too slow to tack.
+  const int side = off >= 0.0 ? 1 : -1;
+  if (m_.hover_side == 0 || (side != m_.hover_side && std::abs(off) < core::kPi - p_.gybe_margin_rad &&
+                             std::abs(off) > 0.5 * core::kPi))
+    m_.hover_side = side;
+  const double along = side == m_.hover_side ? std::abs(off) : (std::abs(off) > 0.5 * core::kPi ? core::kPi : 0.0);
+  m_.heading_d_rad = core::wrap_pi(upwind + m_.hover_side * std::clamp(along, p_.close_hauled_rad, p_.run_limit_rad));
+  const double error = core::wrap_pi(obs.heading_rad - m_.heading_d_rad);
+  out.rudder_rad =
+      std::clamp(p_.k_heading * error + p_.k_yaw_rate * obs.yaw_rate_rps, -p_.rudder_max_rad, p_.rudder_max_rad);
+  // The sheet: eased toward luffing above the speed asked for, or hauled in on a run, where the
+  // sail cannot be eased past square.
+  const double full = sail(obs), a = std::abs(obs.apparent_wind_angle_rad);
+  const double ease = std::clamp(p_.hover_ease_per_mps * (obs.surge_water_mps - speed_d), 0.0, 1.0);
+  double boom = std::abs(full);
+  // Eased past the apparent wind, the sail lies along it and pulls nothing; a sheet eased only to
+  // it still pulls hard at a degree of attack.
+  boom = a < p_.sail_max_rad ? boom + ease * (std::min(a + p_.hover_luff_rad, p_.sail_max_rad) - boom)
+                             : boom * (1.0 - ease);
+  out.sail_rad = m_.boom_side * boom;
+  return true;
+}
+
 StationKeeperParams read_station_keeper_params(core::ParamReader& r, const core::AnyParams& plant) {
   StationKeeperParams c;
   double rudder_max_deg = 45.0, sail_max_deg = 90.0;
@@ -128,6 +196,8 @@ StationKeeperParams read_station_keeper_params(core::ParamReader& r, const core:
     c.half_width_m = 2.0;
     c.k_heading = 2.0;
     c.speed_max_mps = 1.0;
+    c.hover_radius_m = 8.0;
+    c.hover_exit_m = 12.0;
   } else if (const auto* w4 = plant.get_if<boat::wille4dof::Params>()) {
     rudder_max_deg = core::rad2deg(w4->sigma_sat);
     sail_max_deg = core::rad2deg(w4->lambda_sat);
@@ -161,6 +231,17 @@ StationKeeperParams read_station_keeper_params(core::ParamReader& r, const core:
   c.heel_limit_rad = r.degrees("heel_limit_deg", 0, 90, core::rad2deg(c.heel_limit_rad));
   c.heel_ease_gain = r.number("heel_ease_gain", 0, 100, "rad/rad", c.heel_ease_gain);
   c.gybe_margin_rad = r.degrees("gybe_margin_deg", 0, 90, core::rad2deg(c.gybe_margin_rad));
+  c.hover_radius_m = r.number("hover_radius_m", 0, 1e5, "m", c.hover_radius_m);
+  c.hover_exit_m = r.number("hover_exit_m", 0, 1e5, "m", std::max(c.hover_exit_m, c.hover_radius_m));
+  c.hover_current_min_mps = r.number("hover_current_min_mps", 0, 100, "m/s", c.hover_current_min_mps);
+  c.hover_margin_rad = r.degrees("hover_margin_deg", 0, 90, core::rad2deg(c.hover_margin_rad));
+  c.hover_gain_ps = r.number("hover_gain_ps", 0, 100, "1/s", c.hover_gain_ps);
+  c.hover_speed_mps = r.number("hover_speed_mps", 0, 100, "m/s", c.hover_speed_mps);
+  c.hover_speed_share = r.number("hover_speed_share", 0, 1, "", c.hover_speed_share);
+  c.hover_min_speed_mps = r.number("hover_min_speed_mps", 0, 100, "m/s", c.hover_min_speed_mps);
+  c.hover_ease_per_mps = r.number("hover_ease_per_mps", 0, 1000, "s/m", c.hover_ease_per_mps);
+  c.hover_luff_rad = r.degrees("hover_luff_deg", 0, 90, core::rad2deg(c.hover_luff_rad));
+  c.current_filter_s = r.number("current_filter_s", 0, 1000, "s", c.current_filter_s);
   try {
     StationKeeper check(c);
   } catch (const core::InputError& e) {

@@ -55,6 +55,26 @@ struct StationKeeperParams {
   // The boom crosses over only when the apparent wind is this far onto the other side, so it
   // swings once per gybe (rad).
   double gybe_margin_rad = 10.0 * std::numbers::pi / 180;
+  // Hove-to against a current (0: off). Within hover_radius_m of the target, when the current
+  // (ground less water velocity, filtered over current_filter_s) is at least hover_current_min_mps
+  // and stemming it is a course at least hover_margin_rad outside the no-go zone, the racetrack
+  // gives way to a hover: the boat sails through the water at the current's opposite plus
+  // hover_gain_ps times the offset to the target (at most hover_speed_mps over the ground, and at
+  // most hover_speed_share of the current, so that the course stays near stemming it), the
+  // sheet eased (or, on a run, hauled in) by hover_ease_per_mps times the speed in excess, but
+  // kept to hover_min_speed_mps for steerage. Left beyond hover_exit_m or when stemming comes
+  // within half the margin of the no-go zone.
+  double hover_radius_m = 0.0;
+  double hover_exit_m = 0.0;
+  double hover_current_min_mps = 0.1;
+  double hover_margin_rad = 15.0 * std::numbers::pi / 180;
+  double hover_gain_ps = 0.1;     // (1/s)
+  double hover_speed_mps = 0.4;
+  double hover_speed_share = 0.8;  // and at most this share of the current's speed
+  double hover_min_speed_mps = 0.2;
+  double hover_ease_per_mps = 20.0;  // (s/m)
+  double hover_luff_rad = 10.0 * std::numbers::pi / 180;  // eased all the way: this far past the wind (rad)
+  double current_filter_s = 10.0;
 };
 
 class StationKeeper {
@@ -72,6 +92,9 @@ class StationKeeper {
     int boom_side = 0;                  // the side the boom is on, +1 port, -1 starboard, 0 not yet
     double heading_d_rad = 0.0;         // the desired heading of the last update (rad)
     int legs_sailed = 0;                // leg changes so far (each a tack or a gybe)
+    double current_n = 0.0, current_e = 0.0;  // filtered current estimate, only with a hover (m/s)
+    bool hovering = false;              // hove-to against the current
+    int hover_side = 0;                 // the side of the wind the hover's heading lies on (+1 starboard)
   };
 
   // Throws InputError for a racetrack that does not fit in the radius or non-positive gains.
@@ -87,6 +110,9 @@ class StationKeeper {
 
  private:
   double sail(const boat::Observation& obs);
+  // The hover's command when hove-to against the current, or false (racetrack) otherwise.
+  bool hover(const boat::Observation& obs, double dt_s, const mission::Point& target, double upwind,
+             boat::Command& out);
   StationKeeperParams p_;
   Memory m_;
 };
