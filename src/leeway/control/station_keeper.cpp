@@ -17,6 +17,9 @@ namespace {
 constexpr double kDriftMinSpeed = 0.3;
 // Through the water slower than this (m/s) in the no-go zone the boat is in irons: a tack is given up.
 constexpr double kStalled = 0.1;
+// The hover is left only when stemming the current comes this much nearer the wind than it
+// needs to begin (rad), so that the wind's wander does not switch it on and off.
+constexpr double kHoverHysteresis = 5.0 * std::numbers::pi / 180;
 }  // namespace
 
 StationKeeper::StationKeeper(const StationKeeperParams& params) : p_(params) {
@@ -134,13 +137,14 @@ bool StationKeeper::hover(const boat::Observation& obs, double dt_s, const missi
   const double current = std::hypot(m_.current_n, m_.current_e);
   const double to_n = target.north_m - obs.north_m, to_e = target.east_m - obs.east_m;
   const double dist = std::hypot(to_n, to_e);
-  // Stemming the current must be a course well out of the no-go zone: a hover cannot tack.
+  // Stemming the current must lie near enough a course out of the no-go zone for the pull to the
+  // target to make up the rest: the hover holds its tack, too slow to tack.
   const double stem_off = std::abs(core::wrap_pi(std::atan2(-m_.current_e, -m_.current_n) - upwind));
   if (m_.hovering)
     m_.hovering = dist <= p_.hover_exit_m && current >= 0.5 * p_.hover_current_min_mps &&
-                  stem_off >= p_.close_hauled_rad + 0.5 * p_.hover_margin_rad;
+                  stem_off >= p_.hover_stem_min_rad - kHoverHysteresis;
   else if (dist <= p_.hover_radius_m && current >= p_.hover_current_min_mps &&
-           stem_off >= p_.close_hauled_rad + p_.hover_margin_rad) {
+           stem_off >= p_.hover_stem_min_rad) {
     m_.hovering = true;
     m_.hover_side = 0;
   }
@@ -234,7 +238,7 @@ StationKeeperParams read_station_keeper_params(core::ParamReader& r, const core:
   c.hover_radius_m = r.number("hover_radius_m", 0, 1e5, "m", c.hover_radius_m);
   c.hover_exit_m = r.number("hover_exit_m", 0, 1e5, "m", std::max(c.hover_exit_m, c.hover_radius_m));
   c.hover_current_min_mps = r.number("hover_current_min_mps", 0, 100, "m/s", c.hover_current_min_mps);
-  c.hover_margin_rad = r.degrees("hover_margin_deg", 0, 90, core::rad2deg(c.hover_margin_rad));
+  c.hover_stem_min_rad = r.degrees("hover_stem_min_deg", 0, 180, core::rad2deg(c.hover_stem_min_rad));
   c.hover_gain_ps = r.number("hover_gain_ps", 0, 100, "1/s", c.hover_gain_ps);
   c.hover_speed_mps = r.number("hover_speed_mps", 0, 100, "m/s", c.hover_speed_mps);
   c.hover_speed_share = r.number("hover_speed_share", 0, 1, "", c.hover_speed_share);

@@ -57,21 +57,22 @@ struct StationKeeperParams {
   double gybe_margin_rad = 10.0 * std::numbers::pi / 180;
   // Hove-to against a current (0: off). Within hover_radius_m of the target, when the current
   // (ground less water velocity, filtered over current_filter_s) is at least hover_current_min_mps
-  // and stemming it is a course at least hover_margin_rad outside the no-go zone, the racetrack
-  // gives way to a hover: the boat sails through the water at the current's opposite plus
-  // hover_gain_ps times the offset to the target (at most hover_speed_mps over the ground, and at
-  // most hover_speed_share of the current, so that the course stays near stemming it), the
-  // sheet eased (or, on a run, hauled in) by hover_ease_per_mps times the speed in excess, but
-  // kept to hover_min_speed_mps for steerage. Left beyond hover_exit_m or when stemming comes
-  // within half the margin of the no-go zone.
+  // and stemming it is a course at least hover_stem_min_rad off the wind, the racetrack gives way
+  // to a hover: the boat sails through the water at the current's opposite plus hover_gain_ps
+  // times the offset to the target (at most hover_speed_mps over the ground, and at most
+  // hover_speed_share of the current, so that the course stays near stemming it), within the
+  // close-hauled and run limits and never tacking; the sheet eased past the wind (or, on a run,
+  // hauled in) by hover_ease_per_mps times the speed in excess of that, which is kept to
+  // hover_min_speed_mps or more for steerage. Left beyond hover_exit_m, or when stemming comes
+  // 5 deg nearer the wind or the current falls to half the minimum.
   double hover_radius_m = 0.0;
   double hover_exit_m = 0.0;
   double hover_current_min_mps = 0.1;
-  double hover_margin_rad = 15.0 * std::numbers::pi / 180;
+  double hover_stem_min_rad = 65.0 * std::numbers::pi / 180;
   double hover_gain_ps = 0.1;     // (1/s)
   double hover_speed_mps = 0.4;
   double hover_speed_share = 0.8;  // and at most this share of the current's speed
-  double hover_min_speed_mps = 0.2;
+  double hover_min_speed_mps = 0.1;
   double hover_ease_per_mps = 20.0;  // (s/m)
   double hover_luff_rad = 10.0 * std::numbers::pi / 180;  // eased all the way: this far past the wind (rad)
   double current_filter_s = 10.0;
