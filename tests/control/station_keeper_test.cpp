@@ -57,6 +57,10 @@ TEST(StationKeeper, ValidatesTheRacetrack) {
   const auto three = io::load_scenario("station_keeper_3dof").controller.get<StationKeeperParams>();
   EXPECT_NEAR(core::rad2deg(four.rudder_max_rad), 35.0, 1e-9);
   EXPECT_NEAR(core::rad2deg(three.rudder_max_rad), 45.0, 1e-9);
+  // The hover is paper 2's boat's only: paper 1's boat keeps the racetrack alone.
+  EXPECT_EQ(four.hover_radius_m, 0.0);
+  EXPECT_EQ(three.hover_radius_m, 8.0);
+  EXPECT_THROW(io::load_scenario("station_keeper_3dof", {"controller.hover_exit_m=5"}), core::InputError);
 }
 
 // Wherever the boat is and whatever the wind, the heading asked for lies between close hauled
@@ -184,6 +188,96 @@ TEST(StationKeeper, TheBoomCrossesOncePerGybe) {
   }
   EXPECT_EQ(side, (std::vector<int>{1, 1, 1, 1, 1, 1, -1, -1}));
   EXPECT_NE(side[2], -1);
+}
+
+// A boat heading `heading_deg` at `water` m/s through a current (cn, ce) (m/s), wind 6 m/s from
+// the north: the log gives the speed through the water, the GPS the velocity over the ground.
+boat::Observation in_current(double north, double east, double heading_deg, double water, double cn, double ce) {
+  boat::Observation o = seen(north, east, heading_deg, 0.0, water);
+  const double h = deg2rad(heading_deg);
+  const double gn = water * std::cos(h) + cn, ge = water * std::sin(h) + ce;
+  o.surge_mps = gn * std::cos(h) + ge * std::sin(h);
+  o.sway_mps = -gn * std::sin(h) + ge * std::cos(h);
+  o.speed_over_ground_mps = std::hypot(gn, ge);
+  o.course_rad = std::atan2(ge, gn);
+  return o;
+}
+
+StationKeeperParams hovering() {
+  StationKeeperParams p;
+  p.hover_radius_m = 8.0;
+  p.hover_exit_m = 12.0;
+  return p;
+}
+
+// Feeds the same observation for 200 s (the current's filter, 10 s, has settled to 1e-8).
+boat::Command settle(StationKeeper& k, const boat::Observation& o) {
+  boat::Command c{};
+  for (int i = 0; i < 4000; ++i) c = k.update(o, 0.05);
+  return c;
+}
+
+// A 0.3 m/s current setting east across a north wind: on the target the keeper heaves to
+// heading west, stemming it, and eases the sheet 10 deg past the apparent wind while faster
+// through the water than the 0.3 m/s that stems it (the sail then pulls nothing). Must fail:
+// in still water there is nothing to stem and the racetrack's leg is sailed, sheet drawing.
+TEST(StationKeeper, HeavesToAgainstACrossCurrent) {
+  StationKeeper k(hovering());
+  auto o = in_current(0.0, 0.0, 270.0, 0.6, 0.0, 0.3);
+  o.apparent_wind_angle_rad = deg2rad(80.0);
+  const auto cmd = settle(k, o);
+  EXPECT_TRUE(k.memory().hovering);
+  EXPECT_NEAR(k.memory().current_e, 0.3, 1e-6);
+  EXPECT_NEAR(k.memory().current_n, 0.0, 1e-6);
+  EXPECT_NEAR(core::rad2deg(core::wrap_2pi(k.memory().heading_d_rad)), 270.0, 1e-6);
+  EXPECT_NEAR(core::rad2deg(cmd.sail_rad), 90.0, 1e-9);  // 80 + 10 deg: luffing
+  // At the speed that stems it exactly, the sheet draws as on a leg (half the apparent angle).
+  StationKeeper slow(hovering());
+  auto s = in_current(0.0, 0.0, 270.0, 0.3, 0.0, 0.3);
+  s.apparent_wind_angle_rad = deg2rad(80.0);
+  EXPECT_NEAR(core::rad2deg(settle(slow, s).sail_rad), 40.0, 1e-5);
+  StationKeeper still(hovering());
+  const auto c = settle(still, in_current(0.0, 0.0, 270.0, 0.6, 0.0, 0.0));
+  EXPECT_FALSE(still.memory().hovering);
+  EXPECT_NE(core::rad2deg(core::wrap_2pi(still.memory().heading_d_rad)), 270.0);
+  EXPECT_LT(std::abs(core::rad2deg(c.sail_rad)), 60.0);
+}
+
+// Off the target the hover aims across the current toward it: 5 m north of it the pull is
+// 0.1/s x 5 m = 0.5 m/s, capped at 0.8 of the current (0.24 m/s) southward, so through the
+// water it asks for (-0.24, -0.3): a heading of 231.3 deg. Past hover_exit_m (12 m) the racetrack
+// takes over again.
+TEST(StationKeeper, TheHoverPullsTowardTheTargetAndEndsFarOff) {
+  StationKeeper k(hovering());
+  settle(k, in_current(5.0, 0.0, 270.0, 0.3, 0.0, 0.3));
+  ASSERT_TRUE(k.memory().hovering);
+  EXPECT_NEAR(core::rad2deg(core::wrap_2pi(k.memory().heading_d_rad)),
+              core::rad2deg(std::atan2(-0.3, -0.24)) + 360.0, 1e-3);
+  k.update(in_current(11.0, 0.0, 270.0, 0.3, 0.0, 0.3), 0.05);
+  EXPECT_TRUE(k.memory().hovering);  // between the 8 m entry and the 12 m exit
+  k.update(in_current(13.0, 0.0, 270.0, 0.3, 0.0, 0.3), 0.05);
+  EXPECT_FALSE(k.memory().hovering);
+  EXPECT_EQ(k.memory().leg, -1);  // the racetrack resumes on the leg the heading (west) is on
+}
+
+// A hover cannot tack, so it is not begun where stemming the current means beating: a current
+// setting straight downwind (stemming it is head to wind) or 45 deg off it (stemming it 45 deg
+// off the wind, within hover_stem_min 65 deg). Upwind (stemming it is a run), it is.
+TEST(StationKeeper, NoHoverWhereStemmingTheCurrentIsABeat) {
+  for (double toward : {180.0, 135.0, 225.0}) {
+    StationKeeper k(hovering());
+    const double t = deg2rad(toward);
+    settle(k, in_current(0.0, 0.0, 90.0, 0.6, 0.3 * std::cos(t), 0.3 * std::sin(t)));
+    EXPECT_FALSE(k.memory().hovering) << toward;
+  }
+  StationKeeper run(hovering());
+  auto o = in_current(0.0, 0.0, 170.0, 0.6, 0.3, 0.0);
+  o.apparent_wind_angle_rad = deg2rad(170.0);
+  const auto cmd = settle(run, o);
+  EXPECT_TRUE(run.memory().hovering);
+  EXPECT_NEAR(off_wind_deg(run.memory().heading_d_rad, 0.0), 160.0, 1e-9);  // the run limit
+  // Too fast on a run the sail cannot be eased past square: it is hauled in, here all the way.
+  EXPECT_NEAR(cmd.sail_rad, 0.0, 1e-9);
 }
 
 // Memory restores: the same observations after a restore give the same commands.

@@ -182,7 +182,7 @@ bool StationKeeper::hover(const boat::Observation& obs, double dt_s, const missi
   double boom = std::abs(full);
   // Eased past the apparent wind, the sail lies along it and pulls nothing; a sheet eased only to
   // it still pulls hard at a degree of attack.
-  boom = a < p_.sail_max_rad ? boom + ease * (std::min(a + p_.hover_luff_rad, p_.sail_max_rad) - boom)
+  boom = a <= p_.sail_max_rad ? boom + ease * (std::min(a + p_.hover_luff_rad, p_.sail_max_rad) - boom)
                              : boom * (1.0 - ease);
   out.sail_rad = m_.boom_side * boom;
   return true;
