@@ -42,9 +42,15 @@ TEST(MissionStudy, WrscStationKeepingIsCompletedInACurrentFromFourDirections) {
     EXPECT_TRUE(r.score.completed) << id << ": " << r.score.status;
     EXPECT_LT(r.score.mean_distance_m, 15.0) << id;
     sum[r.c.boat] += r.score.mean_distance_m / 32.0;
+    // The 3-DOF boat under the 5 m in every run: hove to against the current toward 0,
+    // 90 and 270 deg (measured 0.9-1.8 m), the racetrack's short beat when it sets downwind
+    // (toward 180 deg, where stemming it is head to wind: 2.9-4.6 m).
+    if (r.c.boat == "3dof") {
+      EXPECT_LT(r.score.mean_distance_m, r.c.current_toward_deg == 180.0 ? 5.0 : 2.0) << id;
+    }
   }
   EXPECT_LT(sum["4dof"], 10.0);
-  EXPECT_LT(sum["3dof"], 6.0);
+  EXPECT_NEAR(sum["3dof"], 1.98, 0.05);  // measured 1.978 m
 }
 
 TEST(MissionStudy, TheKeeperReachesTheAreaFromEveryStart) {
@@ -52,9 +58,9 @@ TEST(MissionStudy, TheKeeperReachesTheAreaFromEveryStart) {
   ASSERT_EQ(runs.size(), 2u * 16);
   for (const auto& r : runs) {
     EXPECT_TRUE(r.settled) << r.c.boat << " start " << r.c.seed;
-    // Paper 2's boat never leaves the 15 m area once settled; paper 1's swings out of it in
-    // gusts, by a few metres (docs/missions.md).
-    EXPECT_LE(r.max_distance_settled_m, r.c.boat == "3dof" ? 15.0 : 20.0) << r.c.boat << " start " << r.c.seed;
+    // Paper 2's boat never leaves the 15 m area once settled (at most 6.7 m out, measured);
+    // paper 1's swings out of it in gusts, by a few metres (docs/missions.md).
+    EXPECT_LE(r.max_distance_settled_m, r.c.boat == "3dof" ? 7.0 : 20.0) << r.c.boat << " start " << r.c.seed;
   }
 }
 
