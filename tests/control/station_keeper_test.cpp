@@ -262,7 +262,8 @@ TEST(StationKeeper, TheHoverPullsTowardTheTargetAndEndsFarOff) {
 
 // A hover cannot tack, so it is not begun where stemming the current means beating: a current
 // setting straight downwind (stemming it is head to wind) or 45 deg off it (stemming it 45 deg
-// off the wind, within hover_stem_min 65 deg). Upwind (stemming it is a run), it is.
+// off the wind, within hover_stem_min 65 deg), nor on the wrong tack. Upwind (stemming it is a
+// run), it is, on either.
 TEST(StationKeeper, NoHoverWhereStemmingTheCurrentIsABeat) {
   for (double toward : {180.0, 135.0, 225.0}) {
     StationKeeper k(hovering());
@@ -270,6 +271,11 @@ TEST(StationKeeper, NoHoverWhereStemmingTheCurrentIsABeat) {
     settle(k, in_current(0.0, 0.0, 90.0, 0.6, 0.3 * std::cos(t), 0.3 * std::sin(t)));
     EXPECT_FALSE(k.memory().hovering) << toward;
   }
+  // Nor on the other tack: heading north-east, a current setting east is stemmed on port, so
+  // the hover waits for the racetrack to bring the boat onto it rather than tack slowly.
+  StationKeeper wrong(hovering());
+  settle(wrong, in_current(0.0, 0.0, 60.0, 0.6, 0.0, 0.3));
+  EXPECT_FALSE(wrong.memory().hovering);
   StationKeeper run(hovering());
   auto o = in_current(0.0, 0.0, 170.0, 0.6, 0.3, 0.0);
   o.apparent_wind_angle_rad = deg2rad(170.0);

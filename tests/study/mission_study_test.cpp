@@ -43,14 +43,14 @@ TEST(MissionStudy, WrscStationKeepingIsCompletedInACurrentFromFourDirections) {
     EXPECT_LT(r.score.mean_distance_m, 15.0) << id;
     sum[r.c.boat] += r.score.mean_distance_m / 32.0;
     // The 3-DOF boat under the 5 m in every run: hove to against the current toward 0,
-    // 90 and 270 deg (measured 0.9-1.8 m), the racetrack's short beat when it sets downwind
+    // 90 and 270 deg (measured 0.9-1.7 m), the racetrack's short beat when it sets downwind
     // (toward 180 deg, where stemming it is head to wind: 2.9-4.6 m).
     if (r.c.boat == "3dof") {
       EXPECT_LT(r.score.mean_distance_m, r.c.current_toward_deg == 180.0 ? 5.0 : 2.0) << id;
     }
   }
   EXPECT_LT(sum["4dof"], 10.0);
-  EXPECT_NEAR(sum["3dof"], 1.98, 0.05);  // measured 1.978 m
+  EXPECT_NEAR(sum["3dof"], 2.02, 0.05);  // measured 2.021 m
 }
 
 TEST(MissionStudy, TheKeeperReachesTheAreaFromEveryStart) {

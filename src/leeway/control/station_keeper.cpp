@@ -139,12 +139,17 @@ bool StationKeeper::hover(const boat::Observation& obs, double dt_s, const missi
   const double dist = std::hypot(to_n, to_e);
   // Stemming the current must lie near enough a course out of the no-go zone for the pull to the
   // target to make up the rest: the hover holds its tack, too slow to tack.
-  const double stem_off = std::abs(core::wrap_pi(std::atan2(-m_.current_e, -m_.current_n) - upwind));
+  const double stem_signed = core::wrap_pi(std::atan2(-m_.current_e, -m_.current_n) - upwind);
+  const double stem_off = std::abs(stem_signed);
+  // Begun only on the tack that stems it (or any, to stem it on a run), so that the hover, slow,
+  // never has to turn through the wind.
+  const bool on_its_tack = stem_off >= core::kPi - p_.gybe_margin_rad ||
+                           (core::wrap_pi(obs.heading_rad - upwind) >= 0.0) == (stem_signed >= 0.0);
   if (m_.hovering)
     m_.hovering = dist <= p_.hover_exit_m && current >= 0.5 * p_.hover_current_min_mps &&
                   stem_off >= p_.hover_stem_min_rad - kHoverHysteresis;
   else if (dist <= p_.hover_radius_m && current >= p_.hover_current_min_mps &&
-           stem_off >= p_.hover_stem_min_rad) {
+           stem_off >= p_.hover_stem_min_rad && on_its_tack && !m_.tacking && !m_.wearing) {
     m_.hovering = true;
     m_.hover_side = 0;
   }
