@@ -178,7 +178,7 @@ Wrsc wrsc(const std::string& scenario, std::vector<std::string> extra, const cha
 
 // Complete in every run (within 15 m more than half the window); the mean over the 32 runs under
 // the 10 m on paper 1's boat (measured 9.7 and 9.5 m; single runs up to 13.6 and 17.1 m),
-// under 6 m on paper 2's (measured 5.3 m: the 5 m is not met, docs/missions.md).
+// under 3 m on paper 2's (measured 2.10 m, worst run 4.62 m, with its hover: the 5 m).
 TEST(StationKeeperRun, WrscPreviewFourDof) {
   for (const char* u : {"5", "8"}) {
     const auto w = wrsc("station_keeper_4dof", {fmt::format("wind.speed_10m_mps={}", u)},
@@ -190,7 +190,8 @@ TEST(StationKeeperRun, WrscPreviewFourDof) {
 TEST(StationKeeperRun, WrscPreviewThreeDof) {
   const auto w = wrsc("station_keeper_3dof", {}, "3dof");
   EXPECT_EQ(w.complete, 32);
-  EXPECT_LT(w.mean, 6.0);
+  EXPECT_LT(w.mean, 3.0);
+  EXPECT_LT(w.worst_mean, 5.0);
 }
 
 // Must fail: a current stronger than the boat can stem (1.5 m/s setting straight downwind on
