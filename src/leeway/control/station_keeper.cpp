@@ -17,6 +17,10 @@ namespace {
 constexpr double kDriftMinSpeed = 0.3;
 // Through the water slower than this (m/s) in the no-go zone the boat is in irons: a tack is given up.
 constexpr double kStalled = 0.1;
+// The turn's duration is reckoned at this speed through the water or more (m/s).
+constexpr double kTurnSpeedMin = 0.5;
+// A boat heading within this of the heading asked for is on its leg, its turn behind it (rad).
+constexpr double kOnLeg = 20.0 * core::kPi / 180;
 }  // namespace
 
 StationKeeper::StationKeeper(const StationKeeperParams& params) : p_(params) {
@@ -31,6 +35,9 @@ StationKeeper::StationKeeper(const StationKeeperParams& params) : p_(params) {
         p.corridor_ratio >= 0.0))
     throw core::InputError("station keeper: lookahead_m, k_heading and rudder_max must be positive, "
                            "k_yaw_rate and corridor_ratio not negative");
+  if (!(p.turn_radius_m >= 0.0 && p.current_filter_s >= 0.0 && p.descent_lookahead_s >= 0.0))
+    throw core::InputError(
+        "station keeper: turn_radius_m, current_filter_s and descent_lookahead_s must not be negative");
   if (!(p.close_hauled_rad > 0.0 && p.close_hauled_rad < p.run_limit_rad && p.run_limit_rad <= core::kPi))
     throw core::InputError(fmt::format(
         "station keeper: needs 0 < close_hauled < run_limit <= 180 deg (close_hauled = {:.1f} deg, "
@@ -48,6 +55,7 @@ boat::Command StationKeeper::steer(const boat::Observation& obs, double dt_s, co
     const double keep_d = m_.started && p_.drift_filter_s > 0.0 ? std::exp(-dt_s / p_.drift_filter_s) : 0.0;
     m_.drift_rad = keep_d * m_.drift_rad + (1.0 - keep_d) * beta;
   }
+  track_current(obs, dt_s);
   m_.started = true;
   const double upwind = std::atan2(m_.wind_e, m_.wind_n);  // where the wind comes from
 
@@ -64,15 +72,17 @@ boat::Command StationKeeper::steer(const boat::Observation& obs, double dt_s, co
   auto cross_track = [&] { return y + m_.leg * p_.half_width_m; };  // + upwind of the leg's line
   double e = cross_track();
   const double along = m_.leg * (rn * cn + re * ce);
-  if (along > p_.leg_half_length_m + p_.corridor_ratio * std::abs(e)) {
+  if (along > p_.leg_half_length_m + p_.corridor_ratio * std::abs(e) + turn_lead(obs, upwind)) {
     m_.leg = -m_.leg;
     ++m_.legs_sailed;
+    m_.on_leg = false;
     e = cross_track();
   }
 
   // The course over the ground back onto the line, the heading that makes it good, kept out of
   // the no-go zone and off a dead run on the side it lies.
-  const double chi_d = std::atan2(m_.leg * ce * p_.lookahead_m - e * we, m_.leg * cn * p_.lookahead_m - e * wn);
+  const double la = lookahead(e, upwind);
+  const double chi_d = std::atan2(m_.leg * ce * la - e * we, m_.leg * cn * la - e * wn);
   // The side of the wind is the course's: the drift, large and erratic on a run in a current,
   // must not flip the tack when the course lies near the wind.
   const double course_off = core::wrap_pi(chi_d - upwind);
@@ -116,6 +126,39 @@ double StationKeeper::sail(const boat::Observation& obs) {
   return m_.boom_side * boom;
 }
 
+void StationKeeper::track_current(const boat::Observation& obs, double dt_s) {
+  if (p_.turn_radius_m <= 0.0 && p_.descent_lookahead_s <= 0.0) return;
+  const double bx = obs.surge_mps - obs.surge_water_mps, by = obs.sway_mps - obs.sway_water_mps;
+  const double ch = std::cos(obs.heading_rad), sh = std::sin(obs.heading_rad);
+  const double keep = m_.started && p_.current_filter_s > 0.0 ? std::exp(-dt_s / p_.current_filter_s) : 0.0;
+  m_.current_n = keep * m_.current_n + (1.0 - keep) * (bx * ch - by * sh);
+  m_.current_e = keep * m_.current_e + (1.0 - keep) * (bx * sh + by * ch);
+}
+
+// How much farther along the axis than leg_half_length_m the leg may run before its turn (m):
+// R sin(a0) less the current's drift along the leg over the quarter turn to the farthest point,
+// a0 the heading off the leg's direction toward the turn's side (upwind before the tack at leg
+// +1's end, downwind before the gybe at leg -1's). 0 for a beam reach in still water, and for a
+// boat headed back against the leg.
+double StationKeeper::turn_lead(const boat::Observation& obs, double upwind) {
+  if (p_.turn_radius_m <= 0.0) return 0.0;
+  if (std::abs(core::wrap_pi(obs.heading_rad - m_.heading_d_rad)) < kOnLeg) m_.on_leg = true;
+  if (!m_.on_leg) return 0.0;
+  const double dn = -m_.leg * std::sin(upwind), de = m_.leg * std::cos(upwind);  // the leg's direction
+  const double tn = m_.leg * std::cos(upwind), te = m_.leg * std::sin(upwind);   // the turn's side
+  const double hn = std::cos(obs.heading_rad), he = std::sin(obs.heading_rad);
+  if (hn * dn + he * de <= 0.0) return 0.0;  // headed back against the leg: no turn to come
+  const double a0 = std::atan2(hn * tn + he * te, hn * dn + he * de);
+  const double quarter_s = std::max(0.0, core::kPi / 2 - a0) * p_.turn_radius_m / std::max(obs.surge_water_mps, kTurnSpeedMin);
+  return p_.turn_radius_m * std::sin(a0) - (m_.current_n * dn + m_.current_e * de) * quarter_s;
+}
+
+double StationKeeper::lookahead(double cross_track_m, double upwind) const {
+  if (p_.descent_lookahead_s <= 0.0 || cross_track_m <= 0.0) return p_.lookahead_m;
+  const double downwind_mps = -(m_.current_n * std::cos(upwind) + m_.current_e * std::sin(upwind));
+  return p_.lookahead_m + p_.descent_lookahead_s * std::max(0.0, downwind_mps);
+}
+
 StationKeeperParams read_station_keeper_params(core::ParamReader& r, const core::AnyParams& plant) {
   StationKeeperParams c;
   double rudder_max_deg = 45.0, sail_max_deg = 90.0;
@@ -131,11 +174,14 @@ StationKeeperParams read_station_keeper_params(core::ParamReader& r, const core:
   } else if (const auto* w4 = plant.get_if<boat::wille4dof::Params>()) {
     rudder_max_deg = core::rad2deg(w4->sigma_sat);
     sail_max_deg = core::rad2deg(w4->lambda_sat);
-    c.leg_half_length_m = -2.0;
-    c.half_width_m = 6.0;
+    c.leg_half_length_m = -3.0;
+    c.half_width_m = 4.0;
     c.attack_share = 1.0;
     c.attack_max_rad = core::deg2rad(35.0);
     c.tack_speed_mps = 1.0;
+    // Its turning circle at full rudder: the rudder's lever over the sine of its limit (6.45 m).
+    c.turn_radius_m = w4->l4 / std::sin(w4->sigma_sat);
+    c.descent_lookahead_s = 45.0;
   }
   c.target.north_m = r.number("target_north_m", -1e7, 1e7, "m", 0.0);
   c.target.east_m = r.number("target_east_m", -1e7, 1e7, "m", 0.0);
@@ -143,6 +189,9 @@ StationKeeperParams read_station_keeper_params(core::ParamReader& r, const core:
   c.leg_half_length_m = r.number("leg_half_length_m", -1e5, 1e5, "m", c.leg_half_length_m);
   c.half_width_m = r.number("half_width_m", 0, 1e5, "m", c.half_width_m);
   c.corridor_ratio = r.number("corridor_ratio", 0, 100, "", c.corridor_ratio);
+  c.turn_radius_m = r.number("turn_radius_m", 0, 1e3, "m", c.turn_radius_m);
+  c.descent_lookahead_s = r.number("descent_lookahead_s", 0, 1e4, "s", c.descent_lookahead_s);
+  c.current_filter_s = r.number("current_filter_s", 0, 1000, "s", c.current_filter_s);
   c.lookahead_m = r.number("lookahead_m", 0.1, 1e5, "m", c.lookahead_m);
   c.close_hauled_rad = r.degrees("close_hauled_deg", 1, 179, core::rad2deg(c.close_hauled_rad));
   c.run_limit_rad = r.degrees("run_limit_deg", 2, 180, core::rad2deg(c.run_limit_rad));

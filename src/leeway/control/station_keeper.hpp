@@ -55,6 +55,23 @@ struct StationKeeperParams {
   // The boom crosses over only when the apparent wind is this far onto the other side, so it
   // swings once per gybe (rad).
   double gybe_margin_rad = 10.0 * std::numbers::pi / 180;
+
+  // Leeway's additions for paper 1's 4-DOF boat, whose turning circle (about 7 m) is as large as
+  // the racetrack (docs/model-notes.md, section 14); each off at 0, so the racetrack above stays
+  // as it was.
+  // Each leg ends where the coming turn, a circle of turn_radius_m sailed from the present heading
+  // and carried by the current (estimated as the velocity over the ground less that through the
+  // water, low-pass filtered over current_filter_s), would reach as far along the axis as a turn
+  // begun on the leg's line at leg_half_length_m: a leg sailed pointing away from the turn, or with
+  // the current along it, ends earlier; reckoned only once the boat has turned onto the leg (m, s;
+  // 0: the leg ends at leg_half_length_m as above).
+  double turn_radius_m = 0.0;
+  double current_filter_s = 10.0;
+  // Upwind of its leg's line, with the current (as estimated above) setting it to leeward, the
+  // boat rejoins the line along a lookahead longer by descent_lookahead_s times the current's
+  // downwind speed: the current sets it down onto the line anyway, and a steep descent after a
+  // gybe carries it a turning circle farther to leeward (s; 0: lookahead_m on both sides).
+  double descent_lookahead_s = 0.0;
 };
 
 class StationKeeper {
@@ -72,6 +89,8 @@ class StationKeeper {
     int boom_side = 0;                  // the side the boom is on, +1 port, -1 starboard, 0 not yet
     double heading_d_rad = 0.0;         // the desired heading of the last update (rad)
     int legs_sailed = 0;                // leg changes so far (each a tack or a gybe)
+    double current_n = 0.0, current_e = 0.0;  // the filtered current estimate (m/s)
+    bool on_leg = false;                // the heading has come within kOnLeg of the one asked for since the leg began
   };
 
   // Throws InputError for a racetrack that does not fit in the radius or non-positive gains.
@@ -87,6 +106,9 @@ class StationKeeper {
 
  private:
   double sail(const boat::Observation& obs);
+  void track_current(const boat::Observation& obs, double dt_s);
+  double turn_lead(const boat::Observation& obs, double upwind);
+  double lookahead(double cross_track_m, double upwind) const;
   StationKeeperParams p_;
   Memory m_;
 };
