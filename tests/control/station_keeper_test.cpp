@@ -186,6 +186,101 @@ TEST(StationKeeper, TheBoomCrossesOncePerGybe) {
   EXPECT_NE(side[2], -1);
 }
 
+// The same observation in a current: the velocity over the ground is the water's plus the
+// current's (current_north, current_east in m/s).
+boat::Observation in_current(double north, double east, double heading_deg, double current_north,
+                             double current_east, double speed = 1.0) {
+  auto o = seen(north, east, heading_deg, 0.0, speed);
+  const double h = deg2rad(heading_deg);
+  o.surge_mps = speed + current_north * std::cos(h) + current_east * std::sin(h);
+  o.sway_mps = -current_north * std::sin(h) + current_east * std::cos(h);
+  return o;
+}
+
+StationKeeperParams turning(double radius_m, double descent_s = 0.0) {
+  StationKeeperParams p;
+  p.turn_radius_m = radius_m;
+  p.descent_lookahead_s = descent_s;
+  return p;
+}
+
+// The leg ends where its turn, a 6.45 m circle, would reach as far as one begun on a beam reach at
+// the leg's end (6 m): close hauled 6 m below leg +1's line (the end 6 + 0.5 x 6 = 9 m), heading
+// 50 deg, 40 deg toward the tack's side, it runs R sin 40 = 4.15 m on, to 13.15 m. Must fail:
+// without the turn's radius it tacks at 9 m.
+TEST(StationKeeper, ALegPointingTowardItsTurnRunsOn) {
+  StationKeeper k(turning(6.45)), plain({});
+  for (int i = 0; i < 2; ++i)  // the second update finds the bow on the heading asked for
+    for (auto* s : {&k, &plain}) s->update(in_current(-9.0, 0.0, 50.0, 0.0, 0.0), 0.05);
+  EXPECT_NEAR(core::rad2deg(k.memory().heading_d_rad), 50.0, 1e-9);
+  EXPECT_TRUE(k.memory().on_leg);
+  k.update(in_current(-9.0, 12.9, 50.0, 0.0, 0.0), 0.05);
+  plain.update(in_current(-9.0, 9.2, 50.0, 0.0, 0.0), 0.05);
+  EXPECT_EQ(k.memory().leg, 1);
+  EXPECT_EQ(plain.memory().leg, -1);
+  k.update(in_current(-9.0, 13.4, 50.0, 0.0, 0.0), 0.05);
+  EXPECT_EQ(k.memory().leg, -1);
+  // On a beam reach in still water it ends at 6 m, as without.
+  StationKeeper beam(turning(6.45));
+  beam.update(in_current(-3.0, 0.0, 90.0, 0.0, 0.0), 0.05);
+  beam.update(in_current(-3.0, 5.9, 90.0, 0.0, 0.0), 0.05);
+  EXPECT_EQ(beam.memory().leg, 1);
+  beam.update(in_current(-3.0, 6.1, 90.0, 0.0, 0.0), 0.05);
+  EXPECT_EQ(beam.memory().leg, -1);
+}
+
+// A current along the leg (0.3 m/s east, estimated from the velocities over the ground and through
+// the water) carries the turn on over its quarter circle, (pi/2) 6.45 m / 1 m/s = 10.1 s: 3.0 m.
+// The leg ends that much earlier, at 3.0 m. Must fail: without the radius, not before 6 m.
+TEST(StationKeeper, ACurrentAlongTheLegEndsItEarlier) {
+  StationKeeper k(turning(6.45)), plain({});
+  for (auto* s : {&k, &plain}) s->update(in_current(-3.0, 0.0, 90.0, 0.0, 0.3), 0.05);
+  EXPECT_NEAR(k.memory().current_e, 0.3, 1e-12);
+  EXPECT_NEAR(k.memory().current_n, 0.0, 1e-12);
+  k.update(in_current(-3.0, 2.8, 90.0, 0.0, 0.3), 0.05);
+  EXPECT_EQ(k.memory().leg, 1);
+  for (auto* s : {&k, &plain}) s->update(in_current(-3.0, 3.2, 90.0, 0.0, 0.3), 0.05);
+  EXPECT_EQ(k.memory().leg, -1);
+  EXPECT_EQ(plain.memory().leg, 1);
+}
+
+// 3 m upwind of leg +1's line with a 0.3 m/s current setting to leeward (south), the lookahead
+// down onto the line is 6 + 45 x 0.3 = 19.5 m: a course atan(3 / 19.5) = 8.7 deg below the leg's.
+// Must fail: the same current setting to windward leaves the 6 m lookahead (26.6 deg below).
+TEST(StationKeeper, DescendsGentlyWhenTheCurrentSetsToLeeward) {
+  StationKeeper down(turning(0.0, 45.0)), up(turning(0.0, 45.0));
+  down.update(in_current(0.0, 0.0, 90.0, -0.3, 0.0), 0.05);
+  up.update(in_current(0.0, 0.0, 90.0, 0.3, 0.0), 0.05);
+  EXPECT_NEAR(core::rad2deg(down.memory().heading_d_rad), 90.0 + core::rad2deg(std::atan(3.0 / 19.5)), 1e-9);
+  EXPECT_NEAR(core::rad2deg(up.memory().heading_d_rad), 90.0 + core::rad2deg(std::atan(3.0 / 6.0)), 1e-9);
+}
+
+// Paper 1's boat gets the turn's radius from its rudder, l4 / sin(sigma_sat) = 6.45 m, and the
+// gentle descent; paper 2's keeps both off, its racetrack as before.
+TEST(StationKeeper, TheFourDofBoatPlansItsTurns) {
+  const auto four = io::load_scenario("station_keeper_4dof").controller.get<StationKeeperParams>();
+  const auto three = io::load_scenario("station_keeper_3dof").controller.get<StationKeeperParams>();
+  EXPECT_NEAR(four.turn_radius_m, 6.45, 0.01);
+  EXPECT_EQ(four.descent_lookahead_s, 45.0);
+  EXPECT_EQ(three.turn_radius_m, 0.0);
+  EXPECT_EQ(three.descent_lookahead_s, 0.0);
+  EXPECT_THROW(StationKeeper{turning(-1.0)}, core::InputError);
+}
+
+// The current estimate and the turn plan are in the memory: a restored keeper replays them.
+TEST(StationKeeper, RestoreReplaysTheTurnPlan) {
+  StationKeeper a(turning(6.45, 45.0)), b(turning(6.45, 45.0));
+  for (int i = 0; i < 50; ++i) a.update(in_current(-3.0, 0.1 * i, 90.0, -0.2, 0.1 * std::sin(0.3 * i)), 0.05);
+  b.restore(a.memory());
+  for (int i = 0; i < 80; ++i) {
+    const auto o = in_current(-3.5, 5.0 + 0.1 * i, 85.0 - i, -0.2, 0.3);
+    const auto ca = a.update(o, 0.05), cb = b.update(o, 0.05);
+    EXPECT_EQ(ca.rudder_rad, cb.rudder_rad);
+  }
+  EXPECT_EQ(a.memory().legs_sailed, b.memory().legs_sailed);
+  EXPECT_GT(a.memory().legs_sailed, 0);
+}
+
 // Memory restores: the same observations after a restore give the same commands.
 TEST(StationKeeper, RestoreReplays) {
   StationKeeper a({}), b({});

@@ -41,9 +41,13 @@ TEST(MissionStudy, WrscStationKeepingIsCompletedInACurrentFromFourDirections) {
     const std::string id = r.c.boat + " toward " + std::to_string(r.c.current_toward_deg) + " seed " + std::to_string(r.c.seed);
     EXPECT_TRUE(r.score.completed) << id << ": " << r.score.status;
     EXPECT_LT(r.score.mean_distance_m, 15.0) << id;
+    // Paper 1's boat under the 10 m in every run (9.74 m at worst, the current downwind).
+    if (r.c.boat == "4dof") {
+      EXPECT_LT(r.score.mean_distance_m, 9.8) << id;
+    }
     sum[r.c.boat] += r.score.mean_distance_m / 32.0;
   }
-  EXPECT_LT(sum["4dof"], 10.0);
+  EXPECT_NEAR(sum["4dof"], 8.94, 0.05);
   EXPECT_LT(sum["3dof"], 6.0);
 }
 
@@ -52,9 +56,8 @@ TEST(MissionStudy, TheKeeperReachesTheAreaFromEveryStart) {
   ASSERT_EQ(runs.size(), 2u * 16);
   for (const auto& r : runs) {
     EXPECT_TRUE(r.settled) << r.c.boat << " start " << r.c.seed;
-    // Paper 2's boat never leaves the 15 m area once settled; paper 1's swings out of it in
-    // gusts, by a few metres (docs/missions.md).
-    EXPECT_LE(r.max_distance_settled_m, r.c.boat == "3dof" ? 15.0 : 20.0) << r.c.boat << " start " << r.c.seed;
+    // Neither boat leaves the 15 m area once settled (paper 1's: 13.5 m at most, docs/missions.md).
+    EXPECT_LE(r.max_distance_settled_m, r.c.boat == "3dof" ? 15.0 : 13.6) << r.c.boat << " start " << r.c.seed;
   }
 }
 
