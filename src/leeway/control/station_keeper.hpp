@@ -5,7 +5,9 @@
 // followed over the ground (the drift angle taken out of the heading), so a current is stemmed;
 // the heading never enters the no-go zone. The same law brings the boat in from afar: beating in
 // a corridor round the target's cross-wind axis, or running down it. Model-free: it sees only the
-// observation, so it runs on both boats.
+// observation, so it runs on both boats. On paper 1's boat, whose turning circle is as large as the
+// racetrack, each leg ends where the coming turn would reach the loop's edge, reckoned from the
+// heading and the current (model-notes 14).
 
 #include <numbers>
 
@@ -69,8 +71,10 @@ struct StationKeeperParams {
   double current_filter_s = 10.0;
   // Upwind of its leg's line, with the current (as estimated above) setting it to leeward, the
   // boat rejoins the line along a lookahead longer by descent_lookahead_s times the current's
-  // downwind speed: the current sets it down onto the line anyway, and a steep descent after a
-  // gybe carries it a turning circle farther to leeward (s; 0: lookahead_m on both sides).
+  // downwind speed: the current sets it down onto the line anyway. From a close-hauled leg the
+  // shorter turn onto the next then goes through the wind: a tack, which gains ground to
+  // windward, where a gybe would lose a turning circle to leeward (s; 0: lookahead_m on both
+  // sides).
   double descent_lookahead_s = 0.0;
 };
 
