@@ -5,7 +5,9 @@
 // followed over the ground (the drift angle taken out of the heading), so a current is stemmed;
 // the heading never enters the no-go zone. The same law brings the boat in from afar: beating in
 // a corridor round the target's cross-wind axis, or running down it. Model-free: it sees only the
-// observation, so it runs on both boats.
+// observation, so it runs on both boats. On paper 1's boat, whose turning circle is as large as the
+// racetrack, each leg ends where the coming turn would reach the loop's edge, reckoned from the
+// heading and the current (model-notes 14).
 
 #include <numbers>
 
@@ -76,6 +78,23 @@ struct StationKeeperParams {
   double hover_ease_per_mps = 20.0;  // (s/m)
   double hover_luff_rad = 10.0 * std::numbers::pi / 180;  // eased all the way: this far past the wind (rad)
   double current_filter_s = 10.0;
+
+  // Leeway's additions for paper 1's 4-DOF boat, whose turning circle (about 7 m) is as large as
+  // the racetrack (docs/model-notes.md, section 14); each off at 0, so the racetrack above stays
+  // as it was.
+  // Each leg ends where the coming turn, a circle of turn_radius_m sailed from the present heading
+  // and carried by the current (estimated as for the hover, over current_filter_s), would reach
+  // as far along the axis as a turn begun on the leg's line at leg_half_length_m: a leg sailed
+  // pointing away from the turn, or with the current along it, ends earlier; reckoned only once
+  // the boat has turned onto the leg (m; 0: the leg ends at leg_half_length_m as above).
+  double turn_radius_m = 0.0;
+  // Upwind of its leg's line, with the current (as estimated above) setting it to leeward, the
+  // boat rejoins the line along a lookahead longer by descent_lookahead_s times the current's
+  // downwind speed: the current sets it down onto the line anyway. From a close-hauled leg the
+  // shorter turn onto the next then goes through the wind: a tack, which gains ground to
+  // windward, where a gybe would lose a turning circle to leeward (s; 0: lookahead_m on both
+  // sides).
+  double descent_lookahead_s = 0.0;
 };
 
 class StationKeeper {
@@ -93,7 +112,8 @@ class StationKeeper {
     int boom_side = 0;                  // the side the boom is on, +1 port, -1 starboard, 0 not yet
     double heading_d_rad = 0.0;         // the desired heading of the last update (rad)
     int legs_sailed = 0;                // leg changes so far (each a tack or a gybe)
-    double current_n = 0.0, current_e = 0.0;  // filtered current estimate, only with a hover (m/s)
+    double current_n = 0.0, current_e = 0.0;  // the filtered current estimate, with a hover or turn_radius_m (m/s)
+    bool on_leg = false;                // the heading has come within kOnLeg of the one asked for since the leg began
     bool hovering = false;              // hove-to against the current
     int hover_side = 0;                 // the side of the wind the hover's heading lies on (+1 starboard)
   };
@@ -112,8 +132,11 @@ class StationKeeper {
  private:
   double sail(const boat::Observation& obs);
   // The hover's command when hove-to against the current, or false (racetrack) otherwise.
-  bool hover(const boat::Observation& obs, double dt_s, const mission::Point& target, double upwind,
+  bool hover(const boat::Observation& obs, const mission::Point& target, double upwind,
              boat::Command& out);
+  void track_current(const boat::Observation& obs, double dt_s);
+  double turn_lead(const boat::Observation& obs, double upwind);
+  double lookahead(double cross_track_m, double upwind) const;
   StationKeeperParams p_;
   Memory m_;
 };
