@@ -284,10 +284,24 @@ TEST(StationKeeper, NoHoverWhereStemmingTheCurrentIsABeat) {
   EXPECT_NEAR(off_wind_deg(run.memory().heading_d_rad, 0.0), 160.0, 1e-9);  // the run limit
   // Too fast on a run the sail cannot be eased past square: it is hauled in, here all the way.
   EXPECT_NEAR(cmd.sail_rad, 0.0, 1e-9);
+}
 
-// The same observation in a current: the velocity over the ground is the water's plus the
+// Memory restores: the same observations after a restore give the same commands.
+TEST(StationKeeper, RestoreReplays) {
+  StationKeeper a({}), b({});
+  for (int i = 0; i < 50; ++i) a.update(seen(-3.0 + 0.1 * i, 0.2 * i, 80.0 + i, 10.0, 1.2, 5.0), 0.05);
+  b.restore(a.memory());
+  for (int i = 0; i < 50; ++i) {
+    const auto o = seen(2.0 - 0.1 * i, 8.0 - 0.3 * i, 200.0 - i, 20.0, 1.0, -3.0);
+    const auto ca = a.update(o, 0.05), cb = b.update(o, 0.05);
+    EXPECT_EQ(ca.rudder_rad, cb.rudder_rad);
+    EXPECT_EQ(ca.sail_rad, cb.sail_rad);
+  }
+}
+
+// The same observation in a current (by its components): the velocity over the ground is the water's plus the
 // current's (current_north, current_east in m/s).
-boat::Observation in_current(double north, double east, double heading_deg, double current_north,
+boat::Observation with_current(double north, double east, double heading_deg, double current_north,
                              double current_east, double speed = 1.0) {
   auto o = seen(north, east, heading_deg, 0.0, speed);
   const double h = deg2rad(heading_deg);
@@ -310,21 +324,21 @@ StationKeeperParams turning(double radius_m, double descent_s = 0.0) {
 TEST(StationKeeper, ALegPointingTowardItsTurnRunsOn) {
   StationKeeper k(turning(6.45)), plain({});
   for (int i = 0; i < 2; ++i)  // the second update finds the bow on the heading asked for
-    for (auto* s : {&k, &plain}) s->update(in_current(-9.0, 0.0, 50.0, 0.0, 0.0), 0.05);
+    for (auto* s : {&k, &plain}) s->update(with_current(-9.0, 0.0, 50.0, 0.0, 0.0), 0.05);
   EXPECT_NEAR(core::rad2deg(k.memory().heading_d_rad), 50.0, 1e-9);
   EXPECT_TRUE(k.memory().on_leg);
-  k.update(in_current(-9.0, 12.9, 50.0, 0.0, 0.0), 0.05);
-  plain.update(in_current(-9.0, 9.2, 50.0, 0.0, 0.0), 0.05);
+  k.update(with_current(-9.0, 12.9, 50.0, 0.0, 0.0), 0.05);
+  plain.update(with_current(-9.0, 9.2, 50.0, 0.0, 0.0), 0.05);
   EXPECT_EQ(k.memory().leg, 1);
   EXPECT_EQ(plain.memory().leg, -1);
-  k.update(in_current(-9.0, 13.4, 50.0, 0.0, 0.0), 0.05);
+  k.update(with_current(-9.0, 13.4, 50.0, 0.0, 0.0), 0.05);
   EXPECT_EQ(k.memory().leg, -1);
   // On a beam reach in still water it ends at 6 m, as without.
   StationKeeper beam(turning(6.45));
-  beam.update(in_current(-3.0, 0.0, 90.0, 0.0, 0.0), 0.05);
-  beam.update(in_current(-3.0, 5.9, 90.0, 0.0, 0.0), 0.05);
+  beam.update(with_current(-3.0, 0.0, 90.0, 0.0, 0.0), 0.05);
+  beam.update(with_current(-3.0, 5.9, 90.0, 0.0, 0.0), 0.05);
   EXPECT_EQ(beam.memory().leg, 1);
-  beam.update(in_current(-3.0, 6.1, 90.0, 0.0, 0.0), 0.05);
+  beam.update(with_current(-3.0, 6.1, 90.0, 0.0, 0.0), 0.05);
   EXPECT_EQ(beam.memory().leg, -1);
 }
 
@@ -333,12 +347,12 @@ TEST(StationKeeper, ALegPointingTowardItsTurnRunsOn) {
 // The leg ends that much earlier, at 3.0 m. Must fail: without the radius, not before 6 m.
 TEST(StationKeeper, ACurrentAlongTheLegEndsItEarlier) {
   StationKeeper k(turning(6.45)), plain({});
-  for (auto* s : {&k, &plain}) s->update(in_current(-3.0, 0.0, 90.0, 0.0, 0.3), 0.05);
+  for (auto* s : {&k, &plain}) s->update(with_current(-3.0, 0.0, 90.0, 0.0, 0.3), 0.05);
   EXPECT_NEAR(k.memory().current_e, 0.3, 1e-12);
   EXPECT_NEAR(k.memory().current_n, 0.0, 1e-12);
-  k.update(in_current(-3.0, 2.8, 90.0, 0.0, 0.3), 0.05);
+  k.update(with_current(-3.0, 2.8, 90.0, 0.0, 0.3), 0.05);
   EXPECT_EQ(k.memory().leg, 1);
-  for (auto* s : {&k, &plain}) s->update(in_current(-3.0, 3.2, 90.0, 0.0, 0.3), 0.05);
+  for (auto* s : {&k, &plain}) s->update(with_current(-3.0, 3.2, 90.0, 0.0, 0.3), 0.05);
   EXPECT_EQ(k.memory().leg, -1);
   EXPECT_EQ(plain.memory().leg, 1);
 }
@@ -348,8 +362,8 @@ TEST(StationKeeper, ACurrentAlongTheLegEndsItEarlier) {
 // Must fail: the same current setting to windward leaves the 6 m lookahead (26.6 deg below).
 TEST(StationKeeper, DescendsGentlyWhenTheCurrentSetsToLeeward) {
   StationKeeper down(turning(0.0, 45.0)), up(turning(0.0, 45.0));
-  down.update(in_current(0.0, 0.0, 90.0, -0.3, 0.0), 0.05);
-  up.update(in_current(0.0, 0.0, 90.0, 0.3, 0.0), 0.05);
+  down.update(with_current(0.0, 0.0, 90.0, -0.3, 0.0), 0.05);
+  up.update(with_current(0.0, 0.0, 90.0, 0.3, 0.0), 0.05);
   EXPECT_NEAR(core::rad2deg(down.memory().heading_d_rad), 90.0 + core::rad2deg(std::atan(3.0 / 19.5)), 1e-9);
   EXPECT_NEAR(core::rad2deg(up.memory().heading_d_rad), 90.0 + core::rad2deg(std::atan(3.0 / 6.0)), 1e-9);
 }
@@ -369,28 +383,15 @@ TEST(StationKeeper, TheFourDofBoatPlansItsTurns) {
 // The current estimate and the turn plan are in the memory: a restored keeper replays them.
 TEST(StationKeeper, RestoreReplaysTheTurnPlan) {
   StationKeeper a(turning(6.45, 45.0)), b(turning(6.45, 45.0));
-  for (int i = 0; i < 50; ++i) a.update(in_current(-3.0, 0.1 * i, 90.0, -0.2, 0.1 * std::sin(0.3 * i)), 0.05);
+  for (int i = 0; i < 50; ++i) a.update(with_current(-3.0, 0.1 * i, 90.0, -0.2, 0.1 * std::sin(0.3 * i)), 0.05);
   b.restore(a.memory());
   for (int i = 0; i < 80; ++i) {
-    const auto o = in_current(-3.5, 5.0 + 0.1 * i, 85.0 - i, -0.2, 0.3);
+    const auto o = with_current(-3.5, 5.0 + 0.1 * i, 85.0 - i, -0.2, 0.3);
     const auto ca = a.update(o, 0.05), cb = b.update(o, 0.05);
     EXPECT_EQ(ca.rudder_rad, cb.rudder_rad);
   }
   EXPECT_EQ(a.memory().legs_sailed, b.memory().legs_sailed);
   EXPECT_GT(a.memory().legs_sailed, 0);
-}
-
-// Memory restores: the same observations after a restore give the same commands.
-TEST(StationKeeper, RestoreReplays) {
-  StationKeeper a({}), b({});
-  for (int i = 0; i < 50; ++i) a.update(seen(-3.0 + 0.1 * i, 0.2 * i, 80.0 + i, 10.0, 1.2, 5.0), 0.05);
-  b.restore(a.memory());
-  for (int i = 0; i < 50; ++i) {
-    const auto o = seen(2.0 - 0.1 * i, 8.0 - 0.3 * i, 200.0 - i, 20.0, 1.0, -3.0);
-    const auto ca = a.update(o, 0.05), cb = b.update(o, 0.05);
-    EXPECT_EQ(ca.rudder_rad, cb.rudder_rad);
-    EXPECT_EQ(ca.sail_rad, cb.sail_rad);
-  }
 }
 
 }  // namespace
