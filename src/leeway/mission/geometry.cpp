@@ -38,4 +38,20 @@ double ray_crossing_fraction(Point p0, Point p1, Point origin, Point direction) 
   return (t >= 0.0 && t <= 1.0 && u >= 0.0) ? t : -1.0;
 }
 
+RoundingArc rounding_arc(const Mission& m, std::size_t i, Point from) {
+  constexpr double kPi = std::numbers::pi;
+  const Leg& l = m.legs[i];
+  RoundingArc a;
+  a.port = l.side == Side::kPort;
+  const double abeam = a.port ? kPi / 2 : -kPi / 2;
+  const double in = bearing(l.at - from);
+  const double out = i + 1 < m.legs.size() ? bearing(leg_point(m.legs[i + 1]) - l.at) : in + kPi;
+  a.b_in = in + abeam;
+  a.b_out = out + abeam;
+  a.sweep = rounding_sweep(a.b_in, a.b_out, a.port);
+  const Point next = i + 1 < m.legs.size() ? leg_point(m.legs[i + 1]) : l.at;
+  a.across = bearing(next - from) + abeam;
+  return a;
+}
+
 }  // namespace leeway::mission

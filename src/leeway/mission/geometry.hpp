@@ -3,6 +3,7 @@
 // track and the follower that sails it, so both agree on what crossing a line or rounding a mark is.
 
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 
 #include "leeway/mission/mission.hpp"
@@ -51,5 +52,20 @@ inline constexpr double kPassingSweep = 1.5 * std::numbers::pi;
 
 // The bearing of v, clockwise from north (rad).
 inline double bearing(Point v) { return std::atan2(v.east_m, v.north_m); }
+
+// How the mark of leg i (a kMark) is rounded by a boat coming from `from`: on the side that keeps
+// it to port (or starboard), from abeam of the way in (bearing b_in from the mark) to abeam of the
+// way out to the next leg (b_out), `sweep` round in the rounding's sense (bearings from the mark
+// fall going round counter-clockwise, the way round a mark kept to port). When the route bends
+// against the side by less than 90 deg (sweep > kPassingSweep) the mark is passed, not wound
+// round (the taut string from the way in to the way out already leaves it on its side), abeam
+// (`across`) of the straight line from `from` to the next leg. Referee and route plan alike.
+struct RoundingArc {
+  bool port = true;
+  double b_in = 0.0, b_out = 0.0, sweep = 0.0;
+  double across = 0.0;
+  bool passed() const { return sweep > kPassingSweep; }
+};
+RoundingArc rounding_arc(const Mission& m, std::size_t i, Point from);
 
 }  // namespace leeway::mission

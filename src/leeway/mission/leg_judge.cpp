@@ -1,39 +1,18 @@
 #include "leeway/mission/leg_judge.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include "leeway/mission/geometry.hpp"
 
 namespace leeway::mission {
 
-namespace {
-constexpr double kPi = std::numbers::pi;
-}  // namespace
-
 Point LegJudge::rounding_direction(const Mission& m, std::size_t i) const {
-  // The string rule, checked at one half-line from the mark: the boat passes abeam of the mark on
-  // the side that keeps it to port (or starboard) on the way in and on the way out, and goes
-  // round from the one to the other; the half-line is half way round that arc (abeam for a mark
-  // sailed straight past, beyond it for one turned back from). Bearings from the mark fall going
-  // round counter-clockwise, the way round a mark kept to port.
-  const Leg& l = m.legs[i];
-  const double in = bearing(l.at - leg_from_);
-  const double out = i + 1 < m.legs.size() ? bearing(leg_point(m.legs[i + 1]) - l.at) : in + kPi;
-  const bool port = l.side == Side::kPort;
-  const double b_in = in + (port ? kPi / 2 : -kPi / 2);
-  const double b_out = out + (port ? kPi / 2 : -kPi / 2);
-  const double sweep = rounding_sweep(b_in, b_out, port);
-  // A course bending against the side by less than 90 deg: the mark is passed, not wound round
-  // (the taut string from the way in to the way out already leaves it on its side), abeam of
-  // the straight line between them.
-  if (sweep > kPassingSweep) {
-    const Point next = i + 1 < m.legs.size() ? leg_point(m.legs[i + 1]) : l.at;
-    const double across = bearing(next - leg_from_) + (port ? kPi / 2 : -kPi / 2);
-    return {std::cos(across), std::sin(across)};
-  }
-  const double mid = b_in + (port ? -0.5 : 0.5) * sweep;
-  return {std::cos(mid), std::sin(mid)};
+  // The string rule, checked at one half-line from the mark: half way round the arc from abeam of
+  // the way in to abeam of the way out (abeam for a mark sailed straight past, beyond it for one
+  // turned back from).
+  const RoundingArc a = rounding_arc(m, i, leg_from_);
+  const double dir = a.passed() ? a.across : a.b_in + (a.port ? -0.5 : 0.5) * a.sweep;
+  return {std::cos(dir), std::sin(dir)};
 }
 
 double LegJudge::add(const Mission& m, Point p) {

@@ -36,17 +36,11 @@ std::vector<Target> plan_route(const Mission& m, Point start, double rho, double
         break;
       }
       case Leg::Kind::kMark: {
-        const double in = bearing(l.at - from);
-        const double out_b = i + 1 < m.legs.size() ? bearing(leg_point(m.legs[i + 1]) - l.at) : in + kPi;
-        // Kept to port, the boat passes on the mark's starboard hand, abeam to the right of its
-        // way, and goes round counter-clockwise on the chart (bearings from the mark falling).
-        const bool port = l.side == Side::kPort;
-        const double b_in = in + (port ? kPi / 2 : -kPi / 2);
-        const double b_out = out_b + (port ? kPi / 2 : -kPi / 2);
-        const double sweep = rounding_sweep(b_in, b_out, port);
-        if (sweep > kPassingSweep) {
-          const double across = bearing(leg_point(m.legs[i + 1]) - from) + (port ? kPi / 2 : -kPi / 2);
-          out.push_back({l.at + rho * from_bearing(across), rho, false, {}, leg});
+        const RoundingArc a = rounding_arc(m, i, from);
+        const bool port = a.port;
+        const double b_in = a.b_in, sweep = a.sweep;
+        if (a.passed()) {
+          out.push_back({l.at + rho * from_bearing(a.across), rho, false, {}, leg});
           break;
         }
         const int n = std::max(1, static_cast<int>(std::ceil(sweep / (kPi / 4) - 1e-9)));
