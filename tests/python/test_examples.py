@@ -53,3 +53,10 @@ def test_plot_run_png(tmp_path):
     out = run("plot_run.py", "--duration", "30", "--out", "run.png", cwd=tmp_path)
     assert png_size(tmp_path / "run.png") == (1000, 700)
     assert "301 rows" in out
+
+
+def test_score_own_controller(tmp_path):
+    out = run("score_own_controller.py", "--seeds", "1", cwd=tmp_path)
+    rows = {line.split()[1]: line.split() for line in out.splitlines()[1:]}
+    assert rows["mission_follower"][2] == "True"  # the built-in finishes (the script checks it too)
+    assert rows["own"][3] in ("True", "False")    # the example's own controller is scored either way
