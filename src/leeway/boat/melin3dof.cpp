@@ -94,9 +94,10 @@ struct HeldSinCos {
     cos = std::cos(a);
   }
 };
-thread_local HeldSinCos held_rudder, held_sheet;
-
-}  // namespace
+// One pair of caches per boat of deriv_pair, so two boats under different commands do not
+// evict each other's.
+thread_local std::array<HeldSinCos, 1> held_rudder, held_sheet;
+thread_local std::array<HeldSinCos, 2> paired_rudder, paired_sheet;
 
 // Eqs 1-9 as forces() and apparent_wind() write them, with every angle that only enters through
 // its sine and cosine taken from the vector it comes from (docs/performance.md): the true wind's
@@ -105,42 +106,63 @@ thread_local HeldSinCos held_rudder, held_sheet;
 // which the apparent wind vector (Wx, Wy) = a_aw (cos psi_aw, sin psi_aw) gives. One sincos (of
 // theta) per call instead of six, and no atan2; equal to the angle form to rounding (checked
 // against it in tests/boat/melin3dof_test.cpp).
-StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
-  const Params& P = m.params();
-  const double ct = std::cos(s.theta), st = std::sin(s.theta);
-  const double wx = e.wind_n.x(), wy = e.wind_n.y(), cx = e.current_n.x(), cy = e.current_n.y();
-  const double a_tw = std::sqrt(wx * wx + wy * wy);
-  const double tw_fwd = ct * wx + st * wy, tw_lat = ct * wy - st * wx;  // a_tw cos, sin(psi_tw - theta)
-  // Section 2.3: the apparent wind, less the current's body-frame components.
-  const double Wx = tw_fwd - std::abs(s.v) - (ct * cx + st * cy);
-  const double Wy = tw_lat - (ct * cy - st * cx);
-  const double a_aw = std::sqrt(Wx * Wx + Wy * Wy);
-  // sail_angle(): opening = min(|sheet|, sail_max, pi - |psi_aw|), leeward (-) when psi_aw > 0.
-  // pi - |psi_aw| < o  <=>  cos |psi_aw| < -cos o  <=>  Wx < -a_aw cos o; then the sail lies
-  // along the wind: sin(opening) = |Wy| / a_aw, cos(opening) = -Wx / a_aw.
-  const bool psi_aw_positive = Wy > 0.0 || (Wy == 0.0 && !std::signbit(Wy) && Wx < 0.0);
-  held_sheet.at(std::min(std::abs(c.sail_rad), P.sail_max));
-  double sin_open = held_sheet.sin, cos_open = held_sheet.cos;
-  if (Wx < -a_aw * cos_open) {
-    sin_open = std::abs(Wy) / a_aw;
-    cos_open = -Wx / a_aw;
+// For N boats at once: each statement runs over the boats, and the body has no branch after the
+// sines, so the core overlaps the boats' dependency chains (sincos, sqrt, divisions); boat j's
+// arithmetic is the same whatever N, so the same bits.
+template <std::size_t N>
+std::array<StateDot, N> derivs(const Params& P, const std::array<State, N>& s, const std::array<Command, N>& c,
+                               const std::array<env::EnvSample, N>& e, std::array<HeldSinCos, N>& rudder,
+                               std::array<HeldSinCos, N>& sheet) {
+  std::array<double, N> ct, st;
+  for (std::size_t j = 0; j < N; ++j) {
+    ct[j] = std::cos(s[j].theta);
+    st[j] = std::sin(s[j].theta);
+    sheet[j].at(std::min(std::abs(c[j].sail_rad), P.sail_max));
+    rudder[j].at(std::clamp(c[j].rudder_rad, -P.rudder_max, P.rudder_max));
   }
-  const double sin_ds = psi_aw_positive ? -sin_open : sin_open, cos_ds = cos_open;
-  held_rudder.at(std::clamp(c.rudder_rad, -P.rudder_max, P.rudder_max));
-  const double sin_dr = held_rudder.sin, cos_dr = held_rudder.cos;
-  const double g_rv = P.p5 * s.v * s.v * sin_dr;            // eq 7
-  const double g_ru = P.p5 * s.u * std::abs(s.u) * cos_dr;  // eq 8
-  const double g_s = P.p4 * (sin_ds * Wx - cos_ds * Wy);    // eq 9: p4 a_aw sin(delta_s - psi_aw)
-  const double wind = P.p1 * a_tw;                          // p1 a_tw^2, one a_tw in tw_fwd/lat
-  StateDot d;
-  d.x = s.v * ct - s.u * st + cx;  // eq 1
-  d.y = s.v * st + s.u * ct + cy;  // eq 2
-  d.theta = s.omega;               // eq 3
-  d.v = (g_s * sin_ds - g_rv * P.p11 * sin_dr - P.p2 * s.v * std::abs(s.v) + wind * tw_fwd) / P.p9;  // eq 4
-  d.u = (-g_ru * P.p11 * cos_dr - P.p2 * s.u * std::abs(s.u) + wind * tw_lat) / P.p9;              // eq 5
-  // eq 6, read with |v|: the angular friction damps the yaw whichever way the boat moves
-  d.omega = (g_s * (P.p6 - P.p7 * cos_ds) - g_rv * P.p8 * cos_dr - P.p3 * s.omega * std::abs(s.v)) / P.p10;
+  std::array<StateDot, N> d;
+  for (std::size_t j = 0; j < N; ++j) {
+    const State& x = s[j];
+    const double wx = e[j].wind_n.x(), wy = e[j].wind_n.y(), cx = e[j].current_n.x(), cy = e[j].current_n.y();
+    const double a_tw = std::sqrt(wx * wx + wy * wy);
+    const double tw_fwd = ct[j] * wx + st[j] * wy, tw_lat = ct[j] * wy - st[j] * wx;  // a_tw cos, sin(psi_tw - theta)
+    // Section 2.3: the apparent wind, less the current's body-frame components.
+    const double Wx = tw_fwd - std::abs(x.v) - (ct[j] * cx + st[j] * cy);
+    const double Wy = tw_lat - (ct[j] * cy - st[j] * cx);
+    const double a_aw = std::sqrt(Wx * Wx + Wy * Wy);
+    // sail_angle(): opening = min(|sheet|, sail_max, pi - |psi_aw|), leeward (-) when psi_aw > 0.
+    // pi - |psi_aw| < o  <=>  cos |psi_aw| < -cos o  <=>  Wx < -a_aw cos o; then the sail lies
+    // along the wind: sin(opening) = |Wy| / a_aw, cos(opening) = -Wx / a_aw.
+    const bool psi_aw_positive = Wy > 0.0 || (Wy == 0.0 && !std::signbit(Wy) && Wx < 0.0);
+    const bool along_wind = Wx < -a_aw * sheet[j].cos;
+    const double sin_open = along_wind ? std::abs(Wy) / a_aw : sheet[j].sin;
+    const double cos_open = along_wind ? -Wx / a_aw : sheet[j].cos;
+    const double sin_ds = psi_aw_positive ? -sin_open : sin_open, cos_ds = cos_open;
+    const double sin_dr = rudder[j].sin, cos_dr = rudder[j].cos;
+    const double g_rv = P.p5 * x.v * x.v * sin_dr;            // eq 7
+    const double g_ru = P.p5 * x.u * std::abs(x.u) * cos_dr;  // eq 8
+    const double g_s = P.p4 * (sin_ds * Wx - cos_ds * Wy);    // eq 9: p4 a_aw sin(delta_s - psi_aw)
+    const double wind = P.p1 * a_tw;                          // p1 a_tw^2, one a_tw in tw_fwd/lat
+    d[j].x = x.v * ct[j] - x.u * st[j] + cx;  // eq 1
+    d[j].y = x.v * st[j] + x.u * ct[j] + cy;  // eq 2
+    d[j].theta = x.omega;                     // eq 3
+    d[j].v = (g_s * sin_ds - g_rv * P.p11 * sin_dr - P.p2 * x.v * std::abs(x.v) + wind * tw_fwd) / P.p9;  // eq 4
+    d[j].u = (-g_ru * P.p11 * cos_dr - P.p2 * x.u * std::abs(x.u) + wind * tw_lat) / P.p9;              // eq 5
+    // eq 6, read with |v|: the angular friction damps the yaw whichever way the boat moves
+    d[j].omega = (g_s * (P.p6 - P.p7 * cos_ds) - g_rv * P.p8 * cos_dr - P.p3 * x.omega * std::abs(x.v)) / P.p10;
+  }
   return d;
+}
+
+}  // namespace
+
+StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
+  return derivs<1>(m.params(), {s}, {c}, {e}, held_rudder, held_sheet)[0];
+}
+
+std::array<StateDot, 2> deriv_pair(const Model& m, const std::array<State, 2>& s, const std::array<Command, 2>& c,
+                                   const std::array<env::EnvSample, 2>& e) {
+  return derivs<2>(m.params(), s, c, e, paired_rudder, paired_sheet);
 }
 
 StateDot deriv(const Model& m, const State& s, const Command& c, const env::Environment& env, double t) {

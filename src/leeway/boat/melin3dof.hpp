@@ -4,6 +4,7 @@
 // (to starboard), theta the heading, omega the yaw rate. In Leeway's NED frame (x north, y east,
 // theta clockwise from north) eqs 1-6 keep their printed form.
 
+#include <array>
 #include <span>
 #include <string>
 #include <vector>
@@ -89,6 +90,10 @@ class Model {
 Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSample& e);
 // Eqs 1-6; a current (not in the paper) carries the boat: position rates add it.
 StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvSample& e);
+// deriv for two boats at once, each bit for bit deriv's: their operations are interleaved so that
+// the core overlaps the two dependency chains (the batch simulator steps its boats in pairs).
+std::array<StateDot, 2> deriv_pair(const Model& m, const std::array<State, 2>& s, const std::array<Command, 2>& c,
+                                   const std::array<env::EnvSample, 2>& e);
 // The same in the environment at time t, sampled at wind_height (what the simulation integrates).
 StateDot deriv(const Model& m, const State& s, const Command& c, const env::Environment& env, double t);
 double wind_height(const Model& m, const State& s);

@@ -117,14 +117,36 @@ void BatchSimulator::step(std::span<const double> commands) {
     if (!std::isfinite(commands[i]))
       throw std::invalid_argument(fmt::format("step: boat {}'s {} command is {}: commands must be finite (rad)", i / 2,
                                               i % 2 == 0 ? "rudder" : "sail", commands[i]));
-  for (std::size_t k = 0; k < sims_.size(); ++k)
-    if (!sims_[k]->done()) sims_[k]->step(boat::Command{commands[2 * k], commands[2 * k + 1]});
+  step_running(commands.data());
 }
 
 void BatchSimulator::step() {
   if (!has_controller()) throw std::logic_error("step() needs a controller: give commands with step(commands)");
-  for (auto& s : sims_)
-    if (!s->done()) s->step();
+  step_running(nullptr);
+}
+
+void BatchSimulator::step_running(const double* commands) {
+  const auto command = [&](std::size_t k) { return boat::Command{commands[2 * k], commands[2 * k + 1]}; };
+  // Two by two (Simulator::step_pair), so the core overlaps two boats' integrations; a boat
+  // without a partner steps alone.
+  std::size_t waiting = sims_.size();  // a running boat not yet paired
+  for (std::size_t k = 0; k < sims_.size(); ++k) {
+    if (sims_[k]->done()) continue;
+    if (waiting == sims_.size()) {
+      waiting = k;
+      continue;
+    }
+    if (commands) {
+      const boat::Command a = command(waiting), b = command(k);
+      sims_[waiting]->step_pair(&a, *sims_[k], &b);
+    } else {
+      sims_[waiting]->step_pair(nullptr, *sims_[k], nullptr);
+    }
+    waiting = sims_.size();
+  }
+  if (waiting == sims_.size()) return;
+  if (commands) sims_[waiting]->step(command(waiting));
+  else sims_[waiting]->step();
 }
 
 void BatchSimulator::statuses(std::span<std::int8_t> out) const {

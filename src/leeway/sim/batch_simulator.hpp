@@ -7,8 +7,9 @@
 //
 // Boat k is a Simulator of its own (sim/simulator.hpp) made from the scenario with boat k's seed,
 // wind and start: stepping it in the batch is bit for bit the same as stepping that simulator
-// alone. Boats step one after the other on the calling thread: the results do not depend on
-// how the batch is cut. The boats share one boat model (parameters, foil and hull tables), which
+// alone. Boats step on the calling thread, two at a time (Simulator::step_pair: the 3-DOF boat
+// interleaves the pair's RK4 stages, the same bits): the results do not depend on how the batch
+// is cut. The boats share one boat model (parameters, foil and hull tables), which
 // is read-only: what each boat owns is its state, controller and environment.
 
 #include <array>
@@ -88,6 +89,9 @@ class BatchSimulator {
 
  private:
   std::unique_ptr<Simulator> make(const BatchBoat& b) const;
+  // One control period for every running boat: boat k under (commands[2k], commands[2k+1]), or
+  // its built-in controller when `commands` is null.
+  void step_running(const double* commands);
   void check_size(std::span<const double> out, std::size_t width, const char* what) const;
 
   Scenario scenario_;  // its text dropped: the boats only need the parsed values

@@ -5,6 +5,7 @@
 // compiled for the concrete boat, so only the per-period calls are virtual.
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <typeinfo>
 #include <vector>
 
 #include "leeway/boat/boat_model.hpp"
@@ -98,6 +100,20 @@ class BoatSimulator final : public Simulator {
     return advance(control_every_, nullptr);
   }
   Status step(const boat::Command& command) override { return advance(control_every_, &command); }
+  void step_pair(const boat::Command* command, Simulator& other, const boat::Command* other_command) override {
+    if constexpr (kPairs) {
+      // typeid, not dynamic_cast: the class is final, and this runs for every pair of a batch step.
+      if (typeid(other) == typeid(*this) && &other != this) {
+        auto& b = static_cast<BoatSimulator&>(other);
+        if (b.model_ == model_ && b.control_every_ == control_every_ && (command || controller_) &&
+            (other_command || b.controller_)) {
+          advance_pair(command, b, other_command);
+          return;
+        }
+      }
+    }
+    Simulator::step_pair(command, other, other_command);
+  }
   Status advance_to(double t_s) override {
     require_controller("advance_to()");
     const double steps = std::round((t_s - setup_.run.t0_s) / setup_.run.dt_s);
@@ -259,15 +275,35 @@ class BoatSimulator final : public Simulator {
   // control and observers for the next call, which runs them and finishes.
   Status advance(long steps, const boat::Command* external) {
     if (!start_checked_ && k_ == 0) check_start();
-    for (long i = 0; i < steps && status_ == Status::kRunning; ++i) {
-      phase(i == 0 ? external : nullptr, external == nullptr);
-      if (k_ == n_steps_) {
-        status_ = Status::kFinished;
-        break;
-      }
-      integrate();
-    }
+    for (long i = 0; i < steps && status_ == Status::kRunning; ++i)
+      if (phase_then_running(i == 0 ? external : nullptr, external == nullptr)) integrate();
     return status_;
+  }
+
+  // advance(control_every_, .) on this boat and on b, each integration step of the two taken
+  // together while both run (b has this boat's model and control period).
+  void advance_pair(const boat::Command* external, BoatSimulator& b, const boat::Command* b_external) {
+    if (!start_checked_ && k_ == 0) check_start();
+    if (!b.start_checked_ && b.k_ == 0) b.check_start();
+    for (long i = 0; i < control_every_; ++i) {
+      const bool a_runs = status_ == Status::kRunning &&
+                          phase_then_running(i == 0 ? external : nullptr, external == nullptr);
+      const bool b_runs = b.status_ == Status::kRunning &&
+                          b.phase_then_running(i == 0 ? b_external : nullptr, b_external == nullptr);
+      if (a_runs && b_runs) integrate_pair(b);
+      else if (a_runs) integrate();
+      else if (b_runs) b.integrate();
+      else break;
+    }
+  }
+
+  // The control and observers due at step k, then whether an integration step follows (false:
+  // the run has reached its end and is now finished).
+  bool phase_then_running(const boat::Command* external, bool builtin_control) {
+    phase(external, builtin_control);
+    if (k_ < n_steps_) return true;
+    status_ = Status::kFinished;
+    return false;
   }
 
   // The control and observers due at step k, once per step.
@@ -308,7 +344,25 @@ class BoatSimulator final : public Simulator {
   void integrate() {
     const double t = time(), dt = setup_.run.dt_s;
     const auto rhs = [&](double ts, const State& s) { return deriv(*model_, s, command_, *env_, ts); };
-    const State next = kObservesDeriv && reusable_k1() ? rk4_step_from(rhs, t, x_, dt, obs_deriv_) : rk4_step(rhs, t, x_, dt);
+    accept(kObservesDeriv && reusable_k1() ? rk4_step_from(rhs, t, x_, dt, obs_deriv_) : rk4_step(rhs, t, x_, dt));
+  }
+
+  // integrate() on this boat and on b (same model), their RK4 stages interleaved.
+  void integrate_pair(BoatSimulator& b) {
+    const auto rhs = [&](const std::array<double, 2>& ts, const std::array<State, 2>& s) {
+      // deriv(model, s, command, environment, t) of each boat, the pair's way
+      return deriv_pair(*model_, s, {command_, b.command_},
+                        {env_->sample(ts[0], wind_height(*model_, s[0])), b.env_->sample(ts[1], wind_height(*model_, s[1]))});
+    };
+    const auto next = rk4_steps(rhs, std::array{time(), b.time()}, std::array{x_, b.x_},
+                                std::array{setup_.run.dt_s, b.setup_.run.dt_s});
+    accept(next[0]);
+    b.accept(next[1]);
+  }
+
+  // The integration step to `next`, unless it is not sound: then the run fails where it was.
+  void accept(const State& next) {
+    const double t = time(), dt = setup_.run.dt_s;
     if (!core::all_finite(next)) {
       fail(t + dt, "the state became NaN or infinite (numerical divergence; try a smaller dt_s)");
       keep_last();
@@ -379,6 +433,13 @@ class BoatSimulator final : public Simulator {
         observe(m, 0.0, x, c, e, d);
       };
   mutable State obs_deriv_{}, obs_deriv_x_{};
+  // Models with a paired derivative step the boats of a batch two at a time (step_pair); one
+  // whose observation also hands back k1 would need integrate()'s reuse of it there, so none pairs.
+  static constexpr bool kPairs =
+      !kObservesDeriv && requires(const M& m, const std::array<State, 2>& s, const std::array<boat::Command, 2>& c,
+                                  const std::array<env::EnvSample, 2>& e) {
+        { deriv_pair(m, s, c, e) } -> std::same_as<std::array<State, 2>>;
+      };
   mutable boat::Command obs_deriv_command_{};
   mutable double obs_deriv_t_ = 0.0;
   mutable long obs_deriv_env_ = -1;

@@ -69,6 +69,14 @@ class Simulator {
   virtual Status step() = 0;
   // One control period with `command` held (the built-in controller, if any, is not asked).
   virtual Status step(const boat::Command& command) = 0;
+  // step(*command) (step() when null) on this simulator, then other_command's on `other`: how a
+  // batch steps two boats. When `other` is a simulator of the same type and boat model, and the
+  // model has a paired derivative (deriv_pair), the two boats' RK4 stages are interleaved, so
+  // that the core overlaps their dependency chains: faster, and the same bits.
+  virtual void step_pair(const boat::Command* command, Simulator& other, const boat::Command* other_command) {
+    command ? step(*command) : step();
+    other_command ? other.step(*other_command) : other.step();
+  }
   // With the built-in controller up to time t (s), rounded to the integration grid and capped at
   // the run's end.
   virtual Status advance_to(double t_s) = 0;
