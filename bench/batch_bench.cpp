@@ -2,8 +2,9 @@
 // boat-steps/s for paper 1's 4-DOF boat in gusts, 4 M for paper 2's 3-DOF boat), the same work
 // as bench/python_batch.py's batch timing without the interpreter: 200 batch steps of held
 // commands from a reset, dt = control period = 0.01 s, 10 s scenarios. The rate is reported as
-// items per second (one item = one boat-step). Argument: N.
+// items per second (one item = one boat-step). Argument: N. Mixed: each boat its own command.
 
+#include <cmath>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -39,13 +40,17 @@ sail_deg = 30.0
 
 constexpr int kSteps = 200;
 
-void run_batch(benchmark::State& state, const sim::Scenario& sc) {
+// `mixed`: every boat under commands of its own (a policy's), not one command for all.
+void run_batch(benchmark::State& state, const sim::Scenario& sc, bool mixed = false) {
   const auto n = static_cast<std::size_t>(state.range(0));
   std::vector<sim::BatchBoat> boats(n);
   for (std::size_t k = 0; k < n; ++k) boats[k].seed = sc.seed + k;
   sim::BatchSimulator batch(sc, std::move(boats));
   std::vector<double> cmd(2 * n, 0.0);
-  for (std::size_t k = 0; k < n; ++k) cmd[2 * k + 1] = 0.5;
+  for (std::size_t k = 0; k < n; ++k) {
+    cmd[2 * k] = mixed ? 0.2 * std::sin(static_cast<double>(k)) : 0.0;
+    cmd[2 * k + 1] = mixed ? 0.3 + 0.4 * std::abs(std::cos(static_cast<double>(k))) : 0.5;
+  }
   for (auto _ : state) {
     batch.reset();
     for (int i = 0; i < kSteps; ++i) batch.step(cmd);
@@ -60,5 +65,8 @@ BENCHMARK(BM_Batch4Dof)->Arg(16)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 void BM_Batch3Dof(benchmark::State& state) { run_batch(state, io::parse_scenario(kGusty3Dof, "gusty_3dof")); }
 BENCHMARK(BM_Batch3Dof)->Arg(16)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+void BM_Batch3DofMixed(benchmark::State& state) { run_batch(state, io::parse_scenario(kGusty3Dof, "gusty_3dof"), true); }
+BENCHMARK(BM_Batch3DofMixed)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -168,7 +168,9 @@ TEST(PairedStep, PairDerivativeIsEachBoatsDerivative) {
     ASSERT_TRUE(same_bits(pair[0], deriv(m, sa, ca, ea))) << i;
     ASSERT_TRUE(same_bits(pair[1], deriv(m, sb, cb, eb))) << i;
     // The must-fail case: the boats' commands swapped are other derivatives.
-    if (i == 1) EXPECT_FALSE(same_bits(deriv_pair(m, {sa, sb}, {cb, ca}, {ea, eb})[0], deriv(m, sa, ca, ea)));
+    if (i == 1) {
+      EXPECT_FALSE(same_bits(deriv_pair(m, {sa, sb}, {cb, ca}, {ea, eb})[0], deriv(m, sa, ca, ea)));
+    }
   }
 }
 

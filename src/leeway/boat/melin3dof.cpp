@@ -113,12 +113,18 @@ template <std::size_t N>
 std::array<StateDot, N> derivs(const Params& P, const std::array<State, N>& s, const std::array<Command, N>& c,
                                const std::array<env::EnvSample, N>& e, std::array<HeldSinCos, N>& rudder,
                                std::array<HeldSinCos, N>& sheet) {
-  std::array<double, N> ct, st;
+  // The caches' values in locals: the body below then reads no thread-local storage (a call
+  // each in a shared library).
+  std::array<double, N> ct, st, sin_sheet, cos_sheet, sin_dr, cos_dr;
   for (std::size_t j = 0; j < N; ++j) {
     ct[j] = std::cos(s[j].theta);
     st[j] = std::sin(s[j].theta);
     sheet[j].at(std::min(std::abs(c[j].sail_rad), P.sail_max));
     rudder[j].at(std::clamp(c[j].rudder_rad, -P.rudder_max, P.rudder_max));
+    sin_sheet[j] = sheet[j].sin;
+    cos_sheet[j] = sheet[j].cos;
+    sin_dr[j] = rudder[j].sin;
+    cos_dr[j] = rudder[j].cos;
   }
   std::array<StateDot, N> d;
   for (std::size_t j = 0; j < N; ++j) {
@@ -134,22 +140,21 @@ std::array<StateDot, N> derivs(const Params& P, const std::array<State, N>& s, c
     // pi - |psi_aw| < o  <=>  cos |psi_aw| < -cos o  <=>  Wx < -a_aw cos o; then the sail lies
     // along the wind: sin(opening) = |Wy| / a_aw, cos(opening) = -Wx / a_aw.
     const bool psi_aw_positive = Wy > 0.0 || (Wy == 0.0 && !std::signbit(Wy) && Wx < 0.0);
-    const bool along_wind = Wx < -a_aw * sheet[j].cos;
-    const double sin_open = along_wind ? std::abs(Wy) / a_aw : sheet[j].sin;
-    const double cos_open = along_wind ? -Wx / a_aw : sheet[j].cos;
+    const bool along_wind = Wx < -a_aw * cos_sheet[j];
+    const double sin_open = along_wind ? std::abs(Wy) / a_aw : sin_sheet[j];
+    const double cos_open = along_wind ? -Wx / a_aw : cos_sheet[j];
     const double sin_ds = psi_aw_positive ? -sin_open : sin_open, cos_ds = cos_open;
-    const double sin_dr = rudder[j].sin, cos_dr = rudder[j].cos;
-    const double g_rv = P.p5 * x.v * x.v * sin_dr;            // eq 7
-    const double g_ru = P.p5 * x.u * std::abs(x.u) * cos_dr;  // eq 8
+    const double g_rv = P.p5 * x.v * x.v * sin_dr[j];            // eq 7
+    const double g_ru = P.p5 * x.u * std::abs(x.u) * cos_dr[j];  // eq 8
     const double g_s = P.p4 * (sin_ds * Wx - cos_ds * Wy);    // eq 9: p4 a_aw sin(delta_s - psi_aw)
     const double wind = P.p1 * a_tw;                          // p1 a_tw^2, one a_tw in tw_fwd/lat
     d[j].x = x.v * ct[j] - x.u * st[j] + cx;  // eq 1
     d[j].y = x.v * st[j] + x.u * ct[j] + cy;  // eq 2
     d[j].theta = x.omega;                     // eq 3
-    d[j].v = (g_s * sin_ds - g_rv * P.p11 * sin_dr - P.p2 * x.v * std::abs(x.v) + wind * tw_fwd) / P.p9;  // eq 4
-    d[j].u = (-g_ru * P.p11 * cos_dr - P.p2 * x.u * std::abs(x.u) + wind * tw_lat) / P.p9;              // eq 5
+    d[j].v = (g_s * sin_ds - g_rv * P.p11 * sin_dr[j] - P.p2 * x.v * std::abs(x.v) + wind * tw_fwd) / P.p9;  // eq 4
+    d[j].u = (-g_ru * P.p11 * cos_dr[j] - P.p2 * x.u * std::abs(x.u) + wind * tw_lat) / P.p9;              // eq 5
     // eq 6, read with |v|: the angular friction damps the yaw whichever way the boat moves
-    d[j].omega = (g_s * (P.p6 - P.p7 * cos_ds) - g_rv * P.p8 * cos_dr - P.p3 * x.omega * std::abs(x.v)) / P.p10;
+    d[j].omega = (g_s * (P.p6 - P.p7 * cos_ds) - g_rv * P.p8 * cos_dr[j] - P.p3 * x.omega * std::abs(x.v)) / P.p10;
   }
   return d;
 }

@@ -433,16 +433,16 @@ class BoatSimulator final : public Simulator {
         observe(m, 0.0, x, c, e, d);
       };
   mutable State obs_deriv_{}, obs_deriv_x_{};
-  // Models with a paired derivative step the boats of a batch two at a time (step_pair); one
-  // whose observation also hands back k1 would need integrate()'s reuse of it there, so none pairs.
+  mutable boat::Command obs_deriv_command_{};
+  mutable double obs_deriv_t_ = 0.0;
+  mutable long obs_deriv_env_ = -1;
+  // Models with a paired derivative step two boats at a time (step_pair). integrate_pair does
+  // not reuse an observation's k1, so a model that hands one back steps alone.
   static constexpr bool kPairs =
       !kObservesDeriv && requires(const M& m, const std::array<State, 2>& s, const std::array<boat::Command, 2>& c,
                                   const std::array<env::EnvSample, 2>& e) {
         { deriv_pair(m, s, c, e) } -> std::same_as<std::array<State, 2>>;
       };
-  mutable boat::Command obs_deriv_command_{};
-  mutable double obs_deriv_t_ = 0.0;
-  mutable long obs_deriv_env_ = -1;
   long env_generation_ = 0;
   mutable core::AsArray<State> state_buf_{};
   boat::ForceBreakdown forces_buf_;
