@@ -94,8 +94,8 @@ struct HeldSinCos {
     cos = std::cos(a);
   }
 };
-// One pair of caches per boat of deriv_pair, so two boats under different commands do not
-// evict each other's.
+// deriv's caches, and deriv_pair's, one per boat of the pair, so that two boats under different
+// commands do not evict each other's.
 thread_local std::array<HeldSinCos, 1> held_rudder, held_sheet;
 thread_local std::array<HeldSinCos, 2> paired_rudder, paired_sheet;
 
@@ -106,9 +106,9 @@ thread_local std::array<HeldSinCos, 2> paired_rudder, paired_sheet;
 // which the apparent wind vector (Wx, Wy) = a_aw (cos psi_aw, sin psi_aw) gives. One sincos (of
 // theta) per call instead of six, and no atan2; equal to the angle form to rounding (checked
 // against it in tests/boat/melin3dof_test.cpp).
-// For N boats at once: each statement runs over the boats, and the body has no branch after the
-// sines, so the core overlaps the boats' dependency chains (sincos, sqrt, divisions); boat j's
-// arithmetic is the same whatever N, so the same bits.
+// For N boats at once: each statement runs over the boats, with selects rather than branches
+// after the sines, so the core overlaps the boats' dependency chains (sincos, sqrt, divisions);
+// boat j's arithmetic is the same whatever N, so the same bits.
 template <std::size_t N>
 std::array<StateDot, N> derivs(const Params& P, const std::array<State, N>& s, const std::array<Command, N>& c,
                                const std::array<env::EnvSample, N>& e, std::array<HeldSinCos, N>& rudder,
