@@ -94,10 +94,10 @@ struct HeldSinCos {
     cos = std::cos(a);
   }
 };
-// deriv's caches, and deriv_pair's, one per boat of the pair, so that two boats under different
+// deriv's caches, and deriv_group's, one per boat of the group, so that boats under different
 // commands do not evict each other's.
 thread_local std::array<HeldSinCos, 1> held_rudder, held_sheet;
-thread_local std::array<HeldSinCos, 2> paired_rudder, paired_sheet;
+thread_local std::array<HeldSinCos, kGroupSize> group_rudder, group_sheet;
 
 // Eqs 1-9 as forces() and apparent_wind() write them, with every angle that only enters through
 // its sine and cosine taken from the vector it comes from (docs/performance.md): the true wind's
@@ -165,9 +165,10 @@ StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvS
   return derivs<1>(m.params(), {s}, {c}, {e}, held_rudder, held_sheet)[0];
 }
 
-std::array<StateDot, 2> deriv_pair(const Model& m, const std::array<State, 2>& s, const std::array<Command, 2>& c,
-                                   const std::array<env::EnvSample, 2>& e) {
-  return derivs<2>(m.params(), s, c, e, paired_rudder, paired_sheet);
+std::array<StateDot, kGroupSize> deriv_group(const Model& m, const std::array<State, kGroupSize>& s,
+                                            const std::array<Command, kGroupSize>& c,
+                                            const std::array<env::EnvSample, kGroupSize>& e) {
+  return derivs<kGroupSize>(m.params(), s, c, e, group_rudder, group_sheet);
 }
 
 StateDot deriv(const Model& m, const State& s, const Command& c, const env::Environment& env, double t) {

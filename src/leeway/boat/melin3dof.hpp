@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "leeway/boat/boat_group.hpp"
 #include "leeway/boat/boat_model.hpp"
 #include "leeway/boat/command.hpp"
 #include "leeway/boat/force_breakdown.hpp"
@@ -90,10 +91,12 @@ class Model {
 Forces forces(const Model& m, const State& s, const Command& c, const env::EnvSample& e);
 // Eqs 1-6; a current (not in the paper) carries the boat: position rates add it.
 StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvSample& e);
-// deriv for two boats at once, each bit for bit deriv's: their operations are interleaved so that
-// the core overlaps the two dependency chains (the batch simulator steps its boats in pairs).
-std::array<StateDot, 2> deriv_pair(const Model& m, const std::array<State, 2>& s, const std::array<Command, 2>& c,
-                                   const std::array<env::EnvSample, 2>& e);
+// deriv for kGroupSize boats at once, each bit for bit deriv's: their operations are interleaved
+// so that the core overlaps the boats' dependency chains (the batch simulator steps its boats in
+// groups, Simulator::step_group).
+std::array<StateDot, kGroupSize> deriv_group(const Model& m, const std::array<State, kGroupSize>& s,
+                                            const std::array<Command, kGroupSize>& c,
+                                            const std::array<env::EnvSample, kGroupSize>& e);
 // The same in the environment at time t, sampled at wind_height (what the simulation integrates).
 StateDot deriv(const Model& m, const State& s, const Command& c, const env::Environment& env, double t);
 double wind_height(const Model& m, const State& s);

@@ -126,27 +126,23 @@ void BatchSimulator::step() {
 }
 
 void BatchSimulator::step_running(const double* commands) {
-  const auto command = [&](std::size_t k) { return boat::Command{commands[2 * k], commands[2 * k + 1]}; };
-  // Two by two (Simulator::step_pair), so the core overlaps two boats' integrations; a boat
-  // without a partner steps alone.
-  std::size_t waiting = sims_.size();  // a running boat not yet paired
+  // In groups of boat::kGroupSize running boats (Simulator::step_group), so the core overlaps
+  // their integrations; the few left over step alone.
+  constexpr std::size_t G = boat::kGroupSize;
+  std::array<Simulator*, G> group{};
+  std::array<boat::Command, G> command{};
+  std::array<const boat::Command*, G> given{};
+  std::size_t filled = 0;
   for (std::size_t k = 0; k < sims_.size(); ++k) {
     if (sims_[k]->done()) continue;
-    if (waiting == sims_.size()) {
-      waiting = k;
-      continue;
-    }
-    if (commands) {
-      const boat::Command a = command(waiting), b = command(k);
-      sims_[waiting]->step_pair(&a, *sims_[k], &b);
-    } else {
-      sims_[waiting]->step_pair(nullptr, *sims_[k], nullptr);
-    }
-    waiting = sims_.size();
+    group[filled] = sims_[k].get();
+    if (commands) command[filled] = {commands[2 * k], commands[2 * k + 1]};
+    given[filled] = commands ? &command[filled] : nullptr;
+    if (++filled < G) continue;
+    group[0]->step_group(group, given);
+    filled = 0;
   }
-  if (waiting == sims_.size()) return;
-  if (commands) sims_[waiting]->step(command(waiting));
-  else sims_[waiting]->step();
+  for (std::size_t i = 0; i < filled; ++i) given[i] ? group[i]->step(*given[i]) : group[i]->step();
 }
 
 void BatchSimulator::statuses(std::span<std::int8_t> out) const {

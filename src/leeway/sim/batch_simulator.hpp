@@ -7,8 +7,8 @@
 //
 // Boat k is a Simulator of its own (sim/simulator.hpp) made from the scenario with boat k's seed,
 // wind and start: stepping it in the batch is bit for bit the same as stepping that simulator
-// alone. Boats step on the calling thread, two at a time (Simulator::step_pair: the 3-DOF boat
-// interleaves the pair's RK4 stages, the same bits): the results do not depend on how the batch
+// alone. Boats step on the calling thread, four at a time (Simulator::step_group: the 3-DOF boat
+// interleaves the group's RK4 stages, the same bits): the results do not depend on how the batch
 // is cut. The boats share one boat model (parameters, foil and hull tables), which
 // is read-only: what each boat owns is its state, controller and environment.
 

@@ -47,6 +47,7 @@ class BoatSimulator final : public Simulator {
  public:
   using State = typename M::State;
   static constexpr std::size_t kStateSize = sizeof(State) / sizeof(double);
+  static constexpr std::size_t kGroup = boat::kGroupSize;
 
   // Throws InputError for run settings or a start the boat refuses.
   BoatSimulator(M model, const SimulatorSetup& setup, std::unique_ptr<control::ControllerBase> controller)
@@ -100,19 +101,26 @@ class BoatSimulator final : public Simulator {
     return advance(control_every_, nullptr);
   }
   Status step(const boat::Command& command) override { return advance(control_every_, &command); }
-  void step_pair(const boat::Command* command, Simulator& other, const boat::Command* other_command) override {
-    if constexpr (kPairs) {
-      // typeid, not dynamic_cast: the class is final, and this runs for every pair of a batch step.
-      if (typeid(other) == typeid(*this) && &other != this) {
-        auto& b = static_cast<BoatSimulator&>(other);
-        if (b.model_ == model_ && b.control_every_ == control_every_ && (command || controller_) &&
-            (other_command || b.controller_)) {
-          advance_pair(command, b, other_command);
+  void step_group(std::span<Simulator* const> group, std::span<const boat::Command* const> commands) override {
+    if constexpr (kGroups) {
+      if (group.size() == kGroup && group[0] == this) {
+        std::array<BoatSimulator*, kGroup> g{};
+        bool ok = true;
+        for (std::size_t i = 0; i < kGroup && ok; ++i) {
+          // typeid, not dynamic_cast: the class is final, and this runs for every group of a batch step.
+          ok = typeid(*group[i]) == typeid(*this);
+          if (!ok) break;
+          g[i] = static_cast<BoatSimulator*>(group[i]);
+          ok = g[i]->model_ == model_ && g[i]->control_every_ == control_every_ && (commands[i] || g[i]->controller_);
+          for (std::size_t j = 0; j < i && ok; ++j) ok = g[j] != g[i];
+        }
+        if (ok) {
+          advance_group(g, commands);
           return;
         }
       }
     }
-    Simulator::step_pair(command, other, other_command);
+    Simulator::step_group(group, commands);
   }
   Status advance_to(double t_s) override {
     require_controller("advance_to()");
@@ -280,20 +288,26 @@ class BoatSimulator final : public Simulator {
     return status_;
   }
 
-  // advance(control_every_, .) on this boat and on b, each integration step of the two taken
-  // together while both run (b has this boat's model and control period).
-  void advance_pair(const boat::Command* external, BoatSimulator& b, const boat::Command* b_external) {
-    if (!start_checked_ && k_ == 0) check_start();
-    if (!b.start_checked_ && b.k_ == 0) b.check_start();
-    for (long i = 0; i < control_every_; ++i) {
-      const bool a_runs = status_ == Status::kRunning &&
-                          phase_then_running(i == 0 ? external : nullptr, external == nullptr);
-      const bool b_runs = b.status_ == Status::kRunning &&
-                          b.phase_then_running(i == 0 ? b_external : nullptr, b_external == nullptr);
-      if (a_runs && b_runs) integrate_pair(b);
-      else if (a_runs) integrate();
-      else if (b_runs) b.integrate();
-      else break;
+  // advance(control_every_, commands[i]) on each boat of g (one model and control period), each
+  // integration step of the group taken together while all of them run.
+  static void advance_group(const std::array<BoatSimulator*, kGroup>& g, std::span<const boat::Command* const> commands) {
+    for (BoatSimulator* b : g)
+      if (!b->start_checked_ && b->k_ == 0) b->check_start();
+    for (long i = 0; i < g[0]->control_every_; ++i) {
+      std::array<bool, kGroup> runs{};
+      std::size_t running = 0;
+      for (std::size_t j = 0; j < kGroup; ++j) {
+        runs[j] = g[j]->status_ == Status::kRunning &&
+                  g[j]->phase_then_running(i == 0 ? commands[j] : nullptr, commands[j] == nullptr);
+        running += runs[j];
+      }
+      if (running == kGroup) {
+        integrate_group(g);
+      } else {
+        if (running == 0) break;
+        for (std::size_t j = 0; j < kGroup; ++j)
+          if (runs[j]) g[j]->integrate();
+      }
     }
   }
 
@@ -347,17 +361,26 @@ class BoatSimulator final : public Simulator {
     accept(kObservesDeriv && reusable_k1() ? rk4_step_from(rhs, t, x_, dt, obs_deriv_) : rk4_step(rhs, t, x_, dt));
   }
 
-  // integrate() on this boat and on b (same model), their RK4 stages interleaved.
-  void integrate_pair(BoatSimulator& b) {
-    const auto rhs = [&](const std::array<double, 2>& ts, const std::array<State, 2>& s) {
-      // deriv(model, s, command, environment, t) of each boat, the pair's way
-      return deriv_pair(*model_, s, {command_, b.command_},
-                        {env_->sample(ts[0], wind_height(*model_, s[0])), b.env_->sample(ts[1], wind_height(*model_, s[1]))});
+  // integrate() on each boat of g (one model), their RK4 stages interleaved.
+  static void integrate_group(const std::array<BoatSimulator*, kGroup>& g) {
+    const M& m = *g[0]->model_;
+    std::array<boat::Command, kGroup> c;
+    std::array<double, kGroup> t, dt;
+    std::array<State, kGroup> x;
+    for (std::size_t j = 0; j < kGroup; ++j) {
+      c[j] = g[j]->command_;
+      t[j] = g[j]->time();
+      dt[j] = g[j]->setup_.run.dt_s;
+      x[j] = g[j]->x_;
+    }
+    const auto rhs = [&](const std::array<double, kGroup>& ts, const std::array<State, kGroup>& s) {
+      // deriv(model, s, command, environment, t) of each boat, the group's way
+      std::array<env::EnvSample, kGroup> e;
+      for (std::size_t j = 0; j < kGroup; ++j) e[j] = g[j]->env_->sample(ts[j], wind_height(m, s[j]));
+      return deriv_group(m, s, c, e);
     };
-    const auto next = rk4_steps(rhs, std::array{time(), b.time()}, std::array{x_, b.x_},
-                                std::array{setup_.run.dt_s, b.setup_.run.dt_s});
-    accept(next[0]);
-    b.accept(next[1]);
+    const auto next = rk4_steps(rhs, t, x, dt);
+    for (std::size_t j = 0; j < kGroup; ++j) g[j]->accept(next[j]);
   }
 
   // The integration step to `next`, unless it is not sound: then the run fails where it was.
@@ -436,12 +459,12 @@ class BoatSimulator final : public Simulator {
   mutable boat::Command obs_deriv_command_{};
   mutable double obs_deriv_t_ = 0.0;
   mutable long obs_deriv_env_ = -1;
-  // Models with a paired derivative step two boats at a time (step_pair). integrate_pair does
-  // not reuse an observation's k1, so a model that hands one back steps alone.
-  static constexpr bool kPairs =
-      !kObservesDeriv && requires(const M& m, const std::array<State, 2>& s, const std::array<boat::Command, 2>& c,
-                                  const std::array<env::EnvSample, 2>& e) {
-        { deriv_pair(m, s, c, e) } -> std::same_as<std::array<State, 2>>;
+  // Models with a group derivative step kGroup boats at a time (step_group). integrate_group
+  // does not reuse an observation's k1, so a model that hands one back steps alone.
+  static constexpr bool kGroups =
+      !kObservesDeriv && requires(const M& m, const std::array<State, kGroup>& s,
+                                  const std::array<boat::Command, kGroup>& c, const std::array<env::EnvSample, kGroup>& e) {
+        { deriv_group(m, s, c, e) } -> std::same_as<std::array<State, kGroup>>;
       };
   long env_generation_ = 0;
   mutable core::AsArray<State> state_buf_{};

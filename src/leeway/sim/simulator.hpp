@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "leeway/boat/boat_group.hpp"
 #include "leeway/boat/boat_model.hpp"
 #include "leeway/boat/command.hpp"
 #include "leeway/boat/force_breakdown.hpp"
@@ -69,13 +70,13 @@ class Simulator {
   virtual Status step() = 0;
   // One control period with `command` held (the built-in controller, if any, is not asked).
   virtual Status step(const boat::Command& command) = 0;
-  // step(*command) (step() when null) on this simulator, then other_command's on `other`: how a
-  // batch steps two boats. When `other` is a simulator of the same type and boat model, and the
-  // model has a paired derivative (deriv_pair), the two boats' RK4 stages are interleaved, so
-  // that the core overlaps their dependency chains: faster, and the same bits.
-  virtual void step_pair(const boat::Command* command, Simulator& other, const boat::Command* other_command) {
-    command ? step(*command) : step();
-    other_command ? other.step(*other_command) : other.step();
+  // step(*commands[i]) (step() when null) on each simulator group[i] in turn, this one being
+  // group[0]: how a batch steps its boats. When the group has boat::kGroupSize distinct
+  // simulators of this type and boat model, and the model has a group derivative
+  // (boat/boat_group.hpp), their RK4 stages are interleaved, so that the core overlaps their
+  // dependency chains: faster, and the same bits.
+  virtual void step_group(std::span<Simulator* const> group, std::span<const boat::Command* const> commands) {
+    for (std::size_t i = 0; i < group.size(); ++i) commands[i] ? group[i]->step(*commands[i]) : group[i]->step();
   }
   // With the built-in controller up to time t (s), rounded to the integration grid and capped at
   // the run's end.

@@ -1,7 +1,7 @@
-// Boats stepped in pairs (Simulator::step_pair, the batch's way): the 3-DOF boat's interleaved
-// RK4 stages give each boat the bits of stepping it alone, for an odd batch (the last boat
-// alone), boats under different commands, at different times, finished or failed, and with the
-// built-in controller; the 4-DOF boat (no paired derivative) falls back to one after the other.
+// Boats stepped in groups (Simulator::step_group, the batch's way): the 3-DOF boat's interleaved
+// RK4 stages give each boat the bits of stepping it alone, for an odd batch (a group of four and
+// one boat alone), boats under different commands, at different times, finished or failed, and
+// with the built-in controller; the 4-DOF boat (no group derivative) steps one after the other.
 
 #include <array>
 #include <cmath>
@@ -9,10 +9,12 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "leeway/boat/boat_group.hpp"
 #include "leeway/boat/melin3dof.hpp"
 #include "leeway/core/rng.hpp"
 #include "leeway/io/scenario_loader.hpp"
@@ -26,7 +28,7 @@ template <class T>
 bool same_bits(const T& a, const T& b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
 bool same_bits(const double* a, const double* b, std::size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
 
-// Paper 2's boat in NORSOK gusts, commanded every 5 integration steps, so that a pair step
+// Paper 2's boat in NORSOK gusts, commanded every 5 integration steps, so that a group step
 // integrates several times.
 constexpr const char* kGusty3Dof = R"(
 [run]
@@ -56,12 +58,13 @@ boat::Command command_of(std::size_t k, int i) {
   return {0.9 * std::sin(0.2 * i + kk), 1.6 * std::abs(std::cos(0.07 * i * (kk + 1.0)))};
 }
 
-// Batch of 5 against 5 single simulators, bit for bit at every period: boat 2 in another wind,
+// Batch of 6 against 6 single simulators, bit for bit at every period: boat 2 in another wind,
 // boat 3 failing at its start (too fast), boat 4 starting elsewhere; boat 1 is reset with another
-// seed halfway, so that pairs join boats at different times. `seed_shift` gives the singles other
+// seed halfway, so that groups join boats at different times. Boat 3 out, five run: a group of
+// four and one alone. `seed_shift` gives the singles other
 // seeds (the case that must fail).
 ::testing::AssertionResult batch_matches_singles(const Scenario& sc, bool builtin, std::uint64_t seed_shift = 0) {
-  constexpr std::size_t n = 5;
+  constexpr std::size_t n = 6;
   std::vector<BatchBoat> boats(n);
   for (std::size_t k = 0; k < n; ++k) boats[k].seed = 21 + 5 * k;
   boats[2].wind_speed_mps = 4.0;
@@ -126,56 +129,58 @@ boat::Command command_of(std::size_t k, int i) {
   return ::testing::AssertionSuccess();
 }
 
-TEST(PairedStep, OddBatchOf3DofBoatsEqualsSingleRunsBitForBit) {
+TEST(GroupStep, OddBatchOf3DofBoatsEqualsSingleRunsBitForBit) {
   const Scenario sc = io::parse_scenario(kGusty3Dof, "gusty3dof");
   EXPECT_TRUE(batch_matches_singles(sc, false));
   EXPECT_TRUE(batch_matches_singles(sc, true));
 }
 
-TEST(PairedStep, SinglesOfOtherSeedsDiffer) {
+TEST(GroupStep, SinglesOfOtherSeedsDiffer) {
   // The must-fail case: the comparison sees a boat that is not its single run.
   const Scenario sc = io::parse_scenario(kGusty3Dof, "gusty3dof");
   EXPECT_FALSE(batch_matches_singles(sc, false, 1));
 }
 
-TEST(PairedStep, FourDofBoatsFallBackToOneAfterTheOther) {
+TEST(GroupStep, FourDofBoatsFallBackToOneAfterTheOther) {
   EXPECT_TRUE(batch_matches_singles(io::load_scenario("course_control", {"run.duration_s=2"}), false));
 }
 
-// deriv_pair against deriv on each boat, over states, commands and winds drawn at random (the
+// deriv_group against deriv on each boat, over states, commands and winds drawn at random (the
 // apparent wind from every side, sheets past the wind's limit, a current), and with the wind
 // exactly ahead (Wy = +0 and -0: the sign of psi_aw).
-TEST(PairedStep, PairDerivativeIsEachBoatsDerivative) {
+TEST(GroupStep, GroupDerivativeIsEachBoatsDerivative) {
   using namespace boat::melin3dof;
+  constexpr std::size_t G = boat::kGroupSize;
   const Model m(Params{0.03, 40, 6000, 200, 1500, 0.5, 0.5, 2, 300, 400, 0.2, 0.5, 1.5, 1.0});
   core::Rng rng = core::make_rng(7, 0);
   const auto u = [&](double lo, double hi) { return lo + (hi - lo) * core::uniform01(rng); };
-  const auto draw = [&] {
-    return std::tuple{State{u(-50, 50), u(-50, 50), u(-7, 7), u(-3, 6), u(-2, 2), u(-1, 1)},
-                      boat::Command{u(-1, 1), u(-2, 2)},
-                      env::EnvSample{{u(-12, 12), u(-12, 12)}, {u(-1, 1), u(-1, 1)}}};
-  };
   for (int i = 0; i < 2000; ++i) {
-    auto [sa, ca, ea] = draw();
-    auto [sb, cb, eb] = draw();
-    if (i == 0) {  // dead ahead, either sign of zero
-      sa = {0, 0, 0, 0, 0, 0};
-      sb = sa;
-      ea = {{-5.0, 0.0}, {0.0, 0.0}};
-      eb = {{-5.0, -0.0}, {0.0, 0.0}};
+    std::array<State, G> s;
+    std::array<boat::Command, G> c;
+    std::array<env::EnvSample, G> e;
+    for (std::size_t j = 0; j < G; ++j) {
+      s[j] = {u(-50, 50), u(-50, 50), u(-7, 7), u(-3, 6), u(-2, 2), u(-1, 1)};
+      c[j] = {u(-1, 1), u(-2, 2)};
+      e[j] = {{u(-12, 12), u(-12, 12)}, {u(-1, 1), u(-1, 1)}};
     }
-    const auto pair = deriv_pair(m, {sa, sb}, {ca, cb}, {ea, eb});
-    ASSERT_TRUE(same_bits(pair[0], deriv(m, sa, ca, ea))) << i;
-    ASSERT_TRUE(same_bits(pair[1], deriv(m, sb, cb, eb))) << i;
-    // The must-fail case: the boats' commands swapped are other derivatives.
+    if (i == 0) {  // dead ahead, either sign of zero
+      s[0] = {0, 0, 0, 0, 0, 0};
+      s[1] = s[0];
+      e[0] = {{-5.0, 0.0}, {0.0, 0.0}};
+      e[1] = {{-5.0, -0.0}, {0.0, 0.0}};
+    }
+    const auto group = deriv_group(m, s, c, e);
+    for (std::size_t j = 0; j < G; ++j) ASSERT_TRUE(same_bits(group[j], deriv(m, s[j], c[j], e[j]))) << i << " " << j;
+    // The must-fail case: two boats' commands swapped are other derivatives.
     if (i == 1) {
-      EXPECT_FALSE(same_bits(deriv_pair(m, {sa, sb}, {cb, ca}, {ea, eb})[0], deriv(m, sa, ca, ea)));
+      std::swap(c[0], c[1]);
+      EXPECT_FALSE(same_bits(deriv_group(m, s, c, e)[0], group[0]));
     }
   }
 }
 
 // rk4_steps of two systems is rk4_step of each, at their own times and steps.
-TEST(PairedStep, GroupRk4IsEachSystemsRk4) {
+TEST(GroupStep, GroupRk4IsEachSystemsRk4) {
   struct X {
     double a, b;
   };
