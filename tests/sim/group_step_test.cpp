@@ -8,6 +8,7 @@
 #include <cstring>
 #include <memory>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -143,6 +144,19 @@ TEST(GroupStep, SinglesOfOtherSeedsDiffer) {
 
 TEST(GroupStep, FourDofBoatsFallBackToOneAfterTheOther) {
   EXPECT_TRUE(batch_matches_singles(io::load_scenario("course_control", {"run.duration_s=2"}), false));
+}
+
+TEST(GroupStep, RefusesSpansOfDifferentSizesBeforeStepping) {
+  const Scenario sc = io::parse_scenario(kGusty3Dof, "gusty3dof");
+  auto a = make_simulator(sc), b = make_simulator(sc);
+  Simulator* group[] = {a.get(), b.get()};
+  const boat::Command c{0.0, 0.5};
+  const boat::Command* one[] = {&c};
+  EXPECT_THROW(a->step_group(group, one), std::invalid_argument);
+  EXPECT_EQ(a->step_index(), 0);
+  const boat::Command* two[] = {&c, &c};
+  a->step_group(group, two);  // must work: two boats, two commands (stepped one after the other)
+  EXPECT_EQ(b->step_index(), 5);
 }
 
 // deriv_group against deriv on each boat, over states, commands and winds drawn at random (the

@@ -3,9 +3,9 @@
 //   deriv_group(model, states, commands, samples)  (std::arrays of kGroupSize)
 // the derivatives of kGroupSize boats, each bit for bit deriv's, computed side by side so that
 // the core overlaps their dependency chains; the simulator then steps the boats of a batch in
-// groups of this size (sim/boat_simulator.hpp). Four: two boats leave the 3-DOF step's chains
-// half hidden (2.8 -> 4.0 M boat-steps/s in a raw loop), four hide more (7.3 M), and the stages
-// of four boats still fit the registers and the core's reorder window.
+// groups of this size (sim/boat_simulator.hpp). Four: an RK4 loop of the 3-DOF boat ran 4.3 M
+// boat-steps/s one boat at a time, 5.9 M two at a time and 7.3 M four at a time
+// (docs/performance.md).
 
 #include <cstddef>
 

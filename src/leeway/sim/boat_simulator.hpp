@@ -102,6 +102,7 @@ class BoatSimulator final : public Simulator {
   }
   Status step(const boat::Command& command) override { return advance(control_every_, &command); }
   void step_group(std::span<Simulator* const> group, std::span<const boat::Command* const> commands) override {
+    check_group(group, commands);
     if constexpr (kGroups) {
       if (group.size() == kGroup && group[0] == this) {
         std::array<BoatSimulator*, kGroup> g{};

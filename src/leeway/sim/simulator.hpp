@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -74,8 +75,10 @@ class Simulator {
   // group[0]: how a batch steps its boats. When the group has boat::kGroupSize distinct
   // simulators of this type and boat model, and the model has a group derivative
   // (boat/boat_group.hpp), their RK4 stages are interleaved, so that the core overlaps their
-  // dependency chains: faster, and the same bits.
+  // dependency chains: faster, and the same bits. std::invalid_argument (nothing stepped) for
+  // spans of different sizes.
   virtual void step_group(std::span<Simulator* const> group, std::span<const boat::Command* const> commands) {
+    check_group(group, commands);
     for (std::size_t i = 0; i < group.size(); ++i) commands[i] ? group[i]->step(*commands[i]) : group[i]->step();
   }
   // With the built-in controller up to time t (s), rounded to the integration grid and capped at
@@ -117,6 +120,13 @@ class Simulator {
   virtual Snapshot snapshot() const = 0;
   // Throws std::invalid_argument for a snapshot of another boat or controller.
   virtual void restore(const Snapshot& snapshot) = 0;
+
+ protected:
+  static void check_group(std::span<Simulator* const> group, std::span<const boat::Command* const> commands) {
+    if (group.size() != commands.size())
+      throw std::invalid_argument("step_group: " + std::to_string(group.size()) + " simulators and " +
+                                  std::to_string(commands.size()) + " commands");
+  }
 };
 
 // The simulator for a loaded scenario: its boat and controller as registered
