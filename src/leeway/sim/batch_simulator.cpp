@@ -117,14 +117,32 @@ void BatchSimulator::step(std::span<const double> commands) {
     if (!std::isfinite(commands[i]))
       throw std::invalid_argument(fmt::format("step: boat {}'s {} command is {}: commands must be finite (rad)", i / 2,
                                               i % 2 == 0 ? "rudder" : "sail", commands[i]));
-  for (std::size_t k = 0; k < sims_.size(); ++k)
-    if (!sims_[k]->done()) sims_[k]->step(boat::Command{commands[2 * k], commands[2 * k + 1]});
+  step_running(commands.data());
 }
 
 void BatchSimulator::step() {
   if (!has_controller()) throw std::logic_error("step() needs a controller: give commands with step(commands)");
-  for (auto& s : sims_)
-    if (!s->done()) s->step();
+  step_running(nullptr);
+}
+
+void BatchSimulator::step_running(const double* commands) {
+  // In groups of boat::kGroupSize running boats (Simulator::step_group), so the core overlaps
+  // their integrations; the few left over step alone.
+  constexpr std::size_t G = boat::kGroupSize;
+  std::array<Simulator*, G> group{};
+  std::array<boat::Command, G> command{};
+  std::array<const boat::Command*, G> given{};
+  std::size_t filled = 0;
+  for (std::size_t k = 0; k < sims_.size(); ++k) {
+    if (sims_[k]->done()) continue;
+    group[filled] = sims_[k].get();
+    if (commands) command[filled] = {commands[2 * k], commands[2 * k + 1]};
+    given[filled] = commands ? &command[filled] : nullptr;
+    if (++filled < G) continue;
+    group[0]->step_group(group, given);
+    filled = 0;
+  }
+  for (std::size_t i = 0; i < filled; ++i) given[i] ? group[i]->step(*given[i]) : group[i]->step();
 }
 
 void BatchSimulator::statuses(std::span<std::int8_t> out) const {

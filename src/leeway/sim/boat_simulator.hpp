@@ -5,6 +5,7 @@
 // compiled for the concrete boat, so only the per-period calls are virtual.
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <typeinfo>
 #include <vector>
 
 #include "leeway/boat/boat_model.hpp"
@@ -45,6 +47,7 @@ class BoatSimulator final : public Simulator {
  public:
   using State = typename M::State;
   static constexpr std::size_t kStateSize = sizeof(State) / sizeof(double);
+  static constexpr std::size_t kGroup = boat::kGroupSize;
 
   // Throws InputError for run settings or a start the boat refuses.
   BoatSimulator(M model, const SimulatorSetup& setup, std::unique_ptr<control::ControllerBase> controller)
@@ -98,6 +101,28 @@ class BoatSimulator final : public Simulator {
     return advance(control_every_, nullptr);
   }
   Status step(const boat::Command& command) override { return advance(control_every_, &command); }
+  void step_group(std::span<Simulator* const> group, std::span<const boat::Command* const> commands) override {
+    check_group(group, commands);
+    if constexpr (kGroups) {
+      if (group.size() == kGroup && group[0] == this) {
+        std::array<BoatSimulator*, kGroup> g{};
+        bool ok = true;
+        for (std::size_t i = 0; i < kGroup && ok; ++i) {
+          // typeid, not dynamic_cast: the class is final, and this runs for every group of a batch step.
+          ok = typeid(*group[i]) == typeid(*this);
+          if (!ok) break;
+          g[i] = static_cast<BoatSimulator*>(group[i]);
+          ok = g[i]->model_ == model_ && g[i]->control_every_ == control_every_ && (commands[i] || g[i]->controller_);
+          for (std::size_t j = 0; j < i && ok; ++j) ok = g[j] != g[i];
+        }
+        if (ok) {
+          advance_group(g, commands);
+          return;
+        }
+      }
+    }
+    Simulator::step_group(group, commands);
+  }
   Status advance_to(double t_s) override {
     require_controller("advance_to()");
     const double steps = std::round((t_s - setup_.run.t0_s) / setup_.run.dt_s);
@@ -259,15 +284,41 @@ class BoatSimulator final : public Simulator {
   // control and observers for the next call, which runs them and finishes.
   Status advance(long steps, const boat::Command* external) {
     if (!start_checked_ && k_ == 0) check_start();
-    for (long i = 0; i < steps && status_ == Status::kRunning; ++i) {
-      phase(i == 0 ? external : nullptr, external == nullptr);
-      if (k_ == n_steps_) {
-        status_ = Status::kFinished;
-        break;
-      }
-      integrate();
-    }
+    for (long i = 0; i < steps && status_ == Status::kRunning; ++i)
+      if (phase_then_running(i == 0 ? external : nullptr, external == nullptr)) integrate();
     return status_;
+  }
+
+  // advance(control_every_, commands[i]) on each boat of g (one model and control period), each
+  // integration step of the group taken together while all of them run.
+  static void advance_group(const std::array<BoatSimulator*, kGroup>& g, std::span<const boat::Command* const> commands) {
+    for (BoatSimulator* b : g)
+      if (!b->start_checked_ && b->k_ == 0) b->check_start();
+    for (long i = 0; i < g[0]->control_every_; ++i) {
+      std::array<bool, kGroup> runs{};
+      std::size_t running = 0;
+      for (std::size_t j = 0; j < kGroup; ++j) {
+        runs[j] = g[j]->status_ == Status::kRunning &&
+                  g[j]->phase_then_running(i == 0 ? commands[j] : nullptr, commands[j] == nullptr);
+        running += runs[j];
+      }
+      if (running == kGroup) {
+        integrate_group(g);
+      } else {
+        if (running == 0) break;
+        for (std::size_t j = 0; j < kGroup; ++j)
+          if (runs[j]) g[j]->integrate();
+      }
+    }
+  }
+
+  // The control and observers due at step k, then whether an integration step follows (false:
+  // the run has reached its end and is now finished).
+  bool phase_then_running(const boat::Command* external, bool builtin_control) {
+    phase(external, builtin_control);
+    if (k_ < n_steps_) return true;
+    status_ = Status::kFinished;
+    return false;
   }
 
   // The control and observers due at step k, once per step.
@@ -308,7 +359,34 @@ class BoatSimulator final : public Simulator {
   void integrate() {
     const double t = time(), dt = setup_.run.dt_s;
     const auto rhs = [&](double ts, const State& s) { return deriv(*model_, s, command_, *env_, ts); };
-    const State next = kObservesDeriv && reusable_k1() ? rk4_step_from(rhs, t, x_, dt, obs_deriv_) : rk4_step(rhs, t, x_, dt);
+    accept(kObservesDeriv && reusable_k1() ? rk4_step_from(rhs, t, x_, dt, obs_deriv_) : rk4_step(rhs, t, x_, dt));
+  }
+
+  // integrate() on each boat of g (one model), their RK4 stages interleaved.
+  static void integrate_group(const std::array<BoatSimulator*, kGroup>& g) {
+    const M& m = *g[0]->model_;
+    std::array<boat::Command, kGroup> c;
+    std::array<double, kGroup> t, dt;
+    std::array<State, kGroup> x;
+    for (std::size_t j = 0; j < kGroup; ++j) {
+      c[j] = g[j]->command_;
+      t[j] = g[j]->time();
+      dt[j] = g[j]->setup_.run.dt_s;
+      x[j] = g[j]->x_;
+    }
+    const auto rhs = [&](const std::array<double, kGroup>& ts, const std::array<State, kGroup>& s) {
+      // deriv(model, s, command, environment, t) of each boat, the group's way
+      std::array<env::EnvSample, kGroup> e;
+      for (std::size_t j = 0; j < kGroup; ++j) e[j] = g[j]->env_->sample(ts[j], wind_height(m, s[j]));
+      return deriv_group(m, s, c, e);
+    };
+    const auto next = rk4_steps(rhs, t, x, dt);
+    for (std::size_t j = 0; j < kGroup; ++j) g[j]->accept(next[j]);
+  }
+
+  // The integration step to `next`, unless it is not sound: then the run fails where it was.
+  void accept(const State& next) {
+    const double t = time(), dt = setup_.run.dt_s;
     if (!core::all_finite(next)) {
       fail(t + dt, "the state became NaN or infinite (numerical divergence; try a smaller dt_s)");
       keep_last();
@@ -382,6 +460,13 @@ class BoatSimulator final : public Simulator {
   mutable boat::Command obs_deriv_command_{};
   mutable double obs_deriv_t_ = 0.0;
   mutable long obs_deriv_env_ = -1;
+  // Models with a group derivative step kGroup boats at a time (step_group). integrate_group
+  // does not reuse an observation's k1, so a model that hands one back steps alone.
+  static constexpr bool kGroups =
+      !kObservesDeriv && requires(const M& m, const std::array<State, kGroup>& s,
+                                  const std::array<boat::Command, kGroup>& c, const std::array<env::EnvSample, kGroup>& e) {
+        { deriv_group(m, s, c, e) } -> std::same_as<std::array<State, kGroup>>;
+      };
   long env_generation_ = 0;
   mutable core::AsArray<State> state_buf_{};
   boat::ForceBreakdown forces_buf_;
