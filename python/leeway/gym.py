@@ -5,8 +5,8 @@
     obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
     rgb = env.render()                       # (H, W, 3) uint8: the track so far
 
-Tasks (`task=`): "course" (paper 1's run: hold a course), "station" (paper 2's target area: stay
-within d_T of a point), "waypoint" (reach a point). Boats (`boat=`): "4dof" (Wille et al., paper
+Tasks (`task=`): "course" (paper 1's run: hold a course), "station" (stay near paper 2's target
+point, scored by the WRSC station-keeping rule), "waypoint" (reach a point). Boats (`boat=`): "4dof" (Wille et al., paper
 1, in NORSOK gusts) or "3dof" (Viel et al., paper 2, in its scripted wind).
 
 Action (float32, shape (2,), in [-1, 1]):
@@ -28,11 +28,16 @@ Observation (float32, shape (13,), each entry in [-1, 1]; clipped):
   12     boom position / (pi/2) (+ to port)
 Reward per step (dt_env = 0.2 s by default):
   course:   -(course error / pi)^2 - 0.01 a[0]^2 (the course over ground, as paper 1 scores it)
-  station:  1 inside d_T of the target (7 m 3dof, 13 m 4dof, paper 2), else -(distance - d_T)/d_M;
-            (a dense signal; the WRSC station-keeping score is leeway.Referee's)
+  station:  -distance / 15 m, scored as the missions' WRSC station keeping (docs/missions.md):
+            its sum over the 300 s window from the first approach within 15 m is -(steps in the
+            window) x (the WRSC mean distance) / 15 m. info["wrsc"] holds that score so far:
+            window_start_s (NaN before the approach), mean_distance_m, outside_share (the
+            window's share farther than 15 m), window_done, completed (the window run, not
+            outside more than half of it).
   waypoint: the metres gained toward the point; +100 and terminated within 5 m.
 A run that goes bad (capsize, divergence) terminates with reward -100. Episodes end truncated at
-the task's duration (course 60 s, station 120 s, waypoint 150 s by default).
+the task's duration (course 60 s, station 360 s: the approach and the 300 s window, waypoint
+150 s by default).
 
 With Gymnasium importable, LeewayEnv subclasses gymnasium.Env, uses gymnasium.spaces.Box and the
 ids Leeway/CourseKeeping-v0, Leeway/StationKeeping-v0, Leeway/Waypoint-v0 are registered; without
@@ -82,7 +87,11 @@ _BOATS = {
     "3dof": {"course": "position_keeping", "station": "position_keeping", "waypoint": "position_keeping",
              "rudder_max": math.radians(45.0), "d_T": 7.0, "d_M": 14.0},
 }
-_DURATION = {"course": 60.0, "station": 120.0, "waypoint": 150.0}
+_DURATION = {"course": 60.0, "station": 360.0, "waypoint": 150.0}
+# WRSC 2019 station keeping, as mission/referee scores it: the window opens the first time the boat
+# is this close (m) and lasts this long (s)
+WRSC_RADIUS_M = 15.0
+WRSC_WINDOW_S = 300.0
 SAIL_MAX = math.pi / 2
 ENV_IDS = {"Leeway/CourseKeeping-v0": "course", "Leeway/StationKeeping-v0": "station",
            "Leeway/Waypoint-v0": "waypoint"}
@@ -118,6 +127,8 @@ class _Task:
             # start 20 to 60 m from the target in any direction
             r, a = rng.uniform(20.0, 60.0, size=n), rng.uniform(-np.pi, np.pi, size=n)
             p["abs_north"], p["abs_east"] = r * np.cos(a), r * np.sin(a)  # the target is (0, 0)
+            p["wrsc_start"] = np.full(n, np.nan)
+            p["wrsc_sum"], p["wrsc_rows"], p["wrsc_out"] = np.zeros(n), np.zeros(n), np.zeros(n)
         elif self.task == "waypoint":
             # a point 80 to 120 m away, on a reach (60 to 120 deg off the wind, either side)
             r, off = rng.uniform(80.0, 120.0, size=n), rng.uniform(np.pi / 3, 2 * np.pi / 3, size=n)
@@ -144,6 +155,27 @@ class _Task:
         s[fields.index("east_m")] += p["d_east"][k]
         s[fields.index("heading_rad")] += p["d_heading"][k]
         return s
+
+    def judge_station(self, o, p):
+        """The WRSC rule on the rows seen so far (as mission/referee: every step's observation)."""
+        d, _ = self.distance(o, p)
+        t = o[:, _F["t_s"]]
+        opens = np.isnan(p["wrsc_start"]) & (d <= WRSC_RADIUS_M)
+        p["wrsc_start"][opens] = t[opens]
+        inside = ~np.isnan(p["wrsc_start"]) & (t - p["wrsc_start"] <= WRSC_WINDOW_S + 1e-9)
+        p["wrsc_sum"] += np.where(inside, d, 0.0)
+        p["wrsc_rows"] += inside
+        p["wrsc_out"] += inside & (d > WRSC_RADIUS_M)
+
+    def station_score(self, p, t):
+        """info["wrsc"]: arrays, one entry a boat."""
+        rows = np.maximum(p["wrsc_rows"], 1.0)
+        seen = p["wrsc_rows"] > 0
+        done = ~np.isnan(p["wrsc_start"]) & (t - p["wrsc_start"] >= WRSC_WINDOW_S - 1e-9)
+        share = np.where(seen, p["wrsc_out"] / rows, np.nan)
+        return {"window_start_s": p["wrsc_start"].copy(),
+                "mean_distance_m": np.where(seen, p["wrsc_sum"] / rows, np.nan),
+                "outside_share": share, "window_done": done, "completed": done & (share <= 0.5)}
 
     def distance(self, o, p):
         dn, de = p["target"][:, 0] - o[:, _F["north_m"]], p["target"][:, 1] - o[:, _F["east_m"]]
@@ -193,7 +225,7 @@ class _Task:
             r = -(err / np.pi) ** 2 - 0.01 * a[:, 0] ** 2
         elif self.task == "station":
             d, _ = self.distance(o, p)
-            r = np.where(d <= self.d_T, 1.0, -(d - self.d_T) / self.d_M)
+            r = -d / WRSC_RADIUS_M
         else:
             d0, _ = self.distance(o_prev, p)
             d, _ = self.distance(o, p)
@@ -281,6 +313,8 @@ class LeewayEnv(_EnvBase):
         self._o = self.sim.observation_array[None, :]
         self._task.place_targets(p, self._o)
         self._p = p
+        if self._task.task == "station":
+            self._task.judge_station(self._o, p)
         self._track = [(self._o[0, _F["north_m"]], self._o[0, _F["east_m"]])]
         self._done = False
         return self._task.observe(self._o, p)[0], self._info()
@@ -291,6 +325,9 @@ class LeewayEnv(_EnvBase):
                 "target_north_m": float(self._p["target"][0, 0]), "target_east_m": float(self._p["target"][0, 1])}
         if self._task.task != "course":
             info["distance_m"] = float(self._task.distance(self._o, self._p)[0][0])
+        if self._task.task == "station":
+            score = self._task.station_score(self._p, self._o[:, _F["t_s"]])
+            info["wrsc"] = {k: (bool(v[0]) if v.dtype == bool else float(v[0])) for k, v in score.items()}
         return info
 
     def step(self, action):
@@ -302,6 +339,8 @@ class LeewayEnv(_EnvBase):
         c, a2 = self._task.commands(a[None, :], self._o)
         status = self.sim.step(rudder=float(c[0, 0]), sail=float(c[0, 1]))
         o_prev, self._o = self._o, self.sim.observation_array[None, :]
+        if self._task.task == "station":
+            self._task.judge_station(self._o, self._p)
         r, term = self._task.reward(o_prev, self._o, self._p, a2)
         reward, terminated = float(r[0]), bool(term[0])
         truncated = False
@@ -358,6 +397,8 @@ class LeewayVectorEnv:
         o = self.batch.observations()
         sub = {key: (v.copy() if isinstance(v, np.ndarray) else v) for key, v in p1.items()}
         self._task.place_targets(sub, o[ks])
+        if self._task.task == "station":
+            self._task.judge_station(o[ks], sub)
         for key, v in sub.items():
             if isinstance(v, np.ndarray):
                 self._p[key][ks] = v
@@ -374,6 +415,8 @@ class LeewayVectorEnv:
         o = self.batch.observations(self._obs_buf)
         self._task.place_targets(self._p, o)
         self._o = o.copy()
+        if self._task.task == "station":
+            self._task.judge_station(self._o, self._p)
         return self._task.observe(self._o, self._p), {"t_s": self._o[:, _F["t_s"]].copy()}
 
     def step(self, actions):
@@ -385,6 +428,8 @@ class LeewayVectorEnv:
         c, a2 = self._task.commands(a, self._o)
         self.batch.step(c)
         o_prev, o = self._o, self.batch.observations(self._obs_buf).copy()
+        if self._task.task == "station":
+            self._task.judge_station(o, self._p)
         r, terminated = self._task.reward(o_prev, o, self._p, a2)
         status = self.batch.statuses()
         failed = status == 2
@@ -395,6 +440,9 @@ class LeewayVectorEnv:
         truncated |= (o[:, _F["t_s"]] >= end_t) & ~terminated
         obs = self._task.observe(o, self._p)
         infos = {"t_s": o[:, _F["t_s"]].copy()}
+        if self._task.task == "station":
+            # the score so far; for a boat whose episode ends here, its episode's (before the reset)
+            infos["wrsc"] = self._task.station_score(self._p, o[:, _F["t_s"]])
         done = terminated | truncated
         if np.any(done):
             ks = np.flatnonzero(done)

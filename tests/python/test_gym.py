@@ -49,13 +49,50 @@ def test_waypoint_terminates_when_reached():
     assert terminated and not truncated and reward > 99.0
 
 
-def test_station_reward_is_one_inside_the_target_area():
-    env = lg.LeewayEnv(task="station", boat="3dof")
+def test_station_reward_and_score_follow_the_wrsc_rule():
+    env = lg.LeewayEnv(task="station", boat="3dof", duration_s=20.0, dt_env=0.5)
     env.reset(seed=2)
     o = env.sim.observation
+    _, reward, *_, info = env.step(np.array([0.0, -1.0], dtype=np.float32))
+    assert reward == pytest.approx(-info["distance_m"] / 15.0)
+    assert info["distance_m"] > 15.0  # the start is 20-60 m off: the window has not opened
+    assert np.isnan(info["wrsc"]["window_start_s"]) and not info["wrsc"]["completed"]
+    # the target moved onto the boat: the window opens, its mean is the distances seen since
     env._p["target"][0] = [o.north_m, o.east_m]
-    _, reward, *_ = env.step(np.array([0.0, -1.0], dtype=np.float32))
-    assert reward == 1.0
+    ds = []
+    for _ in range(4):
+        *_, info = env.step(np.array([0.0, -1.0], dtype=np.float32))
+        ds.append(info["distance_m"])
+    w = info["wrsc"]
+    assert w["window_start_s"] == pytest.approx(1.0)
+    assert w["mean_distance_m"] == pytest.approx(np.mean(ds))
+    assert w["outside_share"] == 0.0 and not w["window_done"] and not w["completed"]
+
+
+def test_the_station_score_equals_the_referees():
+    # The env's WRSC score is the referee's (leeway.Referee of wrsc_station_keeping: the anchor at
+    # the env's target (0, 0), 15 m, 300 s) on the same observations; with the sail let fly the
+    # boat drifts, and the case that must fail is a window not run to its end: not completed.
+    ref = leeway.Referee("wrsc_station_keeping")
+    for duration, done in ((330.0, True), (120.0, False)):
+        env = lg.LeewayEnv(task="station", boat="3dof", duration_s=duration, dt_env=1.0)
+        env.reset(seed=4)
+        env._p["target"][0] = [env.sim.observation.north_m, env.sim.observation.east_m + 5.0]
+        ref = leeway.Referee("wrsc_station_keeping")
+        shift = env._p["target"][0].copy()
+        truncated = False
+        while not truncated:
+            *_, truncated, info = env.step(np.array([0.0, 1.0], dtype=np.float32))
+            o = env.sim.observation
+            values = o.to_numpy()
+            values[leeway.OBSERVATION_FIELDS.index("north_m")] -= shift[0]
+            values[leeway.OBSERVATION_FIELDS.index("east_m")] -= shift[1]
+            ref.add(leeway._leeway._observation_from_values(values))
+        w, r = info["wrsc"], ref.score()
+        assert w["window_start_s"] == r["window_start_s"] == 1.0
+        assert w["mean_distance_m"] == pytest.approx(r["mean_distance_m"], rel=1e-12)
+        assert w["outside_share"] == pytest.approx(r["outside_share"], rel=1e-12)
+        assert w["window_done"] is done and w["completed"] == r["completed"] == (done and r["outside_share"] <= 0.5)
 
 
 def test_bad_actions_raise():
