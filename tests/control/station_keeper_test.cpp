@@ -394,5 +394,41 @@ TEST(StationKeeper, RestoreReplaysTheTurnPlan) {
   EXPECT_GT(a.memory().legs_sailed, 0);
 }
 
+
+// Footing off to build way: 17 m downwind of leg +1's line the keeper asks for close hauled
+// (50 deg off the wind from north); sliding at 35 deg of leeway at 0.8 m/s (the keel stalled)
+// with foot_speed 2 m/s, the limit widens to 50 + (90 - 50)(1 - 0.8 / 2) = 74 deg, and stays
+// widened (70 deg at 1 m/s) once the leeway is gone, until the boat makes 2 m/s. Must fail: with
+// footing off (the default) the stalled boat is held close hauled.
+TEST(StationKeeper, FootsOffWhenTheKeelStalls) {
+  const auto stalled = [](double speed, double leeway_deg) {
+    auto o = seen(-20.0, 0.0, 50.0, 0.0, speed);
+    o.sway_water_mps = speed * std::tan(deg2rad(leeway_deg));
+    return o;
+  };
+  StationKeeperParams p;
+  p.foot_speed_mps = 2.0;
+  StationKeeper k(p);
+  k.update(stalled(0.8, 0.0), 0.05);
+  EXPECT_NEAR(core::rad2deg(k.memory().heading_d_rad), 50.0, 1e-9);
+  EXPECT_FALSE(k.memory().footing);
+  k.update(stalled(0.8, 35.0), 0.05);
+  EXPECT_TRUE(k.memory().footing);
+  EXPECT_NEAR(core::rad2deg(k.memory().heading_d_rad), 74.0, 1e-9);
+  k.update(stalled(1.0, 0.0), 0.05);
+  EXPECT_NEAR(core::rad2deg(k.memory().heading_d_rad), 70.0, 1e-9);
+  k.update(stalled(2.0, 0.0), 0.05);
+  EXPECT_FALSE(k.memory().footing);
+  EXPECT_NEAR(core::rad2deg(k.memory().heading_d_rad), 50.0, 1e-9);
+  StationKeeper off({});
+  off.update(stalled(0.8, 35.0), 0.05);
+  EXPECT_NEAR(core::rad2deg(off.memory().heading_d_rad), 50.0, 1e-9);
+  // On paper 1's boat only; paper 2's keeps it off.
+  EXPECT_EQ(io::load_scenario("station_keeper_4dof").controller.get<StationKeeperParams>().foot_speed_mps, 2.0);
+  EXPECT_EQ(io::load_scenario("station_keeper_3dof").controller.get<StationKeeperParams>().foot_speed_mps, 0.0);
+  p.foot_off_rad = p.run_limit_rad;
+  EXPECT_THROW(StationKeeper{p}, core::InputError);
+}
+
 }  // namespace
 }  // namespace leeway

@@ -169,6 +169,8 @@ Wrsc wrsc(const std::string& scenario, std::vector<std::string> extra, const cha
       w.complete += complete;
       w.worst_mean = std::max(w.worst_mean, h.wrsc_mean);
       w.mean += h.wrsc_mean / 32.0;
+      std::printf("%s WRSC toward %3.0f seed %d: %5.1f deg %5.1f m reach %5.1f s mean %5.2f m out %4.2f\n", label,
+                  toward, seed, s.bearing_deg, s.distance_m, h.reach_s, h.wrsc_mean, h.wrsc_out);
     }
   }
   std::printf("%s WRSC: %d/32 complete, mean distance %.2f m (worst run %.2f m)\n", label, w.complete, w.mean,
@@ -176,15 +178,18 @@ Wrsc wrsc(const std::string& scenario, std::vector<std::string> extra, const cha
   return w;
 }
 
-// Complete in every run (within 15 m more than half the window); the mean over the 32 runs under
-// the 10 m on paper 1's boat (measured 9.7 and 9.5 m; single runs up to 13.6 and 17.1 m),
-// under 3 m on paper 2's (measured 2.10 m, worst run 4.62 m, with its hover: the 5 m).
+// Complete in every run (within 15 m more than half the window); on paper 1's boat every run
+// under the 10 m (measured: means 8.81 and 8.42 m, worst runs 9.56 and 9.39 m, with the
+// footing off of model-notes 14; without it, a start whose keel stalled close hauled wore round so
+// slowly that the current carried it 46 m off: 13.6 and 17.5 m), under 3 m on paper 2's
+// (measured 2.10 m, worst run 4.62 m, with its hover: the 5 m).
 TEST(StationKeeperRun, WrscPreviewFourDof) {
   for (const char* u : {"5", "8"}) {
     const auto w = wrsc("station_keeper_4dof", {fmt::format("wind.speed_10m_mps={}", u)},
                         u[0] == '5' ? "4dof U10=5" : "4dof U10=8");
     EXPECT_EQ(w.complete, 32);
-    EXPECT_LT(w.mean, 10.0);
+    EXPECT_LT(w.mean, 9.0);
+    EXPECT_LT(w.worst_mean, 10.0);
   }
 }
 TEST(StationKeeperRun, WrscPreviewThreeDof) {

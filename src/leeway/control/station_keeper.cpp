@@ -44,6 +44,10 @@ StationKeeper::StationKeeper(const StationKeeperParams& params) : p_(params) {
   if (!(p.turn_radius_m >= 0.0 && p.current_filter_s >= 0.0 && p.descent_lookahead_s >= 0.0))
     throw core::InputError(
         "station keeper: turn_radius_m, current_filter_s and descent_lookahead_s must not be negative");
+  if (!(p.foot_speed_mps >= 0.0 && p.foot_leeway_rad >= 0.0 && p.foot_off_rad < p.run_limit_rad))
+    throw core::InputError(fmt::format(
+        "station keeper: needs foot_speed_mps and foot_leeway >= 0, foot_off ({:.1f} deg) < run_limit",
+        core::rad2deg(p.foot_off_rad)));
   if (!(p.close_hauled_rad > 0.0 && p.close_hauled_rad < p.run_limit_rad && p.run_limit_rad <= core::kPi))
     throw core::InputError(fmt::format(
         "station keeper: needs 0 < close_hauled < run_limit <= 180 deg (close_hauled = {:.1f} deg, "
@@ -99,7 +103,7 @@ boat::Command StationKeeper::steer(const boat::Observation& obs, double dt_s, co
   const double side = course_off != 0.0 ? core::sign(course_off) : m_.leg;
   double off = core::wrap_pi(chi_d - m_.drift_rad - upwind);
   if (core::sign(off) != side) off = 0.0;
-  off = side * std::clamp(std::abs(off), p_.close_hauled_rad, p_.run_limit_rad);
+  off = side * std::clamp(std::abs(off), close_hauled(obs), p_.run_limit_rad);
   // The shortest turn to it goes through the wind: a tack, begun only with way on and then held
   // until the bow is through, unless the boat stops in irons. Too slow to tack, it wears round
   // instead (turns the long way, through a gybe), which needs no way on.
@@ -226,6 +230,19 @@ double StationKeeper::turn_lead(const boat::Observation& obs, double upwind) {
   return p_.turn_radius_m * std::sin(a0) - (m_.current_n * dn + m_.current_e * de) * quarter_s;
 }
 
+// The close-hauled limit: widened while footing off to build way (foot_speed_mps), which begins
+// when the keel stalls (leeway past foot_leeway_rad) and lasts until the boat has way on again.
+double StationKeeper::close_hauled(const boat::Observation& obs) {
+  if (p_.foot_speed_mps <= 0.0) return p_.close_hauled_rad;
+  const double u = obs.surge_water_mps;
+  const double leeway = std::atan2(std::abs(obs.sway_water_mps), std::max(u, 1e-3));
+  if (u >= p_.foot_speed_mps) m_.footing = false;
+  else if (leeway > p_.foot_leeway_rad) m_.footing = true;
+  if (!m_.footing) return p_.close_hauled_rad;
+  const double lacking = 1.0 - std::max(0.0, u) / p_.foot_speed_mps;
+  return p_.close_hauled_rad + lacking * std::max(0.0, p_.foot_off_rad - p_.close_hauled_rad);
+}
+
 double StationKeeper::lookahead(double cross_track_m, double upwind) const {
   if (p_.descent_lookahead_s <= 0.0 || cross_track_m <= 0.0) return p_.lookahead_m;
   const double downwind_mps = -(m_.current_n * std::cos(upwind) + m_.current_e * std::sin(upwind));
@@ -257,6 +274,8 @@ StationKeeperParams read_station_keeper_params(core::ParamReader& r, const core:
     // Its turning circle at full rudder: the rudder's lever over the sine of its limit (6.45 m).
     c.turn_radius_m = w4->l4 / std::sin(w4->sigma_sat);
     c.descent_lookahead_s = 45.0;
+    // Foot off until it makes 2 m/s, a little under its speed close hauled in 5 m/s (model-notes 14).
+    c.foot_speed_mps = 2.0;
   }
   c.target.north_m = r.number("target_north_m", -1e7, 1e7, "m", 0.0);
   c.target.east_m = r.number("target_east_m", -1e7, 1e7, "m", 0.0);
@@ -266,6 +285,9 @@ StationKeeperParams read_station_keeper_params(core::ParamReader& r, const core:
   c.corridor_ratio = r.number("corridor_ratio", 0, 100, "", c.corridor_ratio);
   c.turn_radius_m = r.number("turn_radius_m", 0, 1e3, "m", c.turn_radius_m);
   c.descent_lookahead_s = r.number("descent_lookahead_s", 0, 1e4, "s", c.descent_lookahead_s);
+  c.foot_speed_mps = r.number("foot_speed_mps", 0, 100, "m/s", c.foot_speed_mps);
+  c.foot_leeway_rad = r.degrees("foot_leeway_deg", 0, 90, core::rad2deg(c.foot_leeway_rad));
+  c.foot_off_rad = r.degrees("foot_off_deg", 1, 180, core::rad2deg(c.foot_off_rad));
   c.current_filter_s = r.number("current_filter_s", 0, 1000, "s", c.current_filter_s);
   c.lookahead_m = r.number("lookahead_m", 0.1, 1e5, "m", c.lookahead_m);
   c.close_hauled_rad = r.degrees("close_hauled_deg", 1, 179, core::rad2deg(c.close_hauled_rad));

@@ -95,6 +95,14 @@ struct StationKeeperParams {
   // windward, where a gybe would lose a turning circle to leeward (s; 0: lookahead_m on both
   // sides).
   double descent_lookahead_s = 0.0;
+  // Footing off to build way. Sheeted in close hauled at low speed, paper 1's keel stalls: the
+  // boat slides to leeward at 30 deg or more of leeway, too slow to tack, and wears round so slowly
+  // that a current carries it 40 m off. Once the leeway angle through the water passes
+  // foot_leeway_rad below foot_speed_mps, the close-hauled limit widens toward foot_off_rad off the
+  // wind in proportion to the speed lacking, until the boat is at foot_speed_mps again (m/s; 0: off).
+  double foot_speed_mps = 0.0;
+  double foot_off_rad = 90.0 * std::numbers::pi / 180;
+  double foot_leeway_rad = 25.0 * std::numbers::pi / 180;
 };
 
 class StationKeeper {
@@ -116,6 +124,7 @@ class StationKeeper {
     bool on_leg = false;                // the heading has come within kOnLeg of the one asked for since the leg began
     bool hovering = false;              // hove-to against the current
     int hover_side = 0;                 // the side of the wind the hover's heading lies on (+1 starboard)
+    bool footing = false;               // footing off to build way (foot_speed_mps)
   };
 
   // Throws InputError for a racetrack that does not fit in the radius or non-positive gains.
@@ -137,6 +146,7 @@ class StationKeeper {
   void track_current(const boat::Observation& obs, double dt_s);
   double turn_lead(const boat::Observation& obs, double upwind);
   double lookahead(double cross_track_m, double upwind) const;
+  double close_hauled(const boat::Observation& obs);  // the close-hauled limit, widened while footing off (rad)
   StationKeeperParams p_;
   Memory m_;
 };
