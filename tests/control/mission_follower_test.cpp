@@ -9,26 +9,16 @@
 
 #include <gtest/gtest.h>
 
+#include "support/mission_fixtures.hpp"
+
 namespace {
 
 using namespace leeway;
-using mission::Leg;
 using mission::Point;
 
 constexpr double kPi = std::numbers::pi;
 
-mission::Mission mark_then_waypoint() {
-  mission::Mission m;
-  m.task = mission::Task::kRoute;
-  Leg mark;
-  mark.kind = Leg::Kind::kMark;
-  mark.at = {100, 0};
-  mark.side = mission::Side::kPort;
-  Leg wp;
-  wp.at = {0, 0};
-  m.legs = {mark, wp};
-  return m;
-}
+using leeway::testing::mark_then_waypoint;
 
 boat::Observation at(double t, Point p) {
   boat::Observation o;

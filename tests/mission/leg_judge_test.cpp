@@ -8,29 +8,18 @@
 #include <gtest/gtest.h>
 
 #include "leeway/mission/referee.hpp"
+#include "support/mission_fixtures.hpp"
 
 namespace {
 
 using namespace leeway;
-using mission::Leg;
 using mission::Point;
 
 constexpr double kPi = std::numbers::pi;
 
 static_assert(std::is_trivially_copyable_v<mission::LegJudge>, "a controller keeps one in its Memory");
 
-mission::Mission mark_then_waypoint() {
-  mission::Mission m;
-  m.task = mission::Task::kRoute;
-  Leg mark;
-  mark.kind = Leg::Kind::kMark;
-  mark.at = {100, 0};
-  mark.side = mission::Side::kPort;
-  Leg wp;
-  wp.at = {0, 0};
-  m.legs = {mark, wp};
-  return m;
-}
+using leeway::testing::mark_then_waypoint;
 
 // A closed loop of n points round `c` at radius r from bearing b0, clockwise (+1) or not (-1).
 std::vector<Point> loop(Point c, double r, double b0, int sense, int n = 16) {

@@ -18,38 +18,16 @@
 #include "leeway/boat/wille4dof.hpp"
 #include "leeway/io/scenario_loader.hpp"
 #include "leeway/sim/boat_simulator.hpp"
+#include "support/gusty_3dof.hpp"
 
 namespace leeway::sim {
 namespace {
 
-// Bitwise equality: the batch promises the same bytes, not values within a tolerance.
-bool same_bits(const double* a, const double* b, std::size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
-
-// Paper 2's boat in NORSOK gusts (its built-in scenario has a scripted, seed-free wind).
-constexpr const char* kGusty3Dof = R"(
-[run]
-duration_s = 5.0
-dt_s = 0.01
-control_dt_s = 0.01
-record_dt_s = 0.1
-[boat]
-model = "melin3dof"
-preset = "viel2018"
-[initial]
-heading_deg = 270.0
-[wind]
-model = "norsok"
-speed_10m_mps = 6.0
-from_deg = 270.0
-gusts = true
-[controller]
-type = "open_loop"
-sail_deg = 30.0
-)";
+using testing::same_bits;
 
 // A short scenario with gusts on either boat, so the seed matters.
 Scenario short_run(const char* name) {
-  if (std::string(name) == "gusty3dof") return io::parse_scenario(kGusty3Dof, "gusty3dof");
+  if (std::string(name) == "gusty3dof") return testing::gusty_3dof(5.0, 0.01);
   return io::load_scenario(name, {"run.duration_s=5"});
 }
 

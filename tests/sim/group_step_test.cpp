@@ -21,36 +21,18 @@
 #include "leeway/io/scenario_loader.hpp"
 #include "leeway/sim/batch_simulator.hpp"
 #include "leeway/sim/rk4.hpp"
+#include "support/gusty_3dof.hpp"
 
 namespace leeway::sim {
 namespace {
 
 template <class T>
 bool same_bits(const T& a, const T& b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
-bool same_bits(const double* a, const double* b, std::size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+using testing::same_bits;
 
-// Paper 2's boat in NORSOK gusts, commanded every 5 integration steps, so that a group step
-// integrates several times.
-constexpr const char* kGusty3Dof = R"(
-[run]
-duration_s = 4.0
-dt_s = 0.01
-control_dt_s = 0.05
-record_dt_s = 0.1
-[boat]
-model = "melin3dof"
-preset = "viel2018"
-[initial]
-heading_deg = 270.0
-[wind]
-model = "norsok"
-speed_10m_mps = 6.0
-from_deg = 270.0
-gusts = true
-[controller]
-type = "open_loop"
-sail_deg = 30.0
-)";
+// Commanded every 5 integration steps, so that a group step integrates several times.
+Scenario gusty_groups() { return testing::gusty_3dof(4.0, 0.05); }
+
 
 // Boat k's command at period i: different for every boat and period, the rudder past its limit
 // and the sheet past the wind's at times (the saturated and the along-the-wind branches).
@@ -131,14 +113,14 @@ boat::Command command_of(std::size_t k, int i) {
 }
 
 TEST(GroupStep, OddBatchOf3DofBoatsEqualsSingleRunsBitForBit) {
-  const Scenario sc = io::parse_scenario(kGusty3Dof, "gusty3dof");
+  const Scenario sc = gusty_groups();
   EXPECT_TRUE(batch_matches_singles(sc, false));
   EXPECT_TRUE(batch_matches_singles(sc, true));
 }
 
 TEST(GroupStep, SinglesOfOtherSeedsDiffer) {
   // The must-fail case: the comparison sees a boat that is not its single run.
-  const Scenario sc = io::parse_scenario(kGusty3Dof, "gusty3dof");
+  const Scenario sc = gusty_groups();
   EXPECT_FALSE(batch_matches_singles(sc, false, 1));
 }
 
@@ -147,7 +129,7 @@ TEST(GroupStep, FourDofBoatsFallBackToOneAfterTheOther) {
 }
 
 TEST(GroupStep, RefusesSpansOfDifferentSizesBeforeStepping) {
-  const Scenario sc = io::parse_scenario(kGusty3Dof, "gusty3dof");
+  const Scenario sc = gusty_groups();
   auto a = make_simulator(sc), b = make_simulator(sc);
   Simulator* group[] = {a.get(), b.get()};
   const boat::Command c{0.0, 0.5};
