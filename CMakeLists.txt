@@ -127,6 +127,25 @@ add_executable(leeway apps/leeway/main.cpp apps/leeway/live_command.cpp
                       apps/leeway/polar_command.cpp apps/leeway/mission_command.cpp)
 target_link_libraries(leeway PRIVATE leeway::leeway CLI11::CLI11 fmt::fmt-header-only
                                      nlohmann_json::nlohmann_json)
+# A dynamically linked, position-independent start-up costs this machine's virtual CPU about 5 ms
+# a process (symbol relocation against libstdc++, a page fault per page mapped): a third of a
+# short run, and what a study of many `leeway run` processes pays each time. The command links its
+# C++ runtime, FFTW and GeographicLib statically and is not a PIE (docs/performance.md); the
+# libraries, the installed package and the Python module are unchanged.
+option(LEEWAY_STATIC_CLI "Link the leeway command statically with libstdc++, FFTW and GeographicLib" ON)
+if(LEEWAY_STATIC_CLI AND NOT LEEWAY_SANITIZE)
+  find_library(LEEWAY_FFTW3_ARCHIVE NAMES libfftw3.a)
+  find_library(LEEWAY_GEOGRAPHICLIB_ARCHIVE NAMES libGeographicLib.a)
+  if(LEEWAY_FFTW3_ARCHIVE AND LEEWAY_GEOGRAPHICLIB_ARCHIVE)
+    # leeway_core again, then the archives: they resolve its symbols, and --as-needed drops the
+    # shared libraries that leeway_core's link interface still names after them.
+    target_link_libraries(leeway PRIVATE leeway::core ${LEEWAY_FFTW3_ARCHIVE} ${LEEWAY_GEOGRAPHICLIB_ARCHIVE})
+    target_link_options(leeway PRIVATE -static-libstdc++ -static-libgcc -no-pie LINKER:--as-needed)
+    set_target_properties(leeway PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+  else()
+    message(STATUS "leeway: no static FFTW or GeographicLib archive found; the command links them dynamically")
+  endif()
+endif()
 
 # --- Install: libraries, headers, CLI, data, CMake package ---------------------------------------
 set(LEEWAY_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/leeway)

@@ -1,6 +1,7 @@
 #include "leeway/io/scenario_loader.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -54,12 +55,15 @@ void require_size(std::size_t bytes, const std::string& source) {
                                        source, kMaxInputBytes));
 }
 
-// The text of a file, read no further than one byte past the size limit.
+// The text of a file, read in chunks and refused once past the size limit. Chunks, not one
+// buffer of the limit: zero-filling 1 MiB costs 256 page faults, a third of a short run's CPU.
 std::string read_bounded(std::ifstream& in, const std::string& source) {
-  std::string text(kMaxInputBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  require_size(text.size(), source);
+  std::string text;
+  std::array<char, 16384> chunk;
+  while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0) {
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    require_size(text.size(), source);
+  }
   return text;
 }
 
