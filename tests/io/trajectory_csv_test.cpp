@@ -7,11 +7,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "leeway/boat/wille4dof.hpp"
@@ -293,6 +295,37 @@ TEST(TrajectoryCsv, RecordForcesAddsEveryPartPerDegreeOfFreedomWithUnits) {
   std::ostringstream plain_out;
   write_trajectory_csv(plain_out, plain_run.recording);
   EXPECT_EQ(plain_out.str().substr(0, plain_out.str().find('\n')), trajectory_header());
+}
+
+TEST(TrajectoryCsv, RowsLongerThanOneBlockAndValuesFmtMustWriteAreTheBytesOfFmt) {
+  // A row of 21 columns and 8 x 4 forces (longer than the writer's 512-byte block), with values
+  // that leave the fast path (NaN, infinity, huge, a decimal tie) between fast ones: each cell is
+  // fmt's "{:.Nf}" of the value, in order.
+  sim::Recording rec = two_rows();
+  rec.rows.resize(1);
+  rec.rows[0].obs.north_m = std::nan("");
+  rec.rows[0].obs.east_m = 1e300;
+  rec.rows[0].obs.surge_mps = 0.000005;  // a tie at 5 decimals
+  rec.rows[0].obs.sway_mps = -123456.789012;
+  boat::ForceBreakdown f;
+  f.n_dof = 4;
+  for (std::size_t d = 0; d < 4; ++d) f.dofs[d] = {"d", "N"};
+  const char* names[] = {"a", "b", "c", "d", "e", "f", "g", "h"};
+  for (std::size_t i = 0; i < 8; ++i)
+    f.add(names[i], {-1e6 * static_cast<double>(i + 1) - 0.123456, std::ldexp(1.0, 40) * static_cast<double>(i),
+                     i % 2 ? std::numeric_limits<double>::infinity() : 2.0625, -0.0});
+  rec.forces.push_back(f);
+  const std::string text = to_csv(rec);
+  const std::string row = text.substr(text.find('\n') + 1);
+  ASSERT_EQ(std::count(row.begin(), row.end(), '\n'), 1);
+  const std::vector<std::string> cells = split(row.substr(0, row.size() - 1), ',');
+  ASSERT_EQ(cells.size(), 21u + 32u);
+  EXPECT_EQ(cells[1], fmt::format("{:.4f}", std::nan("")));
+  EXPECT_EQ(cells[2], fmt::format("{:.4f}", 1e300));
+  EXPECT_EQ(cells[7], fmt::format("{:.5f}", 0.000005));
+  EXPECT_EQ(cells[8], fmt::format("{:.5f}", -123456.789012));
+  for (std::size_t i = 0; i < 32; ++i)
+    EXPECT_EQ(cells[21 + i], fmt::format("{:.3f}", f.values[i / 4][i % 4] + 0.0)) << i;
 }
 
 }  // namespace

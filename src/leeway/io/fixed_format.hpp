@@ -5,20 +5,27 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 namespace leeway::io {
 
-// Appends x with `Decimals` decimals (0 < Decimals <= 6), exactly as fmt::format("{:.Nf}", x):
-// the exact binary value rounded to nearest, ties to even, '-' whenever the sign bit is set
-// (-0.0 and small negatives print "-0.000"). Fast path: |x| 10^N below 2^31, scaled in double
-// (error under 1e-6 of a unit in the last place printed), so the rounding is unambiguous unless
-// the scaled value lies within 1e-6 of a half; those, NaN, infinities and large values go to fmt.
 // fmt::format("{:.Nf}", x) appended: the general case.
 void append_fixed_fmt(std::string& out, double x, int decimals);
 
+// Most bytes write_fixed writes: a sign, ten integer digits, the point and six decimals.
+inline constexpr int kMaxFastFixedChars = 18;
+
+// "00" to "99": two digits a division, half the divisions of one digit at a time.
+inline constexpr char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+// The fast path of append_fixed: writes x at p (which has room for kMaxFastFixedChars bytes) and
+// returns the end, or nullptr when x needs fmt (see append_fixed).
 template <int Decimals>
-void append_fixed(std::string& out, double x) {
+char* write_fixed(char* p, double x) {
   static_assert(Decimals > 0 && Decimals <= 6);
   constexpr std::int64_t kScale = [] {
     std::int64_t s = 1;
@@ -27,31 +34,50 @@ void append_fixed(std::string& out, double x) {
   }();
   const double ax = std::abs(x);
   const double y = ax * static_cast<double>(kScale);
-  if (!(y < 2147483648.0)) {  // NaN, infinities and large values
+  if (!(y < 2147483648.0)) return nullptr;  // NaN, infinities and large values
+  // y >= 0: truncation is floor, without the libm call baseline x86-64 makes of std::floor.
+  const auto whole = static_cast<std::uint64_t>(y);
+  const double frac = y - static_cast<double>(whole);  // exact
+  if (std::abs(frac - 0.5) < 1e-6) return nullptr;
+  const std::uint64_t n = whole + (frac > 0.5 ? 1 : 0);
+  std::uint64_t int_part = n / kScale, dec_part = n % kScale;
+  int int_digits = 1;
+  for (std::uint64_t bound = 10; int_digits < 10 && int_part >= bound; bound *= 10) ++int_digits;
+  if (std::signbit(x)) *p++ = '-';
+  char* const end = p + int_digits + 1 + Decimals;
+  char* q = end;  // digits right to left, two a division where there are two
+  int decimals = Decimals;
+  for (; decimals >= 2; decimals -= 2, dec_part /= 100) {
+    q -= 2;
+    std::memcpy(q, kDigitPairs + 2 * (dec_part % 100), 2);
+  }
+  if (decimals == 1) *--q = static_cast<char>('0' + dec_part);
+  *--q = '.';
+  for (; int_part >= 100; int_part /= 100) {
+    q -= 2;
+    std::memcpy(q, kDigitPairs + 2 * (int_part % 100), 2);
+  }
+  if (int_part >= 10) {
+    q -= 2;
+    std::memcpy(q, kDigitPairs + 2 * int_part, 2);
+  } else {
+    *--q = static_cast<char>('0' + int_part);
+  }
+  return end;
+}
+
+// Appends x with `Decimals` decimals (0 < Decimals <= 6), exactly as fmt::format("{:.Nf}", x):
+// the exact binary value rounded to nearest, ties to even, '-' whenever the sign bit is set
+// (-0.0 and small negatives print "-0.000"). Fast path: |x| 10^N below 2^31, scaled in double
+// (error under 1e-6 of a unit in the last place printed), so the rounding is unambiguous unless
+// the scaled value lies within 1e-6 of a half; those, NaN, infinities and large values go to fmt.
+template <int Decimals>
+void append_fixed(std::string& out, double x) {
+  char buf[kMaxFastFixedChars];
+  if (char* end = write_fixed<Decimals>(buf, x))
+    out.append(buf, end);
+  else
     append_fixed_fmt(out, x, Decimals);
-    return;
-  }
-  const double whole = std::floor(y), frac = y - whole;  // both exact
-  if (std::abs(frac - 0.5) < 1e-6) {
-    append_fixed_fmt(out, x, Decimals);
-    return;
-  }
-  const auto n = static_cast<std::int64_t>(whole) + (frac > 0.5 ? 1 : 0);
-  char buf[24];
-  char* end = buf + sizeof buf;
-  char* p = end;
-  std::int64_t int_part = n / kScale, dec_part = n % kScale;
-  for (int i = 0; i < Decimals; ++i) {
-    *--p = static_cast<char>('0' + dec_part % 10);
-    dec_part /= 10;
-  }
-  *--p = '.';
-  do {
-    *--p = static_cast<char>('0' + int_part % 10);
-    int_part /= 10;
-  } while (int_part != 0);
-  if (std::signbit(x)) *--p = '-';
-  out.append(p, end);
 }
 
 }  // namespace leeway::io

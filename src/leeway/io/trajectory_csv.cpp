@@ -16,48 +16,69 @@ using core::rad2deg;
 
 namespace {
 
+// A row's numbers written straight into a block that goes into the row when full or done: one
+// string append a block, not one a number. Values the fast path refuses go through fmt.
+class RowWriter {
+ public:
+  explicit RowWriter(std::string& line) : line_(line) {}
+  template <int Decimals>
+  void put(double v, bool comma = true) {
+    if (end_ - p_ < kMaxFastFixedChars + 2) flush();  // a comma, the number, a newline
+    if (comma) *p_++ = ',';
+    if (char* e = write_fixed<Decimals>(p_, v)) {
+      p_ = e;
+      return;
+    }
+    flush();
+    append_fixed_fmt(line_, v, Decimals);
+  }
+  void finish() {
+    *p_++ = '\n';  // put() left room for it
+    flush();
+  }
+
+ private:
+  void flush() {
+    line_.append(block_, p_);
+    p_ = block_;
+  }
+  std::string& line_;
+  char block_[512];
+  char* p_ = block_;
+  char* const end_ = block_ + sizeof block_;
+};
+
 // One row, newline included, appended to `line`: the bytes of the format string
 // "{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.5f},{:.4f},...,{:.4f}" (and
-// ",{:.3f}" per force) that fmt parsed at run time for every row, from append_fixed.
+// ",{:.3f}" per force) that fmt parsed at run time for every row, from write_fixed.
 void append_row(std::string& line, const boat::Observation& o, const boat::Command& command,
                 const boat::ForceBreakdown* f) {
-  const auto put3 = [&](double v) { append_fixed<3>(line, v); };
-  const auto put4 = [&](double v) {
-    line += ',';
-    append_fixed<4>(line, v);
-  };
-  const auto put5 = [&](double v) {
-    line += ',';
-    append_fixed<5>(line, v);
-  };
-  put3(o.t_s);
-  put4(o.north_m);
-  put4(o.east_m);
-  put4(core::compass_deg(o.heading_rad, 4));
-  put4(core::compass_deg(o.course_rad, 4));
-  put4(rad2deg(boat::drift_angle(o)));
-  put5(o.speed_over_ground_mps);
-  put5(o.surge_mps);
-  put5(o.sway_mps);
-  put5(std::hypot(o.surge_water_mps, o.sway_water_mps));
-  put4(rad2deg(o.roll_rad));
-  put4(rad2deg(o.roll_rate_rps));
-  put4(rad2deg(o.yaw_rate_rps));
-  put4(rad2deg(o.rudder_rad));
-  put4(rad2deg(o.sail_rad));
-  put4(rad2deg(command.rudder_rad));
-  put4(rad2deg(command.sail_rad));
-  put4(o.apparent_wind_speed_mps);
-  put4(rad2deg(o.apparent_wind_angle_rad));
-  put4(o.true_wind_speed_mps);
-  put4(core::compass_deg(o.true_wind_from_rad, 4));
+  RowWriter w(line);
+  w.put<3>(o.t_s, false);
+  w.put<4>(o.north_m);
+  w.put<4>(o.east_m);
+  w.put<4>(core::compass_deg(o.heading_rad, 4));
+  w.put<4>(core::compass_deg(o.course_rad, 4));
+  w.put<4>(rad2deg(boat::drift_angle(o)));
+  w.put<5>(o.speed_over_ground_mps);
+  w.put<5>(o.surge_mps);
+  w.put<5>(o.sway_mps);
+  w.put<5>(std::hypot(o.surge_water_mps, o.sway_water_mps));
+  w.put<4>(rad2deg(o.roll_rad));
+  w.put<4>(rad2deg(o.roll_rate_rps));
+  w.put<4>(rad2deg(o.yaw_rate_rps));
+  w.put<4>(rad2deg(o.rudder_rad));
+  w.put<4>(rad2deg(o.sail_rad));
+  w.put<4>(rad2deg(command.rudder_rad));
+  w.put<4>(rad2deg(command.sail_rad));
+  w.put<4>(o.apparent_wind_speed_mps);
+  w.put<4>(rad2deg(o.apparent_wind_angle_rad));
+  w.put<4>(o.true_wind_speed_mps);
+  w.put<4>(core::compass_deg(o.true_wind_from_rad, 4));
   if (f)
     for (std::size_t i = 0; i < f->n_parts; ++i)
-      for (std::size_t d = 0; d < f->n_dof; ++d) {
-        line += ',';
-        append_fixed<3>(line, f->values[i][d] + 0.0);  // no -0
-      }
-  line += '\n';
+      for (std::size_t d = 0; d < f->n_dof; ++d) w.put<3>(f->values[i][d] + 0.0);  // no -0
+  w.finish();
 }
 
 }  // namespace
