@@ -1,14 +1,20 @@
 #include "leeway/control/sail_trim.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <sstream>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "../boat/test_boat.hpp"
 #include "leeway/core/angles.hpp"
+#include "leeway/core/csv_table.hpp"
 #include "leeway/core/frames.hpp"
+#include "leeway/foil/foil.hpp"
 
 namespace leeway {
 namespace {
@@ -194,6 +200,108 @@ TEST(SailTrim, SameInputsGiveTheSameBoom) {
     EXPECT_EQ(a.boom_angle(o), b.boom_angle(o));
     EXPECT_EQ(a.boom_angle(o), a.boom_angle(o));
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// boom_angle() skips runs of candidates whose bound cannot beat the best drive found (issue 10);
+// it must choose what the plain scan of every candidate chooses, to the bit, ties included.
+
+// The plain scan: every candidate a = 0, step, 2 step, ... in order (accumulated as the table
+// is), by drive_coefficient(); the first of equal drives kept, or with keep_last the last.
+double scanned_boom(const control::SailTrim& trim, double lambda_sat, const control::SailTrimParams& p,
+                    const boat::Observation& o, bool keep_last = false) {
+  const double awa = o.apparent_wind_angle_rad;
+  const double side = awa < 0.0 ? -1.0 : 1.0;
+  const double max_alpha = std::abs(awa);
+  double best_alpha = 0.0, best = -1e300;
+  for (double a = 0.0; a <= core::kPi + 1e-12; a += p.search_step_rad) {
+    if (!(a <= max_alpha + 1e-12)) break;
+    const double alpha = side * a;
+    if (std::abs(awa - alpha) > lambda_sat) continue;
+    const double d = trim.drive_coefficient(alpha, awa);
+    if (d > best || (keep_last && d == best)) best = d, best_alpha = alpha;
+  }
+  double boom = std::abs(awa - best_alpha);
+  const double excess = std::abs(o.roll_rad) - p.heel_limit_rad;
+  if (excess > 0.0) boom += p.ease_gain * excess;
+  return side * std::min({boom, max_alpha, lambda_sat});
+}
+
+std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+
+// Apparent wind angles every 0.05 deg over a full turn, with the edges a search meets: head to
+// wind, dead downwind and the boom's limit, each also one ulp either side.
+std::vector<double> dense_awa_rad(double lambda_sat) {
+  std::vector<double> a;
+  for (int i = -3600; i <= 3600; ++i) a.push_back(deg2rad(0.05 * i));
+  for (double e : {0.0, core::kPi, lambda_sat})
+    for (double x : {e, -e}) {
+      a.push_back(x);
+      a.push_back(std::nextafter(x, 10.0));
+      a.push_back(std::nextafter(x, -10.0));
+    }
+  return a;
+}
+
+// Counts the wind angles where boom_angle() and the scan differ in any bit; with keep_last, how
+// many where it differs from the scan that keeps the last of equal drives.
+int disagreements(const foil::Foil& sail, double lambda_sat, const control::SailTrimParams& p,
+                  bool keep_last = false) {
+  const control::SailTrim trim(sail, lambda_sat, p);
+  int n = 0;
+  for (double awa : dense_awa_rad(lambda_sat))
+    for (double roll : {0.0, 35.0}) {
+      boat::Observation o = vane(0.0, roll);
+      o.apparent_wind_angle_rad = awa;
+      n += bits(trim.boom_angle(o)) != bits(scanned_boom(trim, lambda_sat, p, o, keep_last));
+    }
+  return n;
+}
+
+// A symmetric polar from rows (alpha_deg, cl, cd) on [0, 180] deg, used as it is.
+foil::Foil polar(const std::vector<std::array<double, 3>>& rows) {
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "alpha_deg,cl,cd\n";
+  for (const auto& r : rows) csv << r[0] << ',' << r[1] << ',' << r[2] << '\n';
+  return foil::Foil(foil::FoilTable::from_csv(core::parse_csv(csv.str(), "test polar")), {});
+}
+
+TEST(SailTrim, SkippingCandidatesChoosesWhatTheFullScanChooses) {
+  const auto& m = testing::paper1_boat();
+  for (double lambda_sat : {m.params().lambda_sat, deg2rad(110.0), deg2rad(60.0), deg2rad(15.0)})
+    for (double step_deg : {0.5, 0.37, 0.1, 5.0}) {
+      control::SailTrimParams p;
+      p.search_step_rad = deg2rad(step_deg);
+      EXPECT_EQ(disagreements(m.sail(), lambda_sat, p), 0)
+          << "lambda_sat " << rad2deg(lambda_sat) << " step " << step_deg;
+    }
+}
+
+// A polar of many local maxima, where a bound that is not one would skip the best run.
+TEST(SailTrim, SkippingCandidatesChoosesWhatTheFullScanChoosesOnABumpyPolar) {
+  std::vector<std::array<double, 3>> rows;
+  for (int d = 0; d <= 180; ++d) {
+    const double a = deg2rad(d);
+    rows.push_back({double(d), 1.3 * std::sin(2 * a) + 0.25 * std::sin(11 * a),
+                    0.08 + 1.2 * std::sin(a) * std::sin(a) + 0.04 * std::cos(7 * a)});
+  }
+  const foil::Foil sail = polar(rows);
+  for (double step_deg : {0.5, 0.23, 2.0}) {
+    control::SailTrimParams p;
+    p.search_step_rad = deg2rad(step_deg);
+    EXPECT_EQ(disagreements(sail, deg2rad(85.0), p), 0) << "step " << step_deg;
+  }
+}
+
+// A polar flat from 20 to 40 deg: the candidates there drive exactly alike, and the first of
+// them must be chosen. The scan that keeps the last (the case that must fail) differs from it.
+TEST(SailTrim, EqualDrivesGoToTheFirstCandidateAsInTheFullScan) {
+  const foil::Foil sail = polar({{0, 0.0, 0.1}, {10, 0.6, 0.1}, {20, 1.0, 0.1}, {40, 1.0, 0.1},
+                                 {50, 0.7, 0.3}, {90, 0.0, 1.2}, {180, 0.0, 0.1}});
+  const control::SailTrimParams p;
+  EXPECT_EQ(disagreements(sail, deg2rad(85.0), p), 0);
+  EXPECT_GT(disagreements(sail, deg2rad(85.0), p, /*keep_last=*/true), 1000);
 }
 
 }  // namespace

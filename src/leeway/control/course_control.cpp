@@ -30,8 +30,11 @@ boat::Command CourseControl::update(const boat::Observation& obs, double dt_s) {
     m_.beta_b = ground_correction(obs, p_.course_rad, dt_s, p_.ground, m_.ground);
   } else if (p_.mode != CourseMode::kHeading) {
     const double raw = drift_correction(fl_, view, terms, p_.correction);
-    const double keep = p_.correction_filter_s > 0.0 ? std::exp(-dt_s / p_.correction_filter_s) : 0.0;
-    m_.beta_b = m_.started ? keep * m_.beta_b + (1.0 - keep) * raw : raw;
+    if (!(dt_s == keep_dt_)) {
+      keep_dt_ = dt_s;
+      keep_ = p_.correction_filter_s > 0.0 ? std::exp(-dt_s / p_.correction_filter_s) : 0.0;
+    }
+    m_.beta_b = m_.started ? keep_ * m_.beta_b + (1.0 - keep_) * raw : raw;
   }
   const double e1 = core::wrap_pi(obs.heading_rad + m_.beta_b - p_.course_rad);  // eq 52
   const double R = fl_.desired_moment(view, terms, e1);

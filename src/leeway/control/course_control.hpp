@@ -4,6 +4,8 @@
 // (zero for the plain heading controller) or Leeway's correction over the ground, with Leeway's
 // sail trim law on the sheet.
 
+#include <limits>
+
 #include "leeway/boat/command.hpp"
 #include "leeway/boat/observation.hpp"
 #include "leeway/control/course_correction.hpp"
@@ -55,6 +57,10 @@ class CourseControl {
   HeadingFl fl_;
   SailTrim trim_;
   Memory m_;
+  // The filter's factor exp(-dt / correction_filter_s) for the last dt (NaN: none yet): the
+  // step rarely changes, the exp need not be taken again. Not memory: it follows from dt.
+  double keep_dt_ = std::numeric_limits<double>::quiet_NaN();
+  double keep_ = 0.0;
 };
 
 // The [controller] section of type "course_control" for the boat `plant` (which must be paper

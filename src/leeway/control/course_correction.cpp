@@ -31,7 +31,7 @@ double drift_correction(const HeadingFl& fl, const ModelView& view, const Shared
     // when the boat has one, so that eq 56 sees every force the hull opposes to the motion.
     if (const auto* rr = m.residuary()) D[0] -= rr->surge_force(nu_r.x(), s.phi);
     // eq 45 through the water: the keel's lift is perpendicular to the flow it meets
-    const double beta = std::atan2(nu_r.y() * std::cos(s.phi), nu_r.x());
+    const double beta = std::atan2(nu_r.y() * view.cos_phi, nu_r.x());
     F_U = (S[0] + R[0] - D[0]) * std::cos(beta - core::kPi / 2) +
           (S[1] + R[1] - D[1]) * std::sin(beta - core::kPi / 2);  // eq 56
   }
@@ -40,7 +40,7 @@ double drift_correction(const HeadingFl& fl, const ModelView& view, const Shared
   const double speed2 = std::max(nu_r.squaredNorm(), c.min_speed_mps * c.min_speed_mps);
   const double C_L0 = lift_slope(m.keel(), std::sqrt(speed2), P.nu_w, fl.gains().linearisation_rad);
   const double alpha_k = 2.0 * F_U / (P.rho_w * P.A_k * C_L0 * speed2);  // eq 58
-  const double beta_b = -alpha_k * std::cos(s.phi);                        // eq 59
+  const double beta_b = -alpha_k * view.cos_phi;                           // eq 59
   return std::clamp(beta_b, -c.limit_rad, c.limit_rad);
 }
 

@@ -18,7 +18,10 @@ ModelView model_view(const boat::Observation& o) {
   // Ground minus water velocity is the current in the body frame, J_2D^T V_c (eq 5); J_2D is
   // invertible while cos(phi) != 0.
   const Vec2 current_b{o.surge_mps - o.surge_water_mps, o.sway_mps - o.sway_water_mps};
-  v.env.current_n = core::J_2D(o.heading_rad, o.roll_rad).transpose().inverse() * current_b;
+  // The roll in a local, so that the compiler sees one angle and shares J_2D's cos with ours.
+  const double phi = o.roll_rad;
+  v.env.current_n = core::J_2D(o.heading_rad, phi).transpose().inverse() * current_b;
+  v.cos_phi = std::cos(phi);
   return v;
 }
 

@@ -21,6 +21,7 @@ struct HeadingFlGains {
 struct ModelView {
   boat::wille4dof::State state;
   env::EnvSample env;
+  double cos_phi;  // cos(state.phi), which J_2D and eq 59 both take: one cos an update
 };
 ModelView model_view(const boat::Observation& obs);
 

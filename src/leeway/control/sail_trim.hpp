@@ -4,6 +4,7 @@
 // whose angle of attack gives the most forward drive by the controller's own sail polar, on the
 // leeward side, then eases the sheet in proportion to heel beyond a limit.
 
+#include <cstddef>
 #include <numbers>
 #include <vector>
 
@@ -40,6 +41,14 @@ class SailTrim {
     foil::Coefficients plus, minus;
   };
   std::vector<Candidate> candidates_;
+  // The extremes of C_L and C_D over each run of kBlock consecutive candidates, per side (NaN
+  // when a member is not finite): they bound the drive of every member, so boom_angle() skips a
+  // run that cannot beat the best found so far.
+  static constexpr std::size_t kBlock = 8;
+  struct Extremes {
+    double cl_min, cl_max, cd_min, cd_max;
+  };
+  std::vector<Extremes> plus_blocks_, minus_blocks_;
 };
 
 }  // namespace leeway::control
