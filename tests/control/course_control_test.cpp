@@ -143,6 +143,28 @@ TEST(CourseControl, CorrectionIsLowPassFiltered) {
   EXPECT_NEAR(ctl.last_correction(), raw(b), 0.01 * std::abs(raw(a) - raw(b)));
 }
 
+// The filter's factor is kept from one update to the next while dt is unchanged (issue 10): a
+// controller fed a changing dt must give, bit for bit, what a fresh controller (which takes the
+// exp anew) gives from the same memory. The dt change moves beta_b, so a factor kept past it
+// would show (the case that must fail).
+TEST(CourseControl, KeptFilterFactorFollowsEveryChangeOfDt) {
+  const auto p = params(CourseMode::kCourse);
+  CourseControl ctl(p);
+  const auto a = close_hauled(-2.0, 0.15), b = close_hauled(-4.0, 0.05);
+  ctl.update(a, 0.01);
+  for (double dt : {0.01, 0.01, 0.02, 0.02, 0.01, 0.005, 0.01}) {
+    const CourseControl::Memory before = ctl.memory();
+    CourseControl fresh(p), other_dt(p);
+    fresh.restore(before);
+    other_dt.restore(before);
+    const boat::Command c = ctl.update(b, dt), f = fresh.update(b, dt);
+    EXPECT_EQ(ctl.last_correction(), fresh.last_correction()) << "dt " << dt;
+    EXPECT_EQ(c.rudder_rad, f.rudder_rad) << "dt " << dt;
+    other_dt.update(b, dt == 0.01 ? 0.02 : 0.01);
+    EXPECT_NE(other_dt.last_correction(), ctl.last_correction()) << "dt " << dt;
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Determinism
 

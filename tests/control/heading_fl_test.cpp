@@ -112,6 +112,22 @@ TEST(HeadingFlModelView, StillWaterAndCalmAirGiveZeroCurrentAndWind) {
   EXPECT_EQ(v.env.wind_n.norm(), 0.0);
 }
 
+// The view keeps cos(phi) for eq 59 (issue 10): it must be the cos of the roll it holds, to the
+// bit, and drift_correction() must use it (a wrong one moves beta_b: the case that must fail).
+TEST(HeadingFlModelView, KeepsTheCosineOfItsRoll) {
+  const auto& m = testing::paper1_boat();
+  const auto fl = paper_controller();
+  for (double phi_deg : {0.0, 6.4, -25.0, 60.0, 89.0}) {
+    w4::State s = sailing_state();
+    s.phi = deg2rad(phi_deg);
+    auto v = control::model_view(w4::observe(m, 0.0, s, {s.sigma, s.lambda}, sailing_env()));
+    EXPECT_EQ(v.cos_phi, std::cos(v.state.phi)) << phi_deg;
+    const double beta_b = control::drift_correction(fl, v, 0.0, {});
+    v.cos_phi = std::cos(v.state.phi + 0.1);
+    EXPECT_NE(control::drift_correction(fl, v, 0.0, {}), beta_b) << phi_deg;
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // desired_moment (eq 48)
 
