@@ -1,7 +1,6 @@
 #include "leeway/control/sail_trim.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
@@ -94,21 +93,15 @@ double SailTrim::boom_angle(const boat::Observation& obs) const {
   // The block of the highest bound first, for a good best_drive; then every other block in
   // order, unless its bound cannot beat best_drive, or only ties it and every member comes after
   // best_i. A NaN bound fails both tests: that block is scanned.
-  // The bounds are kept for the second pass when they fit (the default 0.5 deg step needs 46).
   const std::size_t blocks_n = (n + kBlock - 1) / kBlock;
-  std::array<double, 64> kept;
-  const bool keep = blocks_n <= kept.size();
   std::size_t top = 0;
   double top_bound = -std::numeric_limits<double>::infinity();
-  for (std::size_t b = 0; b < blocks_n; ++b) {
-    const double u = bound(b);
-    if (keep) kept[b] = u;
-    if (u > top_bound) top_bound = u, top = b;
-  }
+  for (std::size_t b = 0; b < blocks_n; ++b)
+    if (const double u = bound(b); u > top_bound) top_bound = u, top = b;
   if (blocks_n > 0) scan(top);
   for (std::size_t b = 0; b < blocks_n; ++b) {
     if (b == top) continue;
-    const double u = keep ? kept[b] : bound(b);
+    const double u = bound(b);
     if (u < best_drive || (u == best_drive && b * kBlock > best_i)) continue;
     scan(b);
   }
