@@ -11,6 +11,7 @@
 #include "../boat/test_boat.hpp"
 #include "leeway/control/open_loop.hpp"
 #include "leeway/core/angles.hpp"
+#include "leeway/sim/boat_simulator.hpp"
 #include "leeway/sim/rk4.hpp"
 #include "leeway/sim/simulate.hpp"
 
@@ -76,6 +77,43 @@ TEST(K1Reuse, OpenLoopTrajectoryIsBitIdentical) {
 }
 TEST(K1Reuse, RudderOnlyControlTrajectoryIsBitIdentical) { expect_same_as_plain_loop(RudderOnly{}); }
 TEST(K1Reuse, RudderAndSailControlTrajectoryIsBitIdentical) { expect_same_as_plain_loop(RudderAndSail{}); }
+
+// The case that must fail: an observation at the start, then a reset to another start at the same
+// time, command and environment. Its kept derivative is the old start's, and the step must not
+// use it: the simulator steps exactly as a fresh one from the new start, which the old k1 would
+// not give.
+TEST(K1Reuse, ADerivativeKeptAtAnotherStateIsNotReused) {
+  const auto& m = testing::paper1_boat();
+  env::NorsokWindParams w;
+  w.U_m10 = 5.0;
+  w.from_rad = core::deg2rad(310.0);
+  const env::Environment env(w, {}, 1.0, w4::wind_heights(m), 3);
+  sim::RunSettings rs;
+  rs.duration_s = 1.0;
+  rs.dt_s = 0.01;
+  rs.control_dt_s = 0.01;
+  rs.record_dt_s = 0.01;
+  const w4::State x0{0, 0, core::deg2rad(5.0), 0.0, 2.5, 0.1, 0.0, 0.0, 0.0, -0.4};
+  w4::State x1 = x0;
+  x1.u = 3.0;
+  const boat::Command c{0.1, -0.6};
+
+  sim::BoatSimulator<w4::Model> reset_one(m, env, x0, rs, nullptr);
+  reset_one.observation();  // keeps the derivative at x0
+  const auto a1 = core::to_array(x1);
+  reset_one.reset(reset_one.seed(), a1);
+  reset_one.step(c);
+  sim::BoatSimulator<w4::Model> fresh(m, env, x1, rs, nullptr);
+  fresh.step(c);
+  const auto got = reset_one.state(), want = fresh.state();
+  ASSERT_EQ(got.size(), want.size());
+  EXPECT_EQ(std::memcmp(got.data(), want.data(), got.size_bytes()), 0) << "surge " << got[4] << " vs " << want[4];
+
+  // The old start's derivative as k1 gives another step: the comparison above would see it.
+  const auto rhs = [&](double ts, const w4::State& s) { return w4::deriv(m, s, c, env, ts); };
+  const auto stale = core::to_array(sim::rk4_step_from(rhs, 0.0, x1, rs.dt_s, rhs(0.0, x0)));
+  EXPECT_NE(std::memcmp(stale.data(), want.data(), want.size_bytes()), 0);
+}
 
 }  // namespace
 }  // namespace leeway

@@ -257,6 +257,12 @@ FoilInflow rudder_inflow(const Model& m, const State& s, const Vec2& nu_r) {
 
 FoilLoad load_of(const FoilInflow& in) { return foil_loads<1>({in})[0]; }
 
+// The boom's lag rate toward the command's setpoint (section 2.1), the one way the forces depend
+// on the command.
+double boom_rate(const Params& P, const State& s, const Command& c) {
+  return actuator::FirstOrderLag{P.T_lambda, P.lambda_sat}.rate(s.lambda, c.sail_rad);
+}
+
 }  // namespace
 
 FoilLoad sail_load(const Model& m, const State& s, double lambda_dot, const env::EnvSample& e) {
@@ -311,8 +317,9 @@ Forces forces_at(const Model& m, const State& s, const Command& c, const env::En
   f.J << cos_psi, -sin_psi * cos_phi, sin_psi, cos_psi * cos_phi;  // eq 6
   const Eigen::Matrix2d J_T = f.J.transpose();
   f.nu_r = Vec2{s.u, s.v} - J_T * e.current_n;  // eq 5
-  f.lambda_dot = actuator::FirstOrderLag{P.T_lambda, P.lambda_sat}.rate(s.lambda, c.sail_rad);
-  const auto loads = foil_loads<3>({sail_inflow(m, s, f.lambda_dot, J_T * e.wind_n),
+  f.wind_b = J_T * e.wind_n;
+  f.lambda_dot = boom_rate(P, s, c);
+  const auto loads = foil_loads<3>({sail_inflow(m, s, f.lambda_dot, f.wind_b),
                                     keel_inflow(m, s, f.nu_r), rudder_inflow(m, s, f.nu_r)});
   f.sail = loads[0];
   f.keel = loads[1];
@@ -375,19 +382,23 @@ std::vector<double> wind_heights(const Model& m) {
 
 Observation observe(const Model& m, double t, const State& s, const Command& c,
                     const env::EnvSample& e) {
-  StateDot d;
-  return observe(m, t, s, c, e, d);
+  Derivative k;
+  return observe(m, t, s, c, e, k);
 }
 
-bool rederive_for_command(const Model& m, const State& s, const Command& from, const Command& to, StateDot& d) {
-  if (std::bit_cast<std::uint64_t>(from.sail_rad) != std::bit_cast<std::uint64_t>(to.sail_rad)) return false;
-  const Params& P = m.params();
-  d.sigma = actuator::FirstOrderLag{P.T_sigma, P.sigma_sat}.rate(s.sigma, to.rudder_rad);  // as deriv_from
-  return true;
+void rederive_for_command(const Model& m, const State& s, const Command& c, Derivative& k) {
+  // The sail alone, as foil_loads<3> computes it beside the keel and rudder in forces_at: the
+  // same arithmetic per foil, so the same bits.
+  if (const double lambda_dot = boom_rate(m.params(), s, c);
+      std::bit_cast<std::uint64_t>(lambda_dot) != std::bit_cast<std::uint64_t>(k.f.lambda_dot)) {
+    k.f.lambda_dot = lambda_dot;
+    k.f.sail = load_of(sail_inflow(m, s, lambda_dot, k.f.wind_b));
+  }
+  k.d = deriv_from(m, s, c, k.f);
 }
 
 Observation observe(const Model& m, double t, const State& s, const Command& c,
-                    const env::EnvSample& e, StateDot& d) {
+                    const env::EnvSample& e, Derivative& k) {
   Observation o;
   o.t_s = t;
   o.north_m = s.x;
@@ -398,8 +409,9 @@ Observation observe(const Model& m, double t, const State& s, const Command& c,
   // eqs 44-45: chi = psi + atan2(v cos phi, u), the direction of the ground velocity
   o.course_rad = core::wrap_2pi(std::atan2(ground.y(), ground.x()));
   o.surge_mps = s.u;
-  d = deriv(m, s, c, e);
-  o.surge_accel_mps2 = d.u;
+  k.f = forces(m, s, c, e);
+  k.d = deriv_from(m, s, c, k.f);  // deriv(m, s, c, e)
+  o.surge_accel_mps2 = k.d.u;
   o.sway_mps = s.v;
   const Vec2 nu_r = relative_velocity(s, e);
   o.surge_water_mps = nu_r.x();

@@ -118,6 +118,7 @@ struct Forces {
   Eigen::Matrix2d J;   // J_2D(psi, phi) of eq 6
   double cos_phi;      // cos(phi), shared with eq 4's yaw row
   core::Vec2 nu_r;     // (u_r, v_r) of eq 5 (m/s)
+  core::Vec2 wind_b;   // J_2D^T V_w: the true wind in the body frame, eq 26's first term (m/s)
   FoilLoad sail;       // S, eqs 26-29
   FoilLoad keel;       // K, eqs 30-33
   FoilLoad rudder;     // R, eqs 34-36
@@ -130,11 +131,20 @@ struct Forces {
   core::Vec4 total() const;
 };
 
+// A derivative with the forces it came from: what observe() hands the simulator for the next
+// RK4 step's first stage, and what rederive_for_command() turns into the derivative under another
+// command without recomputing the terms that do not depend on it.
+struct Derivative {
+  StateDot d;  // deriv(m, s, c, e)
+  Forces f;    // forces(m, s, c, e)
+};
+
 // The boat: validated parameters, its foils and hull, and constants derived from them.
 class Model {
  public:
   using Params = wille4dof::Params;
   using State = wille4dof::State;
+  using Derivative = wille4dof::Derivative;  // what observe() can keep for the simulator
 
   explicit Model(Params params);  // throws InputError if a parameter is out of range
   const Params& params() const { return p_; }
@@ -192,15 +202,15 @@ std::vector<double> wind_heights(const Model& m);
 // What the sensors report, with command c in force (for the acceleration).
 Observation observe(const Model& m, double t, const State& s, const Command& c,
                     const env::EnvSample& e);
-// The same, also handing back the derivative it computed for the acceleration: the simulator
-// reuses it as the next RK4 step's first stage (same state, command, time and sample).
+// The same, also handing back the derivative it computed for the acceleration, with its forces:
+// the simulator reuses it as the next RK4 step's first stage (same state, time and sample).
 Observation observe(const Model& m, double t, const State& s, const Command& c,
-                    const env::EnvSample& e, StateDot& d);
+                    const env::EnvSample& e, Derivative& k);
 
-// The derivative at s under command `to`, from d = deriv(s, from, e): the forces depend on the
-// command only through the sail's lag rate (its inflow), so when the boom setpoint is the same
-// (bit for bit) only the rudder's lag rate changes. Returns false (d untouched) otherwise.
-bool rederive_for_command(const Model& m, const State& s, const Command& from, const Command& to, StateDot& d);
+// k = {deriv, forces}(m, s, c_old, e) made the same under command c, bit for bit, for any c_old:
+// the forces depend on the command only through the boom's lag rate (eq 26's inflow, hence the
+// sail's load), which is recomputed when it changes; then eq 3 is solved again.
+void rederive_for_command(const Model& m, const State& s, const Command& c, Derivative& k);
 
 // Empty when the state is sound; otherwise why the run must stop (capsize).
 std::string check(const Model& m, const State& s);

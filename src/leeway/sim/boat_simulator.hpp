@@ -40,6 +40,19 @@ namespace detail {
 // The boat's free functions whose names the simulator's members shadow.
 template <class M>
 std::span<const boat::StateField> fields_of(const M& m) { return state_fields(m); }
+
+// What the model's observe() can hand back for the next RK4 step's first stage: M::Derivative
+// (its k1 in member d) when the model has one.
+template <class M>
+struct KeptDerivative {
+  struct None {};
+  using type = None;
+};
+template <class M>
+  requires requires { typename M::Derivative; }
+struct KeptDerivative<M> {
+  using type = typename M::Derivative;
+};
 }  // namespace detail
 
 template <boat::BoatModel M>
@@ -147,7 +160,8 @@ class BoatSimulator final : public Simulator {
     if (obs_step_ != k_) {
       if constexpr (kObservesDeriv) {
         // Keep the derivative the observation computes: it is the next step's k1 when the
-        // state, command, time and environment are still these (checked bit for bit there).
+        // state, time and environment are still these (checked bit for bit there), rederived
+        // there if the controller changes the command.
         obs_ = observe(*model_, time(), x_, command_, sample(), obs_deriv_);
         obs_deriv_x_ = x_;
         obs_deriv_command_ = command_;
@@ -359,7 +373,13 @@ class BoatSimulator final : public Simulator {
   void integrate() {
     const double t = time(), dt = setup_.run.dt_s;
     const auto rhs = [&](double ts, const State& s) { return deriv(*model_, s, command_, *env_, ts); };
-    accept(kObservesDeriv && reusable_k1() ? rk4_step_from(rhs, t, x_, dt, obs_deriv_) : rk4_step(rhs, t, x_, dt));
+    if constexpr (kObservesDeriv) {
+      if (reusable_k1()) {
+        accept(rk4_step_from(rhs, t, x_, dt, obs_deriv_.d));
+        return;
+      }
+    }
+    accept(rk4_step(rhs, t, x_, dt));
   }
 
   // integrate() on each boat of g (one model), their RK4 stages interleaved.
@@ -405,21 +425,19 @@ class BoatSimulator final : public Simulator {
     failure_ = std::move(why);
   }
 
-  // Whether obs_deriv_ is f(t, x_) under command_ (then it is RK4's k1, saving a derivative):
-  // kept at this very state, time and environment, and under this command or one the model
-  // can rederive it for.
+  // Whether obs_deriv_.d is f(t, x_) under command_ (then it is RK4's k1, saving a derivative):
+  // kept at this very state, time and environment, and rederived by the model when the command
+  // has changed since.
   bool reusable_k1() {
     if constexpr (kObservesDeriv) {
       if (obs_deriv_env_ != env_generation_ || std::bit_cast<std::uint64_t>(obs_deriv_t_) != std::bit_cast<std::uint64_t>(time()) ||
           std::memcmp(&obs_deriv_x_, &x_, sizeof x_) != 0)
         return false;
-      if (std::memcmp(&obs_deriv_command_, &command_, sizeof command_) == 0) return true;
-      if constexpr (requires(State& d) { rederive_for_command(*model_, x_, command_, command_, d); }) {
-        if (rederive_for_command(*model_, x_, obs_deriv_command_, command_, obs_deriv_)) {
-          obs_deriv_command_ = command_;
-          return true;
-        }
+      if (std::memcmp(&obs_deriv_command_, &command_, sizeof command_) != 0) {
+        rederive_for_command(*model_, x_, command_, obs_deriv_);
+        obs_deriv_command_ = command_;
       }
+      return true;
     }
     return false;
   }
@@ -451,12 +469,17 @@ class BoatSimulator final : public Simulator {
   std::vector<ObserverSlot> observers_;
   mutable boat::Observation obs_;
   mutable long obs_step_ = -1;
-  // Models whose observe() can hand back the derivative it computes (for the acceleration).
+  // Models whose observe() can hand back the derivative it computes (for the acceleration), kept
+  // with what rederives it under another command.
+  using KeptDerivative = typename detail::KeptDerivative<M>::type;
   static constexpr bool kObservesDeriv =
-      requires(const M& m, const State& x, const boat::Command& c, const env::EnvSample& e, State& d) {
-        observe(m, 0.0, x, c, e, d);
+      requires(const M& m, const State& x, const boat::Command& c, const env::EnvSample& e, KeptDerivative& k) {
+        observe(m, 0.0, x, c, e, k);
+        rederive_for_command(m, x, c, k);
+        { k.d } -> std::same_as<State&>;
       };
-  mutable State obs_deriv_{}, obs_deriv_x_{};
+  mutable KeptDerivative obs_deriv_{};
+  mutable State obs_deriv_x_{};
   mutable boat::Command obs_deriv_command_{};
   mutable double obs_deriv_t_ = 0.0;
   mutable long obs_deriv_env_ = -1;
