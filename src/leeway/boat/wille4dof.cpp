@@ -226,8 +226,10 @@ std::array<FoilLoad, N> foil_loads(const std::array<FoilInflow, N>& in) {
 
 // Eq 26 with the wind already in the body frame (J_2D^T V_w). The centre of effort sits at
 // x' = -(l1 + l2 cos lambda), y' = -l2 sin lambda, z' = -h1: r x F gives eq 29's roll h1 S_y'
-// and yaw S_x' l2 sin(lambda) - S_y' (l1 + l2 cos lambda).
-FoilInflow sail_inflow(const Model& m, const State& s, double lambda_dot, const Vec2& wind_b) {
+// and yaw S_x' l2 sin(lambda) - S_y' (l1 + l2 cos lambda). Inline, as deriv_from: with
+// rederive_for_command as their second caller GCC called both out of line in every RK4 stage
+// (0.8 % more instructions in a close_hauled_pd run).
+inline FoilInflow sail_inflow(const Model& m, const State& s, double lambda_dot, const Vec2& wind_b) {
   const Params& P = m.params();
   const double sl = std::sin(s.lambda), cl = std::cos(s.lambda);
   const Vec2 V_ws = wind_b - Vec2{s.u, s.v} -
@@ -334,7 +336,8 @@ Forces forces_at(const Model& m, const State& s, const Command& c, const env::En
   return f;
 }
 
-StateDot deriv_from(const Model& m, const State& s, const Command& c, const Forces& f) {
+// Inline: see sail_inflow.
+inline StateDot deriv_from(const Model& m, const State& s, const Command& c, const Forces& f) {
   const Params& P = m.params();
   // Eq 3 with nu_r_dot = nu_dot (constant current): (M_RB + M_A) nu_dot = total.
   const Vec4 nu_dot = m.mass_inverse() * f.total();
