@@ -40,18 +40,28 @@ struct RudderAndSail {
   void restore(const Memory&) {}
 };
 
-template <class Ctl>
-void expect_same_as_plain_loop(Ctl ctl) {
-  const auto& m = testing::paper1_boat();
+// Paper 1's wind of 5 m/s from 310 deg with its gusts, for `duration_s`, and run settings with
+// dt = 0.01 s.
+env::Environment gusty_wind(const w4::Model& m, double duration_s) {
   env::NorsokWindParams w;
   w.U_m10 = 5.0;
   w.from_rad = core::deg2rad(310.0);
-  const env::Environment env(w, {}, 20.0, w4::wind_heights(m), 3);  // gusts on
+  return env::Environment(w, {}, duration_s, w4::wind_heights(m), 3);
+}
+sim::RunSettings settings(double duration_s, double control_dt_s, double record_dt_s) {
   sim::RunSettings rs;
-  rs.duration_s = 20.0;
+  rs.duration_s = duration_s;
   rs.dt_s = 0.01;
-  rs.control_dt_s = 0.05;
-  rs.record_dt_s = 0.1;
+  rs.control_dt_s = control_dt_s;
+  rs.record_dt_s = record_dt_s;
+  return rs;
+}
+
+template <class Ctl>
+void expect_same_as_plain_loop(Ctl ctl) {
+  const auto& m = testing::paper1_boat();
+  const env::Environment env = gusty_wind(m, 20.0);
+  const sim::RunSettings rs = settings(20.0, 0.05, 0.1);
   const w4::State x0{0, 0, core::deg2rad(5.0), 0.0, 2.5, 0.1, 0.0, 0.0, 0.0, -0.4};
   const auto r = sim::simulate(m, x0, ctl, env, rs);
   ASSERT_FALSE(r.failed) << r.failure;
@@ -84,15 +94,8 @@ TEST(K1Reuse, RudderAndSailControlTrajectoryIsBitIdentical) { expect_same_as_pla
 // not give.
 TEST(K1Reuse, ADerivativeKeptAtAnotherStateIsNotReused) {
   const auto& m = testing::paper1_boat();
-  env::NorsokWindParams w;
-  w.U_m10 = 5.0;
-  w.from_rad = core::deg2rad(310.0);
-  const env::Environment env(w, {}, 1.0, w4::wind_heights(m), 3);
-  sim::RunSettings rs;
-  rs.duration_s = 1.0;
-  rs.dt_s = 0.01;
-  rs.control_dt_s = 0.01;
-  rs.record_dt_s = 0.01;
+  const env::Environment env = gusty_wind(m, 1.0);
+  const sim::RunSettings rs = settings(1.0, 0.01, 0.01);
   const w4::State x0{0, 0, core::deg2rad(5.0), 0.0, 2.5, 0.1, 0.0, 0.0, 0.0, -0.4};
   w4::State x1 = x0;
   x1.u = 3.0;
