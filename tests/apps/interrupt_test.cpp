@@ -124,17 +124,17 @@ TEST_F(Interrupt, CtrlCOnALongRunWritesCompleteOutputsMarkedInterrupted) {
 }
 
 TEST_F(Interrupt, SigtermOnASweepWritesTheRunsFinished) {
-  // 10 s: about half of the 300 runs of 200 s in a release build (70 ms each), a few in a
-  // sanitizer build.
-  const Result r = run_and_signal({"sweep", "course_control", "--vary", "run.seed=1:300:1", "--jobs", "1", "--out", "s"},
+  // 10 s: a few hundred of the 2 000 runs of 200 s in a release build (35 ms each), a few in a
+  // sanitizer build; so many that no build of today's speed, or several times it, finishes them.
+  const Result r = run_and_signal({"sweep", "course_control", "--vary", "run.seed=1:2000:1", "--jobs", "1", "--out", "s"},
                                   SIGTERM, std::chrono::milliseconds(10000));
   ASSERT_EQ(r.exit_code, 130) << r.out << r.err;
   EXPECT_TRUE(contains(r.err, "sweep interrupted")) << r.err;
   EXPECT_FALSE(contains(r.err, "\r"));
   const auto rows = lines(slurp(dir_ / "s" / "sweep.csv"));
   ASSERT_GE(rows.size(), 2u) << "no run finished in 10 s";
-  EXPECT_LT(rows.size(), 301u);
-  EXPECT_TRUE(contains(r.err, std::to_string(rows.size() - 1) + " of 300 runs finished")) << r.err;
+  EXPECT_LT(rows.size(), 2001u);
+  EXPECT_TRUE(contains(r.err, std::to_string(rows.size() - 1) + " of 2000 runs finished")) << r.err;
   for (std::size_t i = 1; i < rows.size(); ++i) {
     EXPECT_EQ(fields(rows[i]), fields(rows[0])) << rows[i];
     EXPECT_EQ(rows[i].rfind(std::to_string(i) + ",ok,", 0), 0u) << rows[i];  // seeds 1, 2, ... in order
@@ -142,8 +142,11 @@ TEST_F(Interrupt, SigtermOnASweepWritesTheRunsFinished) {
 }
 
 TEST_F(Interrupt, CtrlCOnAReproductionWritesNothingPartial) {
-  const Result r = run_and_signal({"reproduce", "points-of-sail", "--out", "p"}, SIGINT,
-                                  std::chrono::milliseconds(700));
+  // Runs of 2 000 s on one core: about 15 s in a release build, so that 0.7 s is well inside
+  // it whatever the build's speed (the default 200 s runs now end in under a second).
+  const Result r = run_and_signal({"reproduce", "points-of-sail", "--set", "run.duration_s=2000", "--jobs", "1",
+                                   "--out", "p"},
+                                  SIGINT, std::chrono::milliseconds(700));
   ASSERT_EQ(r.exit_code, 130) << r.out << r.err;
   EXPECT_TRUE(contains(r.err, "reproduction interrupted: nothing written to p")) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "p" / "points_of_sail.csv"));
