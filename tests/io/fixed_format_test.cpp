@@ -1,4 +1,5 @@
-// Tests for leeway/io/fixed_format.hpp: append_fixed<N> gives fmt's "{:.Nf}" bytes.
+// Tests for leeway/io/fixed_format.hpp: write_fixed<N>, with append_fixed_fmt where it declines
+// (as trajectory.csv uses them), gives fmt's "{:.Nf}" bytes.
 
 #include "leeway/io/fixed_format.hpp"
 
@@ -13,12 +14,12 @@
 
 namespace {
 
-using leeway::io::append_fixed;
-
 template <int N>
 std::string fixed(double x) {
+  char buf[leeway::io::kMaxFastFixedChars];
+  if (const char* end = leeway::io::write_fixed<N>(buf, x)) return std::string(static_cast<const char*>(buf), end);
   std::string s;
-  append_fixed<N>(s, x);
+  leeway::io::append_fixed_fmt(s, x, N);
   return s;
 }
 
@@ -27,7 +28,7 @@ void expect_as_fmt(double x) {
   ASSERT_EQ(fixed<N>(x), fmt::format("{:.{}f}", x, N)) << fmt::format("{:.17g}", x);
 }
 
-TEST(AppendFixed, EdgeCases) {
+TEST(WriteFixed, EdgeCases) {
   for (double x : {0.0, -0.0, 1.0, -1.0, 0.5, 0.05, 0.0005, 0.00005, 0.00015, 0.125, 0.0625,
                    1e-300, -1e-300, -0.00001, 359.99995, 359.99994999, 999.99995, 2147.4836475,
                    214748.3647, 214748.36475, 1e9, -1e9, 1e20, 123456789012.5,
@@ -42,7 +43,7 @@ TEST(AppendFixed, EdgeCases) {
   EXPECT_EQ(fixed<3>(12.3456), "12.346");
 }
 
-TEST(AppendFixed, RandomValuesOfEveryMagnitudeMatchFmt) {
+TEST(WriteFixed, RandomValuesOfEveryMagnitudeMatchFmt) {
   // Values as trajectory.csv holds them (positions up to 1e5 m, angles, speeds, forces up to
   // 1e7 N), uniformly in log scale and sign, plus exact decimal ties k / 2^j and values one ulp
   // either side of them, where the rounding is decided by the last bit.

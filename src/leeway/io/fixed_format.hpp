@@ -22,8 +22,13 @@ inline constexpr char kDigitPairs[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-// The fast path of append_fixed: writes x at p (which has room for kMaxFastFixedChars bytes) and
-// returns the end, or nullptr when x needs fmt (see append_fixed).
+// Writes x with `Decimals` decimals (0 < Decimals <= 6) at p, which has room for
+// kMaxFastFixedChars bytes, exactly as fmt::format("{:.Nf}", x), and returns the end: the exact
+// binary value rounded to nearest, ties to even, '-' whenever the sign bit is set (-0.0 and small
+// negatives print "-0.000"). Only |x| 10^N below 2^31, scaled in double (error under 1e-6 of a
+// unit in the last place printed), so the rounding is unambiguous unless the scaled value lies
+// within 1e-6 of a half; for those, NaN, infinities and large values it writes nothing and
+// returns nullptr: the caller hands them to append_fixed_fmt.
 template <int Decimals>
 char* write_fixed(char* p, double x) {
   static_assert(Decimals > 0 && Decimals <= 6);
@@ -64,20 +69,6 @@ char* write_fixed(char* p, double x) {
     *--q = static_cast<char>('0' + int_part);
   }
   return end;
-}
-
-// Appends x with `Decimals` decimals (0 < Decimals <= 6), exactly as fmt::format("{:.Nf}", x):
-// the exact binary value rounded to nearest, ties to even, '-' whenever the sign bit is set
-// (-0.0 and small negatives print "-0.000"). Fast path: |x| 10^N below 2^31, scaled in double
-// (error under 1e-6 of a unit in the last place printed), so the rounding is unambiguous unless
-// the scaled value lies within 1e-6 of a half; those, NaN, infinities and large values go to fmt.
-template <int Decimals>
-void append_fixed(std::string& out, double x) {
-  char buf[kMaxFastFixedChars];
-  if (char* end = write_fixed<Decimals>(buf, x))
-    out.append(buf, end);
-  else
-    append_fixed_fmt(out, x, Decimals);
 }
 
 }  // namespace leeway::io
