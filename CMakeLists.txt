@@ -43,6 +43,11 @@ find_library(LEEWAY_GEOGRAPHICLIB_LIBRARY NAMES GeographicLib Geographic REQUIRE
 find_path(LEEWAY_FFTW3_INCLUDE_DIR fftw3.h REQUIRED)
 find_library(LEEWAY_FFTW3_LIBRARY NAMES fftw3 REQUIRED)
 
+# The shared FFTW and GeographicLib reach every consumer of the libraries except one that links
+# their archives itself and says so with the target property LEEWAY_LINKS_ARCHIVES (the static
+# `leeway` command, below): a fully static link refuses a shared library on its command line.
+set(LEEWAY_UNLESS_ARCHIVES "$<NOT:$<BOOL:$<TARGET_PROPERTY:LEEWAY_LINKS_ARCHIVES>>>")
+
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
 # The simulation checks its state for NaN itself; math functions need not set errno, which lets
 # the compiler merge sin/cos pairs and reuse repeated calls.
@@ -111,7 +116,7 @@ add_library(leeway_core STATIC ${LEEWAY_CORE_SOURCES} ${LEEWAY_EMBEDDED_CPP})
 leeway_library(leeway_core core)
 target_link_libraries(leeway_core
   PUBLIC Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> ${LEEWAY_FFTW3_LIBRARY})
+  PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> $<${LEEWAY_UNLESS_ARCHIVES}:${LEEWAY_FFTW3_LIBRARY}>)
 target_include_directories(leeway_core PRIVATE ${LEEWAY_FFTW3_INCLUDE_DIR})
 
 add_library(leeway_io STATIC ${LEEWAY_IO_SOURCES} ${CMAKE_SOURCE_DIR}/cmake/toml_implementation.cpp)
@@ -119,7 +124,8 @@ leeway_library(leeway_io leeway)
 target_link_libraries(leeway_io
   PUBLIC leeway_core Threads::Threads
   PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> $<BUILD_INTERFACE:leeway_toml>
-          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> ${LEEWAY_GEOGRAPHICLIB_LIBRARY})
+          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+          $<${LEEWAY_UNLESS_ARCHIVES}:${LEEWAY_GEOGRAPHICLIB_LIBRARY}>)
 target_include_directories(leeway_io PRIVATE ${LEEWAY_GEOGRAPHICLIB_INCLUDE_DIR})
 
 # --- The command line ----------------------------------------------------------------------------
@@ -129,21 +135,23 @@ target_link_libraries(leeway PRIVATE leeway::leeway CLI11::CLI11 fmt::fmt-header
                                      nlohmann_json::nlohmann_json)
 # A dynamically linked, position-independent start-up costs this machine's virtual CPU about 5 ms
 # a process (symbol relocation against libstdc++, a page fault per page mapped): a third of a
-# short run, and what a study of many `leeway run` processes pays each time. The command links its
-# C++ runtime, FFTW and GeographicLib statically and is not a PIE (docs/performance.md); the
-# libraries, the installed package and the Python module are unchanged.
-option(LEEWAY_STATIC_CLI "Link the leeway command statically with libstdc++, FFTW and GeographicLib" ON)
+# short run, and what a study of many `leeway run` processes pays each time. The command is linked
+# fully statically (glibc too, hence no dynamic loader at all) and is not a PIE
+# (docs/performance.md); the libraries, the installed package and the Python module are unchanged.
+# Host names in `leeway live` are still resolved: static glibc has the `files` and `dns` sources
+# of /etc/nsswitch.conf built in.
+option(LEEWAY_STATIC_CLI "Link the leeway command statically (glibc, libstdc++, FFTW, GeographicLib)" ON)
 if(LEEWAY_STATIC_CLI AND NOT LEEWAY_SANITIZE)
   find_library(LEEWAY_FFTW3_ARCHIVE NAMES libfftw3.a)
   find_library(LEEWAY_GEOGRAPHICLIB_ARCHIVE NAMES libGeographicLib.a)
-  if(LEEWAY_FFTW3_ARCHIVE AND LEEWAY_GEOGRAPHICLIB_ARCHIVE)
-    # leeway_core again, then the archives: they resolve its symbols, and --as-needed drops the
-    # shared libraries that leeway_core's link interface still names after them.
+  find_library(LEEWAY_LIBC_ARCHIVE NAMES libc.a)
+  if(LEEWAY_FFTW3_ARCHIVE AND LEEWAY_GEOGRAPHICLIB_ARCHIVE AND LEEWAY_LIBC_ARCHIVE)
+    # leeway_core again, then the archives, which resolve its symbols.
+    set_target_properties(leeway PROPERTIES LEEWAY_LINKS_ARCHIVES ON POSITION_INDEPENDENT_CODE OFF)
     target_link_libraries(leeway PRIVATE leeway::core ${LEEWAY_FFTW3_ARCHIVE} ${LEEWAY_GEOGRAPHICLIB_ARCHIVE})
-    target_link_options(leeway PRIVATE -static-libstdc++ -static-libgcc -no-pie LINKER:--as-needed)
-    set_target_properties(leeway PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+    target_link_options(leeway PRIVATE -static -no-pie)
   else()
-    message(STATUS "leeway: no static FFTW or GeographicLib archive found; the command links them dynamically")
+    message(STATUS "leeway: no static glibc, FFTW or GeographicLib archive found; the command links them dynamically")
   endif()
 endif()
 
