@@ -1,5 +1,6 @@
 // The leeway command line. No physics here: it loads, runs and writes through the library.
 
+#include <malloc.h>
 #include <signal.h>
 
 #include <atomic>
@@ -32,6 +33,19 @@
 #include "polar_command.hpp"
 
 namespace {
+
+// A study runs many simulations in one process, each allocating and freeing the same large
+// buffers (the gust table, FFTW's work arrays). By default glibc gives such blocks back to the
+// kernel when they are freed (munmap, or trimming the heap's top), and the next run faults the
+// pages in again: about 150 page faults a run of the Table 2 scenario, 10 us each on this
+// machine (docs/performance.md). Kept in the process, they are reused. The peak does not change:
+// freed memory is only held, up to 64 MiB, not added to.
+void keep_freed_memory_for_reuse() {
+#ifdef __GLIBC__
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest; bigger blocks are still mapped
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+#endif
+}
 
 constexpr int kExitOk = 0;
 constexpr int kExitInternal = 1;
@@ -281,6 +295,7 @@ int boats_command(const std::string& model) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  keep_freed_memory_for_reuse();
   CLI::App app{"Leeway: simulation and control of autonomous sailboats"};
   app.set_version_flag("--version", std::string("leeway ") + leeway::kVersionString);
   app.require_subcommand(1);
