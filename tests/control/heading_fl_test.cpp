@@ -112,6 +112,35 @@ TEST(HeadingFlModelView, StillWaterAndCalmAirGiveZeroCurrentAndWind) {
   EXPECT_EQ(v.env.wind_n.norm(), 0.0);
 }
 
+// The view's cosines and sines serve eqs 5 and 25 in place of relative_velocity's and
+// sail_load's own (issue 10): they must give those functions' results to the bit, and they must
+// be used (a wrong heading's sine moves the flow: the case that must fail).
+TEST(HeadingFlModelView, ItsTrigonometryGivesTheModelFunctionsResultsToTheBit) {
+  const auto& m = testing::paper1_boat();
+  for (double psi_deg : {3.0, -140.0, 359.0, 181.0})
+    for (double phi_deg : {0.0, 6.4, -25.0, 60.0}) {
+      w4::State s = sailing_state();
+      s.psi = deg2rad(psi_deg);
+      s.phi = deg2rad(phi_deg);
+      auto v = view_of(s, sailing_env());
+      SCOPED_TRACE(::testing::Message() << "psi " << psi_deg << " phi " << phi_deg);
+      EXPECT_EQ(v.cos_psi, std::cos(v.state.psi));
+      EXPECT_EQ(v.sin_psi, std::sin(v.state.psi));
+      const Vec2 nu_r = w4::relative_velocity(v.state, v.env);
+      EXPECT_EQ(v.relative_velocity().x(), nu_r.x());
+      EXPECT_EQ(v.relative_velocity().y(), nu_r.y());
+      const auto sail = w4::sail_load(m, v.state, 0.1, v.env).F;
+      const auto sail_b = w4::sail_load(m, v.state, 0.1, v.to_body(v.env.wind_n)).F;
+      for (int i = 0; i < 4; ++i) EXPECT_EQ(sail_b[i], sail[i]) << i;
+      const auto terms = control::shared_terms(m, v, 0.1);
+      EXPECT_EQ(terms.nu_r.y(), nu_r.y());
+      EXPECT_EQ(terms.sail.F[3], sail[3]);
+      v.sin_psi = std::sin(v.state.psi + 0.1);
+      EXPECT_NE(v.relative_velocity().y(), nu_r.y());
+      EXPECT_NE(control::shared_terms(m, v, 0.1).sail.F[3], sail[3]);
+    }
+}
+
 // The view keeps cos(phi) for eq 59 (issue 10): it must be the cos of the roll it holds, to the
 // bit, and drift_correction() must use it (a wrong one moves beta_b: the case that must fail).
 TEST(HeadingFlModelView, KeepsTheCosineOfItsRoll) {

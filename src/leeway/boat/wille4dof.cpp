@@ -268,7 +268,11 @@ double boom_rate(const Params& P, const State& s, const Command& c) {
 }  // namespace
 
 FoilLoad sail_load(const Model& m, const State& s, double lambda_dot, const env::EnvSample& e) {
-  return load_of(sail_inflow(m, s, lambda_dot, core::earth_to_body(s.psi, s.phi, e.wind_n)));
+  return sail_load(m, s, lambda_dot, core::earth_to_body(s.psi, s.phi, e.wind_n));
+}
+
+FoilLoad sail_load(const Model& m, const State& s, double lambda_dot, const Vec2& wind_b) {
+  return load_of(sail_inflow(m, s, lambda_dot, wind_b));
 }
 
 FoilLoad keel_load(const Model& m, const State& s, const Vec2& nu_r) {
@@ -407,22 +411,25 @@ Observation observe(const Model& m, double t, const State& s, const Command& c,
   o.north_m = s.x;
   o.east_m = s.y;
   o.heading_rad = core::wrap_2pi(s.psi);
-  const Vec2 ground = core::J_2D(s.psi, s.phi) * Vec2{s.u, s.v};
+  k.f = forces(m, s, c, e);
+  k.d = deriv_from(m, s, c, k.f);  // deriv(m, s, c, e)
+  // The derivative's trigonometry serves the rest, to the bit what J_2D(psi, phi) and
+  // earth_to_body(psi, phi, .) compute from the same cosines and sines.
+  const double cos_psi = k.f.J(0, 0), sin_psi = k.f.J(1, 0), cos_phi = k.f.cos_phi;
+  const Vec2 ground{k.d.x, k.d.y};  // eq 4: J_2D (u, v)
   o.speed_over_ground_mps = ground.norm();
   // eqs 44-45: chi = psi + atan2(v cos phi, u), the direction of the ground velocity
   o.course_rad = core::wrap_2pi(std::atan2(ground.y(), ground.x()));
   o.surge_mps = s.u;
-  k.f = forces(m, s, c, e);
-  k.d = deriv_from(m, s, c, k.f);  // deriv(m, s, c, e)
   o.surge_accel_mps2 = k.d.u;
   o.sway_mps = s.v;
-  const Vec2 nu_r = relative_velocity(s, e);
+  const Vec2 nu_r = Vec2{s.u, s.v} - core::earth_to_body(cos_psi, sin_psi, cos_phi, e.current_n);  // eq 5
   o.surge_water_mps = nu_r.x();
   o.sway_water_mps = nu_r.y();
   o.roll_rad = s.phi;
   o.roll_rate_rps = s.p;
   o.yaw_rate_rps = s.r;
-  const Vec2 app = core::earth_to_body(s.psi, s.phi, e.wind_n) - Vec2{s.u, s.v};
+  const Vec2 app = core::earth_to_body(cos_psi, sin_psi, cos_phi, e.wind_n) - Vec2{s.u, s.v};
   o.apparent_wind_speed_mps = app.norm();
   o.apparent_wind_angle_rad = std::atan2(-app.y(), -app.x());
   o.true_wind_speed_mps = e.wind_n.norm();

@@ -176,6 +176,8 @@ core::Vec2 relative_velocity(const State& s, const env::EnvSample& e);
 
 // Foil loads (eqs 25-36), each computable alone for the heading controller.
 FoilLoad sail_load(const Model& m, const State& s, double lambda_dot, const env::EnvSample& e);
+// The same with the true wind already in the body frame, J_2D^T V_w (eq 25).
+FoilLoad sail_load(const Model& m, const State& s, double lambda_dot, const core::Vec2& wind_b);
 FoilLoad keel_load(const Model& m, const State& s, const core::Vec2& nu_r);
 FoilLoad rudder_load(const Model& m, const State& s, const core::Vec2& nu_r);
 // C_A(nu_r) nu_r of eq 10, with the full (non-diagonal) added mass.

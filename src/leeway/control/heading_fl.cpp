@@ -18,10 +18,10 @@ ModelView model_view(const boat::Observation& o) {
   // Ground minus water velocity is the current in the body frame, J_2D^T V_c (eq 5); J_2D is
   // invertible while cos(phi) != 0.
   const Vec2 current_b{o.surge_mps - o.surge_water_mps, o.sway_mps - o.sway_water_mps};
-  // The roll in a local, so that the compiler sees one angle and shares J_2D's cos with ours.
-  const double phi = o.roll_rad;
-  v.env.current_n = core::J_2D(o.heading_rad, phi).transpose().inverse() * current_b;
-  v.cos_phi = std::cos(phi);
+  v.cos_psi = std::cos(o.heading_rad);
+  v.sin_psi = std::sin(o.heading_rad);
+  v.cos_phi = std::cos(o.roll_rad);
+  v.env.current_n = core::J_2D(v.cos_psi, v.sin_psi, v.cos_phi).transpose().inverse() * current_b;
   return v;
 }
 
@@ -33,8 +33,7 @@ HeadingFl::HeadingFl(boat::wille4dof::Params model, const HeadingFlGains& gains)
     : model_(std::move(model)), gains_(gains) {}
 
 SharedTerms shared_terms(const boat::wille4dof::Model& model, const ModelView& view, double lambda_dot) {
-  namespace w4 = boat::wille4dof;
-  return {w4::relative_velocity(view.state, view.env), w4::sail_load(model, view.state, lambda_dot, view.env)};
+  return {view.relative_velocity(), boat::wille4dof::sail_load(model, view.state, lambda_dot, view.to_body(view.env.wind_n))};
 }
 
 double HeadingFl::desired_moment(const ModelView& view, double e1, double lambda_dot) const {
@@ -54,7 +53,7 @@ double HeadingFl::desired_moment(const ModelView& view, const SharedTerms& t, do
 }
 
 double HeadingFl::rudder_for_moment(const ModelView& view, double R) const {
-  return rudder_for_moment(view, boat::wille4dof::relative_velocity(view.state, view.env), R);
+  return rudder_for_moment(view, view.relative_velocity(), R);
 }
 
 double HeadingFl::rudder_for_moment(const ModelView& view, const Vec2& nu_r, double R) const {

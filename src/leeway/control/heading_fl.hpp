@@ -5,6 +5,7 @@
 
 #include <numbers>
 #include "leeway/boat/observation.hpp"
+#include "leeway/core/frames.hpp"
 #include "leeway/boat/wille4dof.hpp"
 
 namespace leeway::control {
@@ -21,7 +22,14 @@ struct HeadingFlGains {
 struct ModelView {
   boat::wille4dof::State state;
   env::EnvSample env;
-  double cos_phi;  // cos(state.phi), which J_2D and eq 59 both take: one cos an update
+  // cos and sin of state.psi, cos(state.phi): J_2D's, which the update's eq 5, eq 25 and eq 59
+  // all take, computed once an update
+  double cos_psi, sin_psi, cos_phi;
+  core::Vec2 to_body(const core::Vec2& v_n) const {  // J_2D^T v_n, as core::earth_to_body
+    return core::earth_to_body(cos_psi, sin_psi, cos_phi, v_n);
+  }
+  // eq 5, as boat::wille4dof::relative_velocity(state, env)
+  core::Vec2 relative_velocity() const { return core::Vec2{state.u, state.v} - to_body(env.current_n); }
 };
 ModelView model_view(const boat::Observation& obs);
 

@@ -10,18 +10,20 @@ namespace leeway::core {
 
 // J_2D(psi, phi) of paper 1, eq 6: maps body-frame horizontal velocity (u, v) to (north, east)
 // rates; the cos(phi) factor projects sway on a heeled boat onto the horizontal plane.
-inline Eigen::Matrix2d J_2D(double psi, double phi) {
-  const double c = std::cos(psi), s = std::sin(psi), cp = std::cos(phi);
+inline Eigen::Matrix2d J_2D(double cos_psi, double sin_psi, double cos_phi) {
   Eigen::Matrix2d J;
-  J << c, -s * cp, s, c * cp;
+  J << cos_psi, -sin_psi * cos_phi, sin_psi, cos_psi * cos_phi;
   return J;
 }
+inline Eigen::Matrix2d J_2D(double psi, double phi) { return J_2D(std::cos(psi), std::sin(psi), std::cos(phi)); }
 
 // J_2D^T(psi, phi) v_n: a horizontal earth-frame vector (wind, current) seen in the body frame
-// (paper 1, eqs 5 and 25).
+// (paper 1, eqs 5 and 25). Both also from the cosines and sines at hand, to the same bits.
+inline Vec2 earth_to_body(double cos_psi, double sin_psi, double cos_phi, const Vec2& v_n) {
+  return {cos_psi * v_n.x() + sin_psi * v_n.y(), cos_phi * (-sin_psi * v_n.x() + cos_psi * v_n.y())};
+}
 inline Vec2 earth_to_body(double psi, double phi, const Vec2& v_n) {
-  const double c = std::cos(psi), s = std::sin(psi), cp = std::cos(phi);
-  return {c * v_n.x() + s * v_n.y(), cp * (-s * v_n.x() + c * v_n.y())};
+  return earth_to_body(std::cos(psi), std::sin(psi), std::cos(phi), v_n);
 }
 
 // A horizontal vector of given length pointing TOWARD `direction` (radians clockwise from north).
