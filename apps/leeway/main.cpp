@@ -111,10 +111,13 @@ int run_command(const std::string& scenario_path, const std::vector<std::string>
   fmt::print("scenario {} ({}), seed {}: {:.1f} s simulated\n", sc.name, sc.source, sc.seed, f.t_s);
   fmt::print("  final position  north {:.1f} m, east {:.1f} m; heading {:.1f} deg, course {:.1f} deg\n",
              f.north_m, f.east_m, core::compass_deg(f.heading_rad, 1), core::compass_deg(f.course_rad, 1));
-  fmt::print("  from t = {:.0f} s: speed over ground {:.2f} m/s, through water {:.2f} m/s, heel {:.1f} deg "
-             "and drift {:.2f} deg to leeward\n",
-             metrics.from_s, metrics.mean_speed_over_ground_mps, metrics.mean_speed_through_water_mps,
-             metrics.mean_heel_leeward_deg, metrics.mean_drift_leeward_deg);
+  if (metrics.samples > 0)
+    fmt::print("  from t = {:.0f} s: speed over ground {:.2f} m/s, through water {:.2f} m/s, heel {:.1f} deg "
+               "and drift {:.2f} deg to leeward\n",
+               metrics.from_s, metrics.mean_speed_over_ground_mps, metrics.mean_speed_through_water_mps,
+               metrics.mean_heel_leeward_deg, metrics.mean_drift_leeward_deg);
+  else  // summary.json has null for these
+    fmt::print("  no metrics: the run ended before t = {:.0f} s, where they start (run.metrics_from_s)\n", metrics.from_s);
   if (result.score.task != leeway::mission::Task::kNone)
     fmt::print("  mission {}: {}\n", leeway::mission::to_string(result.score.task), leeway::mission::describe(result.score));
   fmt::print("  wrote {} and {}\n", csv, json);

@@ -431,6 +431,58 @@ TEST(Melin3Dof, AngularFrictionDampsYawAheadAndAstern) {
   }
 }
 
+// Eq 7 as printed (v^2, no sign of v) runs away astern with the rudder well over: a boat pushed
+// backward at 0.3 m/s with the rudder at 45 deg in calm air must stop with the diagnosis that
+// names eq 7, not the divergence's "smaller run.dt_s", and at every dt alike. The same boat
+// going ahead (the case that must not fail) sails on.
+TEST(Melin3Dof, RunawayAsternIsDiagnosedAsEq7NotAsTheTimeStep) {
+  const auto& m = viel_boat();
+  env::ScriptedWindParams calm;
+  calm.speed_mean = 0.0;
+  const auto env = scripted(calm, 60.0);
+  for (double dt : {0.01, 0.001}) {
+    control::OpenLoop hard_over({deg2rad(45.0), 0.0});
+    const auto r = sim::simulate(m, m3::State{0, 0, 0, -0.3, 0, 0}, hard_over, env, settings(60.0, dt));
+    ASSERT_TRUE(r.failed) << dt;
+    EXPECT_NE(r.failure.find("ran away astern"), std::string::npos) << r.failure;
+    EXPECT_NE(r.failure.find("eq 7"), std::string::npos) << r.failure;
+    EXPECT_EQ(r.failure.find("try a smaller"), std::string::npos) << r.failure;
+  }
+  control::OpenLoop ahead({deg2rad(45.0), 0.0});
+  EXPECT_FALSE(sim::simulate(m, m3::State{0, 0, 0, 0.3, 0, 0}, ahead, env, settings(60.0)).failed);
+}
+
+// This boat does not roll: a heeled start is refused with both values named, not dropped.
+TEST(Melin3Dof, AHeeledStartIsRefused) {
+  const auto& m = viel_boat();
+  boat::InitialConditions ic;
+  EXPECT_NO_THROW(m3::initial_state(m, ic, {}));
+  ic.roll_rad = deg2rad(40.0);
+  try {
+    m3::initial_state(m, ic, {});
+    FAIL() << "a start heeled 40 deg was accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("initial.roll_deg = 40"), std::string::npos) << e.what();
+  }
+  ic.roll_rad = 0.0;
+  ic.roll_rate_rps = 0.1;
+  EXPECT_THROW(m3::initial_state(m, ic, {}), core::InputError);
+}
+
+// The divergence guard looks at the yaw rate too: a state spinning at more than a turn a second
+// is refused with its yaw rate named, one just under it passes.
+TEST(Melin3Dof, CheckRefusesAYawRateBeyondATurnASecond) {
+  const auto& m = viel_boat();
+  m3::State s{0, 0, 0, 1.0, 0, 2.0 * kPi * 1.01};
+  const std::string verdict = m3::check(m, s);
+  EXPECT_NE(verdict.find("yaw rate 364 deg/s"), std::string::npos) << verdict;
+  EXPECT_NE(verdict.find("smaller run.dt_s"), std::string::npos) << verdict;
+  s.omega = 2.0 * kPi * 0.99;
+  EXPECT_EQ(m3::check(m, s), "");
+  s.omega = -2.0 * kPi * 1.01;
+  EXPECT_NE(m3::check(m, s), "");
+}
+
 // ---------------------------------------------------------------------------------------------
 // Apparent wind (section 2.3) and the sail's angle (eq 12 in the plant)
 

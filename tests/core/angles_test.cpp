@@ -106,6 +106,15 @@ TEST(Wrap2Pi, RangeAndWholeTurns) {
   EXPECT_NEAR(wrap_2pi(2.0 * kPi), 0.0, 1e-15);
 }
 
+// Whole negative turns land on +0, not -0 (which prints as -0.0000 in trajectory.csv); EXPECT_GE
+// alone cannot tell them apart.
+TEST(Wrap2Pi, WholeNegativeTurnsGivePositiveZero) {
+  for (double a : {-2.0 * kPi, -4.0 * kPi, -0.0}) {
+    EXPECT_EQ(wrap_2pi(a), 0.0) << a;
+    EXPECT_FALSE(std::signbit(wrap_2pi(a))) << a;
+  }
+}
+
 TEST(Wrap2Pi, TinyNegativeStaysInHalfOpenRange) {
   // Regression: for -4.4e-16 < a < 0, fmod returns a and a + 2 pi rounds to exactly 2 pi, so a
   // heading of -1e-17 rad came out as 2 pi (360 deg), outside [0, 2 pi).

@@ -177,6 +177,25 @@ TEST(ScenarioLoader, ScriptedWindAmplitudeAboveMeanIsRejected) {
   EXPECT_TRUE(Contains(msg, "wind.speed_amplitude_mps"));
 }
 
+// A scripted sine faster than half the step rate cannot be integrated (at 100 Hz and dt 0.01 s
+// every sample falls on a zero of the sine): refused with the file, line, key, value and range;
+// at the bound, or with no amplitude, accepted.
+TEST(ScenarioLoader, ScriptedWindFasterThanTheStepIsRejected) {
+  const auto scenario = [](const char* dt, const char* key, const char* amplitude_key, const char* f) {
+    return std::string("[run]\ndt_s = ") + dt + "\ncontrol_dt_s = 0.1\n[wind]\nmodel = \"scripted\"\nspeed_mps = 8\n" +
+           "from_deg = 30\n" + amplitude_key + " = 2\n" + key + " = " + f + "\n[controller]\ntype = \"open_loop\"\n";
+  };
+  const std::string msg = parse_error(scenario("0.01", "speed_frequency_hz", "speed_amplitude_mps", "100"));
+  EXPECT_TRUE(Contains(msg, "test.toml:9:")) << msg;
+  EXPECT_TRUE(Contains(msg, "wind.speed_frequency_hz = 100 Hz")) << msg;
+  EXPECT_TRUE(Contains(msg, "run.dt_s = 0.01 s")) << msg;
+  EXPECT_TRUE(Contains(msg, "allowed 0 to 50 Hz")) << msg;
+  EXPECT_TRUE(Contains(parse_error(scenario("0.05", "from_frequency_hz", "from_amplitude_deg", "10.5")),
+                       "wind.from_frequency_hz = 10.5 Hz"));
+  EXPECT_NO_THROW(parse_scenario(scenario("0.01", "speed_frequency_hz", "speed_amplitude_mps", "50"), "s.toml"));
+  EXPECT_NO_THROW(parse_scenario(scenario("0.01", "speed_frequency_hz", "from_amplitude_deg", "100"), "s.toml"));
+}
+
 // Position keeping's sail actuator: a sheet on paper 2's boat, a boom on paper 1's, unless the
 // scenario says otherwise; a value outside the two, or a sheet on paper 1's boat (which has
 // none), is named with its file, line and the allowed values.

@@ -38,6 +38,17 @@ TEST(Polar, TheResultDoesNotDependOnTheNumberOfThreads) {
   EXPECT_GT(one.at(1, 1).heel_deg, one.at(1, 0).heel_deg);
 }
 
+// The routing table's axes increase and hold each value once, whatever order they were given in.
+TEST(Polar, AxesAreSortedAndEachValueOnce) {
+  const auto sc = io::load_scenario("fresh_breeze_dsyhs");
+  const auto p = study::compute_polar(sc, settings({12, 6, 12}, {90, 90}, 2));
+  EXPECT_EQ(p.tws_kn, (std::vector<double>{6, 12}));
+  EXPECT_EQ(p.twa_deg, (std::vector<double>{90}));
+  ASSERT_EQ(p.points.size(), 2u);
+  EXPECT_EQ(p.at(0, 0).tws_kn, 6);
+  EXPECT_EQ(p.at(0, 1).tws_kn, 12);
+}
+
 TEST(Polar, CsvIsTheTabSeparatedRoutingFormatInKnots) {
   study::Polar p;
   p.tws_kn = {6, 12};

@@ -209,17 +209,36 @@ Observation observe(const Model& m, double t, const State& s, const Command& c,
 }
 
 std::string check(const Model&, const State& s) {
-  // Faster than any sailing boat: the integration has diverged. Below 70 m/s in both components
-  // the speed is below 99 m/s: no hypot (the same verdicts, the check runs every step).
-  if (std::abs(s.v) < 70.0 && std::abs(s.u) < 70.0) return {};
-  if (std::hypot(s.v, s.u) > 100.0)
-    return fmt::format("the state diverged (speed {:.3g} m/s): try a smaller run.dt_s", std::hypot(s.v, s.u));
-  return {};
+  // Faster than any sailing boat, or turning more than a full circle a second: the state has
+  // diverged. Below 70 m/s in both components the speed is below 99 m/s: no hypot while sound
+  // (the check runs every step).
+  constexpr double kDivergedYawRate = 2.0 * core::kPi;  // rad/s
+  const bool spinning = !(std::abs(s.omega) < kDivergedYawRate);
+  if (std::abs(s.v) < 70.0 && std::abs(s.u) < 70.0 && !spinning) return {};
+  const double speed = std::hypot(s.v, s.u);
+  if (!(speed > 100.0) && !spinning) return {};
+  // Astern, eq 7 as printed (g_rv = p5 v^2 sin delta_r, no sign of v) turns the rudder's brake
+  // of eq 4 into a push astern that grows as v^2: with the rudder well over it outgrows the
+  // friction p2 v|v| and the boat runs away at any time step (docs/model-notes.md section 8.1).
+  // No sailboat drifts astern at 5 m/s: going that fast backward, it is this runaway.
+  if (s.v < -5.0)
+    return fmt::format("the boat ran away astern (speed {:.3g} m/s, surge {:.3g} m/s): paper 2's eq 7 as printed "
+                       "makes the rudder's drag push the boat astern once it moves backward, faster than friction "
+                       "holds it; a smaller run.dt_s does not help (docs/model-notes.md, section 8.1)",
+                       speed, s.v);
+  return fmt::format("the state diverged (speed {:.3g} m/s, yaw rate {:.3g} deg/s): try a smaller run.dt_s", speed,
+                     core::rad2deg(s.omega));
 }
 
 State initial_state(const Model& m, const InitialConditions& ic, const core::Vec2& current_n) {
   const Params& P = m.params();
   check_actuator_start(ic.rudder_rad, P.rudder_max, ic.sail_rad, P.sail_max, "rudder_max_deg", "sail_max_deg");
+  // A start the model cannot hold is refused rather than dropped: this boat does not roll.
+  if (ic.roll_rad != 0.0 || ic.roll_rate_rps != 0.0)
+    throw core::InputError(fmt::format(
+        "initial.roll_deg = {:g}, initial.roll_rate_dps = {:g}: paper 2's 3-DOF boat (melin3dof) has no roll, so "
+        "both must be 0 (allowed: 0); the 4-DOF boat (wille4dof) starts heeled",
+        core::rad2deg(ic.roll_rad), core::rad2deg(ic.roll_rate_rps)));
   // Paper 2's letters: v forward, u lateral, through the water.
   const core::Vec2 current_b = core::earth_to_body(ic.heading_rad, 0.0, current_n);
   return {ic.north_m,

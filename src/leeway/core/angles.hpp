@@ -28,7 +28,8 @@ inline double wrap_pi(double a) {
 inline double wrap_2pi(double a) {
   double w = std::fmod(a, 2.0 * kPi);
   if (w < 0.0) w += 2.0 * kPi;
-  return w < 2.0 * kPi ? w : 0.0;  // -1e-17 + 2 pi rounds to 2 pi
+  // -1e-17 + 2 pi rounds to 2 pi; + 0.0 turns the -0.0 that fmod gives for -2 pi into 0
+  return w < 2.0 * kPi ? w + 0.0 : 0.0;
 }
 
 // A compass bearing in degrees for printing with `decimals` decimals: in [0, 360) after

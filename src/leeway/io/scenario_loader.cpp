@@ -7,6 +7,7 @@
 #include <limits>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -369,7 +370,7 @@ int gust_lines(TomlReader& r, double f_max_hz, double duration_s, const std::str
   return static_cast<int>(n);
 }
 
-env::WindParams read_wind(TomlReader r, double duration_s, const std::string& duration_at) {
+env::WindParams read_wind(TomlReader r, double duration_s, double dt_s, const std::string& duration_at) {
   const std::string model = r.string("model", {"norsok", "scripted"}, "norsok");
   env::WindParams out;
   if (model == "norsok") {
@@ -391,6 +392,15 @@ env::WindParams read_wind(TomlReader r, double duration_s, const std::string& du
     w.from_mean_rad = r.degrees("from_deg", -360, 360);
     w.from_amplitude_rad = r.degrees("from_amplitude_deg", 0, 180, 0.0);
     w.from_frequency_hz = r.number("from_frequency_hz", 0, 100, "Hz", 1.0);
+    // A sine the time step cannot follow (fewer than two steps a period) would be sampled as
+    // anything from a constant to a slow beat: refused, with the bound.
+    for (const auto& [key, f, amplitude] : {std::tuple{"speed_frequency_hz", w.speed_frequency_hz, w.speed_amplitude},
+                                            std::tuple{"from_frequency_hz", w.from_frequency_hz, w.from_amplitude_rad}})
+      if (amplitude > 0.0 && f * dt_s > 0.5)
+        throw core::InputError(fmt::format(
+            "{}: wind.{} = {:g} Hz is too fast for run.dt_s = {:g} s: allowed 0 to {:g} Hz (at least two steps a "
+            "period); give a smaller run.dt_s or a lower frequency",
+            r.where(key), key, f, dt_s, 0.5 / dt_s));
     if (w.speed_amplitude > w.speed_mean)
       throw core::InputError(fmt::format(
           "{}: wind.speed_amplitude_mps = {} exceeds wind.speed_mps = {}: the speed would go negative",
@@ -476,7 +486,7 @@ sim::Scenario parse_with(std::string_view text, const std::string& source, const
     sc.boat = read_boat(std::move(boat_table), sc.boat_preset, boat_at);
   }
   sc.initial = read_initial(r.table("initial"));
-  sc.wind = read_wind(r.table("wind", true), sc.run.duration_s, duration_at);
+  sc.wind = read_wind(r.table("wind", true), sc.run.duration_s, sc.run.dt_s, duration_at);
   sc.current = read_current(r.table("current"));
   sc.controller = read_controller(r.table("controller", true), sc.boat);
   sc.mission = read_mission(r);

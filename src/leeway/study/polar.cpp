@@ -251,6 +251,12 @@ Polar compute_polar(const sim::Scenario& sc, const PolarSettings& settings, cons
   p.twa_deg = settings.twa_deg;
   if (p.twa_deg.empty())
     for (int a = 30; a <= 180; a += 5) p.twa_deg.push_back(a);
+  // Routing programs read the table's first row and column as increasing axes: given in any
+  // order, each value once.
+  for (auto* axis : {&p.tws_kn, &p.twa_deg}) {
+    std::sort(axis->begin(), axis->end());
+    axis->erase(std::unique(axis->begin(), axis->end()), axis->end());
+  }
   if (!sc.boat.holds<w4::Params>()) (void)polar_point(sc, 1, 90, settings);  // throws the message
   const std::size_t n = p.tws_kn.size() * p.twa_deg.size();
   p.points.resize(n);
