@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "leeway/io/summary_json.hpp"
 #include "leeway/mission/geometry.hpp"
 
 namespace {
@@ -163,6 +165,34 @@ TEST(Referee, StationKeepingFollowsTheWrscRule) {
   never.add(at(0, 100, 0));
   never.add(at(400, 16, 0));
   EXPECT_FALSE(never.score().completed);
+}
+
+// A boat that never came within the radius has no window: its mean distance and share outside
+// are undefined (NaN here, null in summary.json), not a perfect-looking 0 that would bias a mean
+// over seeds.
+TEST(Referee, StationKeepingNeverReachedHasNoMeanDistance) {
+  mission::Mission m;
+  m.task = mission::Task::kStationKeeping;
+  m.station.anchor = {0, 0};
+  mission::Referee never(m);
+  double t = 0;
+  never.add(at(t, 100, 0));
+  run(never, t, {100, 0}, {40, 0}, 60);
+  const mission::Score s = never.score();
+  EXPECT_FALSE(s.completed);
+  EXPECT_LT(s.start_s, 0.0);
+  EXPECT_TRUE(std::isnan(s.mean_distance_m));
+  EXPECT_TRUE(std::isnan(s.outside_share));
+  const auto j = io::mission_score_json(s);
+  EXPECT_TRUE(j.at("mean_distance_m").is_null());
+  EXPECT_TRUE(j.at("outside_share").is_null());
+  EXPECT_EQ(mission::describe(s).find("nan"), std::string::npos) << mission::describe(s);
+  // The case that must fail: one row inside the radius opens the window and defines both.
+  never.add(at(t += 1.0, 10, 0));
+  const mission::Score in = never.score();
+  EXPECT_DOUBLE_EQ(in.mean_distance_m, 10.0);
+  EXPECT_DOUBLE_EQ(in.outside_share, 0.0);
+  EXPECT_DOUBLE_EQ(io::mission_score_json(in).at("mean_distance_m").get<double>(), 10.0);
 }
 
 TEST(Referee, StationKeepingIsIncompleteBeforeTheWindowHasRun) {

@@ -3,10 +3,14 @@
 #include "leeway/study/missions.hpp"
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "leeway/core/error.hpp"
 
 namespace {
 
@@ -88,6 +92,87 @@ TEST(MissionStudy, TheLabelsAreTheValuesRun) {
     EXPECT_EQ(r.c.boat, "3dof");
     EXPECT_EQ(r.c.current_mps, 0.2);
     EXPECT_EQ(r.c.overrides.back(), "current.speed_mps=0.2");
+  }
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// missions.md says the current the runs had (not the benchmark's 0.3 m/s whatever was set), and
+// missions.csv leaves a station score empty when the boat never came within the radius.
+TEST(MissionStudy, TheTablesSayTheCurrentRunAndLeaveAnUnreachedStationEmpty) {
+  const std::string dir = ::testing::TempDir() + "/mission_tables";
+  std::vector<study::MissionRun> runs(2);
+  for (int i = 0; i < 2; ++i) {
+    auto& r = runs[i];
+    r.c.task = "wrsc_station_keeping";
+    r.c.boat = "4dof";
+    r.c.current_mps = 1.5;
+    r.c.current_toward_deg = 180.0;
+    r.c.seed = i + 1;
+    mission::Mission m;
+    m.task = mission::Task::kStationKeeping;
+    mission::Referee ref(m);
+    boat::Observation o;
+    o.true_wind_from_rad = 1.5;  // abeam: no time in the no-go zone
+    o.north_m = i == 0 ? 100.0 : 5.0;  // seed 1 never within 15 m; seed 2 at 5 m
+    for (int k = 0; k <= 300; ++k) {
+      o.t_s = k;
+      ref.add(o);
+    }
+    r.score = ref.score();
+  }
+  const std::string md = study::write_mission_study(runs, dir, false);
+  EXPECT_NE(md.find("1.5 m/s toward 180 deg"), std::string::npos) << md;
+  EXPECT_EQ(md.find("0.3 m/s"), std::string::npos) << md;
+  // The mean is over the run that reached the radius, not pulled toward 0 by the one that did not.
+  EXPECT_NE(md.find("mean distance 5.00 m mean"), std::string::npos) << md;
+  EXPECT_NE(md.find("1 of 2 never within the radius"), std::string::npos) << md;
+  const std::string csv = read(dir + "/missions.csv");
+  // ...,"status",elapsed_s,mean_vmg_mps,mean_distance_m,outside_share,cells_share,tacks,gybes,
+  // longest_no_go_s,max_distance_settled_m (empty: these runs never settled)
+  EXPECT_NE(csv.find("never within 15 m of the anchor\",0.00,0.000,,,0.000,0,0,0.0,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\"completed\",0.00,0.000,5.000,0.000,0.000,"), std::string::npos) << csv;
+}
+
+// A 4-DOF preset given to the study goes to the 4-DOF boat's runs only; anything else to all.
+TEST(MissionStudy, APresetGoesToTheBoatItFits) {
+  const std::vector<std::string> o = {"boat.preset=wille2017_dsyhs", "wind.speed_10m_mps=8"};
+  EXPECT_EQ(study::overrides_for_boat(study::kMissionBoats[0], o), o);
+  EXPECT_EQ(study::overrides_for_boat(study::kMissionBoats[1], o), std::vector<std::string>{"wind.speed_10m_mps=8"});
+  const std::vector<std::string> three = {"boat.preset=\"viel2018\""};
+  EXPECT_EQ(study::overrides_for_boat(study::kMissionBoats[1], three), three);
+  EXPECT_TRUE(study::overrides_for_boat(study::kMissionBoats[0], three).empty());
+  // Keys other than the preset are never dropped, even where they do not fit.
+  const std::vector<std::string> key = {"boat.p1=0.03"};
+  EXPECT_EQ(study::overrides_for_boat(study::kMissionBoats[0], key), key);
+  // The runs take them: the 3-DOF boat's with its own preset, the 4-DOF boat's with the override.
+  study::MissionStudyOptions opt;
+  opt.tasks = {"upwind_beat"};
+  opt.seeds = 1;
+  auto cases = study::mission_cases(opt);
+  for (auto& c : cases) c.overrides.push_back("run.duration_s=1");
+  for (const auto& r : study::run_mission_study(cases, 0, o)) {
+    const bool four = r.c.boat == "4dof";
+    EXPECT_EQ(std::count(r.c.overrides.begin(), r.c.overrides.end(), o[0]), four ? 1 : 0) << r.c.boat;
+    EXPECT_FALSE(r.failed) << r.failure;
+  }
+}
+
+// A run the study cannot load says which one it is.
+TEST(MissionStudy, ARunThatCannotBeLoadedIsNamed) {
+  study::MissionStudyOptions opt;
+  opt.tasks = {"upwind_beat"};
+  opt.seeds = 1;
+  try {
+    study::run_mission_study(study::mission_cases(opt), 1, {"boat.p1=-1"});
+    FAIL() << "boat.p1 = -1 was accepted";
+  } catch (const core::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("upwind_beat on the "), std::string::npos) << what;
+    EXPECT_NE(what.find("seed 1"), std::string::npos) << what;
   }
 }
 

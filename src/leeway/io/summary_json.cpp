@@ -1,6 +1,7 @@
 #include "leeway/io/summary_json.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <system_error>
 
@@ -71,8 +72,9 @@ nlohmann::ordered_json mission_score_json(const mission::Score& s) {
       break;
     case mission::Task::kStationKeeping:
       j["window_start_s"] = s.start_s;
-      j["mean_distance_m"] = s.mean_distance_m;
-      j["outside_share"] = s.outside_share;
+      // Null when the boat never came within the radius (no window to average over).
+      j["mean_distance_m"] = std::isfinite(s.mean_distance_m) ? nlohmann::ordered_json(s.mean_distance_m) : nlohmann::ordered_json();
+      j["outside_share"] = std::isfinite(s.outside_share) ? nlohmann::ordered_json(s.outside_share) : nlohmann::ordered_json();
       break;
     case mission::Task::kAreaScanning:
       j["cells_share"] = s.cells_share;

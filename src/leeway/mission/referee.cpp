@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -120,8 +121,9 @@ std::string describe(const Score& s) {
       head = s.completed ? fmt::format("{:.1f} s to the mark, mean VMG {:.2f} m/s", s.elapsed_s, s.mean_vmg_mps) : s.status;
       break;
     case Task::kStationKeeping:
-      head = fmt::format("{}; mean distance {:.2f} m, {:.0f} % of the window outside", s.completed ? "completed" : s.status,
-                         s.mean_distance_m, 100.0 * s.outside_share);
+      head = !std::isfinite(s.mean_distance_m) ? s.status
+                             : fmt::format("{}; mean distance {:.2f} m, {:.0f} % of the window outside",
+                                           s.completed ? "completed" : s.status, s.mean_distance_m, 100.0 * s.outside_share);
       break;
     case Task::kAreaScanning:
       head = fmt::format("{:.0f} % of the cells ({})", 100.0 * s.cells_share, s.status);
@@ -152,10 +154,10 @@ Score Referee::score() const {
       }
       break;
     case Task::kStationKeeping:
-      if (station_rows_ > 0) {
-        s.mean_distance_m = station_sum_ / station_rows_;
-        s.outside_share = static_cast<double>(station_outside_) / station_rows_;
-      }
+      // Never within the radius: no window, so no mean (NaN, not a perfect-looking 0).
+      s.mean_distance_m = station_rows_ > 0 ? station_sum_ / station_rows_ : std::numeric_limits<double>::quiet_NaN();
+      s.outside_share = station_rows_ > 0 ? static_cast<double>(station_outside_) / station_rows_
+                                          : std::numeric_limits<double>::quiet_NaN();
       if (s.start_s < 0.0) {
         s.status = fmt::format("incomplete: never within {:g} m of the anchor", m_.station.radius_m);
       } else if (station_end_ < s.start_s + m_.station.window_s - 1e-6) {

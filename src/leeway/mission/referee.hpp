@@ -1,6 +1,6 @@
 #pragma once
-// The referee: scores a run against its mission from what the sensors report, row by row, as a
-// judge on the shore would (it knows nothing of the controller). Races by the legs done in turn
+// The referee: scores a run against its mission from what the sensors report, row by row (every
+// control instant in run_scenario, whatever the record period), as a judge on the shore would (it knows nothing of the controller). Races by the legs done in turn
 // (the string rule for marks, the crossing direction for lines), station keeping by the WRSC 2019
 // rule, area scanning by the cells visited, and for every task the tacks, gybes and the longest
 // stretch inside the no-go zone.
@@ -31,8 +31,9 @@ struct Score {
   std::vector<double> leg_times_s;  // when each leg was done (s)
   double start_s = -1.0;         // when the clock started: the start line, the window (s); -1: not
   double elapsed_s = 0.0;        // route tasks: from the start (or t = 0) to the last leg (s)
-  double mean_distance_m = 0.0;  // station keeping: over the window (m)
+  double mean_distance_m = 0.0;  // station keeping: over the window (m); NaN when it never opened
   double outside_share = 0.0;    // station keeping: the share of the window farther than the radius
+                                 // (NaN when it never opened)
   double cells_share = 0.0;      // area scanning: cells visited / cells (completed: all of them)
   std::vector<bool> cells_visited;  // row-major, row 0 the southmost
   double mean_vmg_mps = 0.0;     // upwind beat: toward the mark, over the elapsed time (m/s)

@@ -88,8 +88,9 @@ std::string score_line(const mission::Mission& m, const mission::Score& s) {
       what = fmt::format("elapsed {:.1f} s, mean VMG {:.2f} m/s", s.elapsed_s, s.mean_vmg_mps);
       break;
     case Task::kStationKeeping:
-      what = fmt::format("mean distance {:.1f} m, {:.0f} % of the window outside", s.mean_distance_m,
-                         100.0 * s.outside_share);
+      what = !std::isfinite(s.mean_distance_m) ? s.status
+                             : fmt::format("mean distance {:.1f} m, {:.0f} % of the window outside", s.mean_distance_m,
+                                           100.0 * s.outside_share);
       break;
     case Task::kAreaScanning:
       what = fmt::format("{:.0f} % of the cells visited", 100.0 * s.cells_share);

@@ -24,14 +24,16 @@ struct ScenarioResult {
   double failure_time_s = 0.0;          // when (s)
   std::string failure;                  // why
   mission::Score score;                 // the referee's, against the scenario's [mission] (task
-                                        // kNone without one), from the rows at the record period
+                                        // kNone without one), from every control instant: it does
+                                        // not depend on the record period
   bool interrupted = false;             // stopped on request (Progress::stop) before its end:
                                         // the recording and final_observation end at the last
                                         // recorded row
 };
 
-// A scenario with a [mission] ends on the row its task is done (mission.stop_when_done, the
-// default), not at its duration.
+// A scenario with a [mission] ends on the control instant its task is done (mission.stop_when_done,
+// the default), not at its duration; that instant is recorded (and shown to `also`) as the last
+// row even off the record period's grid, and is final_observation.
 // Throws InputError for parameters the boat rejects; a run that goes bad returns failed = true.
 // `also`, when given, sees the same steps as the recording (at the record period), as they come:
 // e.g. a writer that streams trajectory.csv.

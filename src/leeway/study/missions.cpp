@@ -3,14 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <numbers>
 #include <variant>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "leeway/control/mission_follower.hpp"
 #include "leeway/core/angles.hpp"
+#include "leeway/core/error.hpp"
 #include "leeway/core/rng.hpp"
 #include "leeway/io/atomic_file.hpp"
 #include "leeway/io/scenario_loader.hpp"
@@ -40,6 +43,10 @@ bool wanted(const MissionStudyOptions& o, const std::string& task) {
 }
 
 std::string num(double x) { return fmt::format("{}", x); }
+
+// A CSV field of three decimals; empty when undefined (a station window that never opened), as
+// max_distance_settled_m is for a run that never settled.
+std::string defined(double x) { return std::isfinite(x) ? fmt::format("{:.3f}", x) : ""; }
 
 double mean_speed(const env::NorsokWindParams& w) { return w.U_m10; }
 double mean_speed(const env::ScriptedWindParams& w) { return w.speed_mean; }
@@ -121,9 +128,36 @@ std::vector<MissionCase> mission_cases(const MissionStudyOptions& o) {
   return out;
 }
 
+std::vector<std::string> overrides_for_boat(const BoatChoice& b, const std::vector<std::string>& overrides) {
+  const auto is_preset = [](const std::string& o) { return o.rfind("boat.preset", 0) == 0; };
+  if (std::none_of(overrides.begin(), overrides.end(), is_preset)) return overrides;
+  MissionCase c;
+  c.boat = b.name;
+  add_common(c);
+  const auto loads = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> o = c.overrides;
+    o.insert(o.end(), extra.begin(), extra.end());
+    try {
+      io::load_scenario(kMissionTasks[0], o);
+      return true;
+    } catch (const core::InputError&) {
+      return false;
+    }
+  };
+  std::vector<std::string> without;
+  std::copy_if(overrides.begin(), overrides.end(), std::back_inserter(without), [&](const std::string& o) { return !is_preset(o); });
+  // Only a preset this boat cannot read is left out; any other error is the run's to report.
+  return !loads(overrides) && loads(without) ? without : overrides;
+}
+
 std::vector<MissionRun> run_mission_study(const std::vector<MissionCase>& cases, unsigned jobs,
                                           const std::vector<std::string>& overrides, const sim::Progress* progress) {
   std::vector<MissionRun> runs(cases.size());
+  std::map<std::string, std::vector<std::string>> per_boat;
+  for (const auto& b : kMissionBoats) per_boat[b.name] = overrides_for_boat(b, overrides);
+  // A preset that fits no boat goes to every run, whose loader then says what is wrong with it.
+  if (std::none_of(per_boat.begin(), per_boat.end(), [&](const auto& e) { return e.second.size() == overrides.size(); }))
+    for (auto& e : per_boat) e.second = overrides;
   parallel_for(
       cases.size(), jobs,
       [&](std::size_t i) {
@@ -131,9 +165,18 @@ std::vector<MissionRun> run_mission_study(const std::vector<MissionCase>& cases,
         MissionRun& r = runs[i];
         r.c = cases[i];
         std::vector<std::string> o = r.c.overrides;
-        o.insert(o.end(), overrides.begin(), overrides.end());
+        const auto& mine = per_boat.at(r.c.boat);
+        o.insert(o.end(), mine.begin(), mine.end());
         const bool keeper = r.c.task == kKeeperStarts;
-        const sim::Scenario sc = io::load_scenario(keeper ? "wrsc_station_keeping" : r.c.task, o);
+        const std::string task = keeper ? "wrsc_station_keeping" : r.c.task;
+        sim::Scenario sc;
+        try {
+          sc = io::load_scenario(task, o);
+        } catch (const core::InputError& e) {
+          // Which of the study's runs could not be loaded: one boat's may refuse what fits the other's.
+          throw core::InputError(fmt::format("{} on the {} boat ({}), seed {}: {}", r.c.task, r.c.boat,
+                                             boat_choice(r.c.boat).model, r.c.seed, e.what()));
+        }
         const bool station = sc.mission.task == mission::Task::kStationKeeping;
         const bool figure = r.c.seed == 1 && r.c.wind_mps == 5.0 &&
                             (r.c.current_mps == 0.0 || (station && r.c.current_toward_deg == 90.0));
@@ -199,12 +242,34 @@ std::string group_figure(const Group& g) {
                        -neg_worst);
   }
   if (g.task == "wrsc_station_keeping") {
-    const auto [mean, worst] = mean_max(rs, [](const MissionRun& r) { return r.score.mean_distance_m; });
+    // Over the runs whose window opened: one that never came within the radius has no mean distance.
+    std::vector<const MissionRun*> reached;
+    for (const auto* r : rs)
+      if (std::isfinite(r->score.mean_distance_m)) reached.push_back(r);
+    const auto [mean, worst] = mean_max(reached, [](const MissionRun& r) { return r.score.mean_distance_m; });
     const auto [s_mean, s_worst] = mean_max(rs, [](const MissionRun& r) { return r.max_distance_settled_m; });
-    return fmt::format("mean distance {:.2f} m mean, {:.2f} m worst; max after settling {:.1f} m", mean, worst, s_worst);
+    const std::string never =
+        reached.size() < rs.size() ? fmt::format("; {} of {} never within the radius", rs.size() - reached.size(), rs.size()) : "";
+    return fmt::format("mean distance {:.2f} m mean, {:.2f} m worst; max after settling {:.1f} m{}", mean, worst, s_worst, never);
   }
   const auto [mean, neg_worst] = mean_max(rs, [](const MissionRun& r) { return -r.score.cells_share; });
   return fmt::format("cells {:.0f} % mean, {:.0f} % worst", -100 * mean, -100 * neg_worst);
+}
+
+// The current the group's runs had, as run (the caller's overrides included).
+std::string current_label(const Group& g) {
+  const MissionRun& first = *g.runs.front();
+  const auto with = std::count_if(g.runs.begin(), g.runs.end(), [](const MissionRun* r) { return r->c.current_mps > 0.0; });
+  const bool same = std::all_of(g.runs.begin(), g.runs.end(), [&](const MissionRun* r) {
+    return r->c.current_mps == first.c.current_mps && r->c.current_toward_deg == first.c.current_toward_deg;
+  });
+  if (with == 0) return "none";
+  if (same) return fmt::format("{:g} m/s toward {:g} deg", first.c.current_mps, first.c.current_toward_deg);
+  std::vector<double> speeds;
+  for (const auto* r : g.runs)
+    if (r->c.current_mps > 0.0 && std::find(speeds.begin(), speeds.end(), r->c.current_mps) == speeds.end())
+      speeds.push_back(r->c.current_mps);
+  return fmt::format("{} of {}: {:g} m/s", with, g.runs.size(), fmt::join(speeds, "/"));
 }
 
 // The mean direction the true wind came from over a recording (rad).
@@ -256,11 +321,12 @@ std::string write_mission_study(const std::vector<MissionRun>& runs, const std::
         "max_distance_settled_m\n");
     for (const auto& r : runs) {
       const auto& s = r.score;
-      csv += fmt::format("{},{},{:g},{:g},{:g},{},{:.1f},{:.1f},{},{},\"{}\",{:.2f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{:.1f},{:.2f}\n",
+      csv += fmt::format("{},{},{:g},{:g},{:g},{},{:.1f},{:.1f},{},{},\"{}\",{:.2f},{:.3f},{},{},{:.3f},{},{},{:.1f},{}\n",
                             r.c.task, r.c.boat, r.c.wind_mps, r.c.current_mps, r.c.current_toward_deg, r.c.seed,
                             r.c.start_north_m, r.c.start_east_m, r.failed ? "failed" : "ok", s.completed ? 1 : 0,
-                            s.status, s.elapsed_s, s.mean_vmg_mps, s.mean_distance_m, s.outside_share, s.cells_share,
-                            s.tacks, s.gybes, s.longest_no_go_s, r.max_distance_settled_m);
+                            s.status, s.elapsed_s, s.mean_vmg_mps, defined(s.mean_distance_m), defined(s.outside_share), s.cells_share,
+                            s.tacks, s.gybes, s.longest_no_go_s,
+                            r.settled ? fmt::format("{:.2f}", r.max_distance_settled_m) : "");
     }
     io::write_file_atomically(out_dir + "/missions.csv", csv);
   }
@@ -285,8 +351,7 @@ std::string write_mission_study(const std::vector<MissionRun>& runs, const std::
     const auto [tacks, tacks_max] = mean_max(rs, [](const MissionRun& r) { return double(r.score.tacks); });
     const auto [gybes, gybes_max] = mean_max(rs, [](const MissionRun& r) { return double(r.score.gybes); });
     const auto [nogo, nogo_max] = mean_max(rs, [](const MissionRun& r) { return r.score.longest_no_go_s; });
-    const std::string current = g.current >= 0 ? fmt::format("0.3 m/s toward {:g} deg", g.current)
-                                : g.task == kKeeperStarts ? "half: 0.3 m/s" : "none";
+    const std::string current = current_label(g);
     md += fmt::format("| {} | {} | {:g} | {} | {} | {} | {} | {:.1f} (max {:g}) | {:.1f} (max {:g}) | {:.1f} | {} |\n", g.task,
                       g.boat, g.wind, current, rs.size(), completed, group_figure(g), tacks, tacks_max, gybes,
                       gybes_max, nogo_max, failed);

@@ -63,8 +63,15 @@ struct MissionStudyOptions {
 // Every case of the benchmark, in a fixed order (task, boat, wind or current, seed).
 std::vector<MissionCase> mission_cases(const MissionStudyOptions& options);
 
+// The caller's overrides that the runs of boat `b` take: all of them, except a boat.preset that
+// b's model cannot read (a 4-DOF preset given to the study is meant for the 4-DOF boat, not the
+// 3-DOF one), which that boat's runs leave out.
+std::vector<std::string> overrides_for_boat(const BoatChoice& b, const std::vector<std::string>& overrides);
+
 // Runs the cases (recording kept only for seed 1 at 5 m/s with no current, one per task and
-// boat, for figures). `progress` hears the runs done; its stop flag ends with sim::Interrupted.
+// boat, for figures), each with overrides_for_boat(its boat, overrides) after its own; a run that
+// cannot be loaded throws InputError naming its task, boat and seed. `progress` hears the runs
+// done; its stop flag ends with sim::Interrupted.
 std::vector<MissionRun> run_mission_study(const std::vector<MissionCase>& cases, unsigned jobs,
                                           const std::vector<std::string>& overrides = {},
                                           const sim::Progress* progress = nullptr);
