@@ -11,7 +11,7 @@ import leeway
 
 
 def judged_run(scenario, controller=None):
-    """Steps the scenario's boat one record period at a time, the referee watching each row, as
+    """Steps the scenario's boat one control period at a time, the referee watching each one, as
     `leeway run` does; stops where it stops (the task done, or the run's end)."""
     sim = leeway.Simulator(scenario, controller=controller)
     ref = leeway.Referee(scenario)
@@ -19,7 +19,7 @@ def judged_run(scenario, controller=None):
     k = 0
     while not ref.done:
         k += 1
-        status = sim.advance_to(k * sim.record_dt_s)
+        status = sim.advance_to(k * sim.control_dt_s)
         ref.add(sim.observation)
         if status != "running":
             break
