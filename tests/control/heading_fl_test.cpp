@@ -68,39 +68,47 @@ control::HeadingFl paper_controller() {
 // ---------------------------------------------------------------------------------------------
 // model_view: the controller's reconstruction of state and environment from the sensors
 
-TEST(HeadingFlModelView, RoundTripsStateWindAndCurrentThroughObserve) {
-  const auto& m = testing::paper1_boat();
+// The sailing state at headings on all four quadrants and at heels either way, up to 60 deg.
+template <class Check>
+void at_attitudes(Check check) {
   for (double psi_deg : {3.0, -140.0, 359.0, 181.0})
     for (double phi_deg : {0.0, 6.4, -25.0, 60.0}) {
       w4::State s = sailing_state();
       s.psi = deg2rad(psi_deg);
       s.phi = deg2rad(phi_deg);
-      s.r = -0.03;
-      const env::EnvSample e = sailing_env();
-      const auto v = control::model_view(w4::observe(m, 5.0, s, {s.sigma, s.lambda}, e));
       SCOPED_TRACE(::testing::Message() << "psi " << psi_deg << " phi " << phi_deg);
-      // 1e-12: a few ulps of trig and a 2x2 inverse on O(1) numbers
-      EXPECT_EQ(v.state.x, s.x);
-      EXPECT_EQ(v.state.y, s.y);
-      EXPECT_EQ(v.state.phi, s.phi);
-      EXPECT_NEAR(core::wrap_pi(v.state.psi - s.psi), 0.0, 1e-12);
-      EXPECT_EQ(v.state.u, s.u);
-      EXPECT_EQ(v.state.v, s.v);
-      EXPECT_EQ(v.state.p, s.p);
-      EXPECT_EQ(v.state.r, s.r);
-      EXPECT_EQ(v.state.sigma, s.sigma);
-      EXPECT_EQ(v.state.lambda, s.lambda);
-      EXPECT_NEAR(v.env.wind_n.x(), e.wind_n.x(), 1e-12);
-      EXPECT_NEAR(v.env.wind_n.y(), e.wind_n.y(), 1e-12);
-      EXPECT_NEAR(v.env.current_n.x(), e.current_n.x(), 1e-12);
-      EXPECT_NEAR(v.env.current_n.y(), e.current_n.y(), 1e-12);
-      // and so the controller's model sees the plant's flow and loads
-      const Vec2 nu_r = w4::relative_velocity(s, e), nu_r_v = w4::relative_velocity(v.state, v.env);
-      EXPECT_NEAR(nu_r_v.x(), nu_r.x(), 1e-12);
-      EXPECT_NEAR(nu_r_v.y(), nu_r.y(), 1e-12);
-      const double N_plant = w4::sail_load(m, s, 0.1, e).F[3];
-      EXPECT_NEAR(w4::sail_load(m, v.state, 0.1, v.env).F[3], N_plant, 1e-9 * std::abs(N_plant));
+      check(s);
     }
+}
+
+TEST(HeadingFlModelView, RoundTripsStateWindAndCurrentThroughObserve) {
+  const auto& m = testing::paper1_boat();
+  at_attitudes([&](w4::State s) {
+    s.r = -0.03;
+    const env::EnvSample e = sailing_env();
+    const auto v = control::model_view(w4::observe(m, 5.0, s, {s.sigma, s.lambda}, e));
+    // 1e-12: a few ulps of trig and a 2x2 inverse on O(1) numbers
+    EXPECT_EQ(v.state.x, s.x);
+    EXPECT_EQ(v.state.y, s.y);
+    EXPECT_EQ(v.state.phi, s.phi);
+    EXPECT_NEAR(core::wrap_pi(v.state.psi - s.psi), 0.0, 1e-12);
+    EXPECT_EQ(v.state.u, s.u);
+    EXPECT_EQ(v.state.v, s.v);
+    EXPECT_EQ(v.state.p, s.p);
+    EXPECT_EQ(v.state.r, s.r);
+    EXPECT_EQ(v.state.sigma, s.sigma);
+    EXPECT_EQ(v.state.lambda, s.lambda);
+    EXPECT_NEAR(v.env.wind_n.x(), e.wind_n.x(), 1e-12);
+    EXPECT_NEAR(v.env.wind_n.y(), e.wind_n.y(), 1e-12);
+    EXPECT_NEAR(v.env.current_n.x(), e.current_n.x(), 1e-12);
+    EXPECT_NEAR(v.env.current_n.y(), e.current_n.y(), 1e-12);
+    // and so the controller's model sees the plant's flow and loads
+    const Vec2 nu_r = w4::relative_velocity(s, e), nu_r_v = w4::relative_velocity(v.state, v.env);
+    EXPECT_NEAR(nu_r_v.x(), nu_r.x(), 1e-12);
+    EXPECT_NEAR(nu_r_v.y(), nu_r.y(), 1e-12);
+    const double N_plant = w4::sail_load(m, s, 0.1, e).F[3];
+    EXPECT_NEAR(w4::sail_load(m, v.state, 0.1, v.env).F[3], N_plant, 1e-9 * std::abs(N_plant));
+  });
 }
 
 TEST(HeadingFlModelView, StillWaterAndCalmAirGiveZeroCurrentAndWind) {
@@ -117,32 +125,28 @@ TEST(HeadingFlModelView, StillWaterAndCalmAirGiveZeroCurrentAndWind) {
 // be used (a wrong heading's sine moves the flow: the case that must fail).
 TEST(HeadingFlModelView, ItsTrigonometryGivesTheModelFunctionsResultsToTheBit) {
   const auto& m = testing::paper1_boat();
-  for (double psi_deg : {3.0, -140.0, 359.0, 181.0})
-    for (double phi_deg : {0.0, 6.4, -25.0, 60.0}) {
-      w4::State s = sailing_state();
-      s.psi = deg2rad(psi_deg);
-      s.phi = deg2rad(phi_deg);
-      auto v = view_of(s, sailing_env());
-      SCOPED_TRACE(::testing::Message() << "psi " << psi_deg << " phi " << phi_deg);
-      EXPECT_EQ(v.cos_psi, std::cos(v.state.psi));
-      EXPECT_EQ(v.sin_psi, std::sin(v.state.psi));
-      const Vec2 nu_r = w4::relative_velocity(v.state, v.env);
-      EXPECT_EQ(v.relative_velocity().x(), nu_r.x());
-      EXPECT_EQ(v.relative_velocity().y(), nu_r.y());
-      const auto sail = w4::sail_load(m, v.state, 0.1, v.env).F;
-      const auto sail_b = w4::sail_load(m, v.state, 0.1, v.to_body(v.env.wind_n)).F;
-      for (int i = 0; i < 4; ++i) EXPECT_EQ(sail_b[i], sail[i]) << i;
-      const auto terms = control::shared_terms(m, v, 0.1);
-      EXPECT_EQ(terms.nu_r.y(), nu_r.y());
-      EXPECT_EQ(terms.sail.F[3], sail[3]);
-      v.sin_psi = std::sin(v.state.psi + 0.1);
-      EXPECT_NE(v.relative_velocity().y(), nu_r.y());
-      EXPECT_NE(control::shared_terms(m, v, 0.1).sail.F[3], sail[3]);
-    }
+  at_attitudes([&](const w4::State& s) {
+    auto v = view_of(s, sailing_env());
+    EXPECT_EQ(v.cos_psi, std::cos(v.state.psi));
+    EXPECT_EQ(v.sin_psi, std::sin(v.state.psi));
+    const Vec2 nu_r = w4::relative_velocity(v.state, v.env);
+    EXPECT_EQ(v.relative_velocity().x(), nu_r.x());
+    EXPECT_EQ(v.relative_velocity().y(), nu_r.y());
+    const auto sail = w4::sail_load(m, v.state, 0.1, v.env).F;
+    const auto sail_b = w4::sail_load(m, v.state, 0.1, v.to_body(v.env.wind_n)).F;
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(sail_b[i], sail[i]) << i;
+    const auto terms = control::shared_terms(m, v, 0.1);
+    EXPECT_EQ(terms.nu_r.y(), nu_r.y());
+    EXPECT_EQ(terms.sail.F[3], sail[3]);
+    v.sin_psi = std::sin(v.state.psi + 0.1);
+    EXPECT_NE(v.relative_velocity().y(), nu_r.y());
+    EXPECT_NE(control::shared_terms(m, v, 0.1).sail.F[3], sail[3]);
+  });
 }
 
-// The view keeps cos(phi) for eq 59 (issue 10): it must be the cos of the roll it holds, to the
-// bit, and drift_correction() must use it (a wrong one moves beta_b: the case that must fail).
+// The view keeps cos(phi) for eq 59 (issue 10): it must be the cos of the roll
+// it holds, to the bit, and drift_correction() must use it (a wrong one moves
+// beta_b: the case that must fail).
 TEST(HeadingFlModelView, KeepsTheCosineOfItsRoll) {
   const auto& m = testing::paper1_boat();
   const auto fl = paper_controller();
