@@ -76,9 +76,13 @@ LineFollower::LineFollower(const LineFollowerParams& params) : p_(params) {
   require(p_.recover_s > 0.0, "recover_s must be > 0", p_.recover_s);
   require(p_.recover_speed_ratio >= 0.0, "recover_speed_ratio must be >= 0", p_.recover_speed_ratio);
   require(p_.tack_speed_mps >= 0.0, "tack_speed_mps must be >= 0", p_.tack_speed_mps);
-  require(p_.backed_boom_rad >= 0.0 && p_.backed_boom_rad <= p_.sail_max_rad,
-          "the backed boom must be in [0, sail_max]",
-          core::rad2deg(p_.backed_boom_rad));
+  require(p_.irons_boom_rad >= 0.0 && p_.irons_boom_rad <= p_.sail_max_rad, "the boom in irons must be in [0, sail_max]",
+          core::rad2deg(p_.irons_boom_rad));
+  require(p_.irons_out_rad >= p_.in_irons_rad && p_.irons_out_rad < kPi, "irons_out must be in [in_irons, 180) deg",
+          core::rad2deg(p_.irons_out_rad));
+  require(p_.foot_rad >= 0.0 && p_.close_hauled_rad + p_.foot_rad < kPi, "foot must be >= 0, close_hauled + foot < 180 deg",
+          core::rad2deg(p_.foot_rad));
+  require(p_.foot_speed_ratio >= 0.0, "foot_speed_ratio must be >= 0", p_.foot_speed_ratio);
 }
 
 boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, const mission::Segment& line) {
@@ -115,7 +119,10 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
     const int starboard = twa >= 0.0 ? 1 : -1;
     m_.q = downwind ? -starboard : starboard;
   }
-  const double target = upwind     ? wind_from - m_.q * p_.close_hauled_rad
+  // Slower than a tack needs, foot off for speed (a boat that rounds up when slow gathers way).
+  const bool slow = obs.surge_water_mps < p_.foot_speed_ratio * obs.true_wind_speed_mps;
+  const double closest = p_.close_hauled_rad + (slow ? p_.foot_rad : 0.0);
+  const double target = upwind     ? wind_from - m_.q * closest
                         : downwind ? psi - m_.q * p_.downwind_rad
                                    : theta_star;
   if (!m_.started) {
@@ -157,7 +164,7 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
         // Too slow to come through the wind (a heavy boat out of a failed tack, or started head
         // to wind): close hauled on this tack until it has way on.
         m_.tack_held_s += dt_s;
-        theta_bar = wind_from - (twa >= 0.0 ? 1.0 : -1.0) * p_.close_hauled_rad;
+        theta_bar = wind_from - (twa >= 0.0 ? 1.0 : -1.0) * closest;
       } else {
         m_.tack_held_s = 0.0;
         enter(Manoeuvre::kTack);
@@ -191,7 +198,9 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
       }
       break;
     case Manoeuvre::kRecover:
-      // Retry with way on: a heavy boat needs more than recover_s to gather it from rest.
+      // Retry with way on: a heavy boat needs more than recover_s to gather it from rest, timed
+      // from when the bow is out of irons (the turn out, astern, takes its own time).
+      if (std::abs(twa) < p_.in_irons_rad) m_.timer_s = 0.0;
       if (m_.timer_s >= p_.recover_s && (obs.surge_water_mps >= p_.recover_speed_ratio * obs.true_wind_speed_mps ||
                                          m_.timer_s >= 3.0 * p_.recover_s))
         enter(Manoeuvre::kSail);
@@ -204,6 +213,8 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
     if (m_.manoeuvre == Manoeuvre::kTack) ++m_.failed_tacks;
     enter(Manoeuvre::kRecover);
     m_.recover_side = twa >= 0.0 ? 1 : -1;
+    m_.irons_cleared = false;
+    m_.tack_held_s = 0.0;
   }
   if (m_.manoeuvre == Manoeuvre::kRecover) theta_bar = wind_from - m_.recover_side * kPi / 2;
   m_.theta_bar = theta_bar;
@@ -212,10 +223,21 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
   // Step 6: the rudder. Positive rudder turns the boat to port, so a heading to starboard of
   // theta_bar (theta - theta_bar > 0) takes positive rudder: the printed sign carries over.
   const double err = wrap_pi(theta - theta_bar);
-  const bool in_irons = m_.manoeuvre == Manoeuvre::kRecover && std::abs(twa) < p_.in_irons_rad;
-  double rudder = std::cos(err) >= 0.0 && !in_irons ? p_.rudder_max_rad * std::sin(err)
+  // Out of irons once the bow has come irons_out off the wind; back in only within in_irons.
+  if (std::abs(twa) < p_.in_irons_rad) m_.irons_cleared = false;
+  if (std::abs(twa) >= p_.irons_out_rad) m_.irons_cleared = true;
+  const bool in_irons = m_.manoeuvre == Manoeuvre::kRecover && !m_.irons_cleared;
+  // Recovering (slow: the rudder's force goes with the speed squared) full rudder until near the
+  // heading wanted.
+  const bool full = in_irons || (m_.manoeuvre == Manoeuvre::kRecover && std::abs(err) > p_.manoeuvre_done_rad);
+  double rudder = std::cos(err) >= 0.0 && !full ? p_.rudder_max_rad * std::sin(err)
                                                     : p_.rudder_max_rad * core::sign(std::sin(err));
   rudder = std::clamp(rudder + p_.yaw_damping_s * obs.yaw_rate_rps, -p_.rudder_max_rad, p_.rudder_max_rad);
+  // Out of irons, gathering way: the sail luffs closer than a beam reach (its yaw moment, which
+  // the rudder cannot yet match, gone) and draws from there out.
+  const double ease = m_.manoeuvre == Manoeuvre::kRecover
+                          ? std::clamp((kPi / 2 - std::abs(twa)) / (kPi / 2 - p_.in_irons_rad), 0.0, 1.0)
+                          : 0.0;
   // Going astern (blown back in irons) the water meets the rudder from aft and turns the boat
   // the other way.
   if (p_.astern_rudder_reversal && obs.surge_water_mps < 0.0) rudder = -rudder;
@@ -230,16 +252,20 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
     // nothing to turn with. Held to half the apparent wind's angle off the bow the sail draws
     // (the most drive for that angle) and the boat keeps or gathers way.
     if (in_irons || m_.manoeuvre == Manoeuvre::kTack) sheet = std::min(sheet, std::abs(awa) / 2.0);
-    sail = leeward * sheet;  // the plant takes |sheet| and lets the wind choose the side
+    sail = leeward * std::min(sheet, p_.sail_max_rad);  // the plant takes |sheet| and lets the wind choose the side
   } else {
     // A boom servo: the sheet's length as a boom angle on the boom's side, never wider than the
     // apparent wind (where a slack sheet would let the sail lie, so never backed), less the
     // angle of attack boom_attack when one is set.
     const double widest = std::max(std::abs(awa) - p_.boom_attack_rad, 0.0);
-    sail = m_.boom_side * std::min(sheet, widest);
-    // In irons, back the boom: pushed out on the side the wind is to come from, the wind on it
-    // pushes the stern that way and the bow off (to port for recover_side = +1).
-    if (in_irons) sail = -m_.recover_side * p_.backed_boom_rad;
+    double boom = std::min(sheet, widest);
+    boom += ease * std::max(std::abs(awa) - boom, 0.0);
+    sail = m_.boom_side * std::min(boom, p_.sail_max_rad);
+    // In irons, the sheet let go and the boom pushed out on the side it takes on the tack to come
+    // (to port for recover_side = +1, the wind to come from starboard): the wind on it pushes the
+    // boat astern and its drag, far out on that side, the bow off. Backed to windward instead, a
+    // sail plan aft of the pivot turns the bow back into the wind (docs/model-notes.md).
+    if (in_irons) sail = m_.recover_side * p_.irons_boom_rad;
   }
   return {rudder, sail};
 }
@@ -278,11 +304,19 @@ LineFollowerParams read_line_follower_params(core::ParamReader& r, const core::A
   // Paper 1's sail (its foil table) drives best close hauled at about 30 deg of attack, where the
   // trim law holds the boom near 0 deg; step 7 alone sheets it to 13 deg there (docs/model-notes.md).
   c.boom_attack_rad = r.degrees("boom_attack_deg", 0, 90, w4 ? 30.0 : 0.0);
+  // Paper 1's boat keeps the boom out until the bow is on a beam reach: its realistic preset,
+  // slow, rounds up under any drawing sail faster than the rudder holds it (docs/model-notes.md,
+  // "Getting out of irons"); paper 2's light boat draws again from 30 deg.
+  c.irons_out_rad = r.degrees("irons_out_deg", 1, 150, w4 ? 90.0 : 30.0);
   c.recover_speed_ratio = r.number("recover_speed_ratio", 0, 2, "", 0.2);
   // Paper 1's boat (5.3 t) stalls in tacks begun below about 1.5 m/s in 5 m/s of wind (the area scan
   // started head to wind, docs/model-notes.md 13); paper 2's light boat tacks from 0.5 m/s.
   c.tack_speed_mps = r.number("tack_speed_mps", 0, 100, "m/s", w4 ? 1.5 : m3 ? 0.5 : 0.0);
-  c.backed_boom_rad = r.degrees("backed_boom_deg", 0, 90, 45.0);
+  // Slow, paper 1's boat foots off to a beam reach for speed: its realistic preset, slow and close
+  // hauled, rounds up faster than its rudder holds it (docs/model-notes.md, "Getting out of irons").
+  c.foot_rad = r.degrees("foot_deg", 0, 60, w4 ? 45.0 : 0.0);
+  c.foot_speed_ratio = r.number("foot_speed_ratio", 0, 2, "", 0.25);
+  c.irons_boom_rad = r.degrees("irons_boom_deg", 0, 90, std::min(85.0, core::rad2deg(c.sail_max_rad)));
   // Paper 1's rudder meets the water's own inflow, which turns it round going astern; paper 2's
   // eq 7 gives the same moment with v^2 either way, so there the rudder is not reversed.
   c.astern_rudder_reversal = r.boolean("astern_rudder_reversal", !sheeted);

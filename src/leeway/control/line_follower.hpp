@@ -12,6 +12,7 @@
 #include "leeway/boat/command.hpp"
 #include "leeway/boat/observation.hpp"
 #include "leeway/control/sail_actuator.hpp"
+#include "leeway/core/angles.hpp"
 #include "leeway/core/any_params.hpp"
 #include "leeway/core/param_reader.hpp"
 #include "leeway/mission/mission.hpp"
@@ -45,7 +46,14 @@ struct LineFollowerParams {
                                                     // most 3 recover_s) (m/s)
   double boom_attack_rad = 0.0;                     // boom only: no closer than this to the apparent
                                                     // wind (angle of attack); 0: step 7 alone (rad)
-  double backed_boom_rad = std::numbers::pi / 4;    // in irons, the boom pushed out to windward (rad, boom only)
+  // In irons, the boom pushed out this far on the side it takes on the tack recovered to (the
+  // sheet let go): the wind on it pushes the bow off on both of paper 1's presets (rad, boom only).
+  double irons_boom_rad = core::deg2rad(85.0);
+  double irons_out_rad = std::numbers::pi / 6;      // ... until the true wind is this far off the bow (rad)
+  // Slower through the water than foot_speed_ratio times the true wind, sail no closer to the
+  // wind than close hauled plus foot (rad): a boat that rounds up when slow gathers way first.
+  double foot_rad = 0.0;
+  double foot_speed_ratio = 0.25;
   bool astern_rudder_reversal = true;               // reverse the rudder going astern (the water
                                                     // then meets it from aft)
 };
@@ -75,6 +83,7 @@ class LineFollower {
     bool boom_crossed = false;         // the boom has crossed in the present gybe
     int recover_side = 0;              // +1: recover with the wind from starboard, -1 from port
     double tack_held_s = 0.0;          // time a wanted tack has waited for way on (s)
+    bool irons_cleared = false;        // in a recovery, the bow has come irons_out off the wind
     int tacks = 0, gybes = 0, failed_tacks = 0;  // manoeuvres completed, tacks recovered
   };
 
