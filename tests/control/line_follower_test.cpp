@@ -10,6 +10,7 @@
 #include "leeway/core/angles.hpp"
 #include "leeway/core/error.hpp"
 #include "leeway/io/scenario_loader.hpp"
+#include "leeway/sim/run_scenario.hpp"
 
 namespace leeway {
 namespace {
@@ -314,8 +315,53 @@ TEST(LineFollower, ReaderTakesItsDefaultsFromThePlant) {
   EXPECT_NEAR(w4.boom_attack_rad, deg2rad(30.0), 1e-9);
   EXPECT_TRUE(w4.astern_rudder_reversal);
   EXPECT_EQ(w4.tack_speed_mps, 1.5);
+  EXPECT_NEAR(w4.irons_boom_rad, deg2rad(85.0), 1e-9);
+  EXPECT_NEAR(w4.irons_out_rad, deg2rad(90.0), 1e-9);
+  EXPECT_NEAR(w4.foot_rad, deg2rad(45.0), 1e-9);
+  EXPECT_NEAR(m3.irons_out_rad, deg2rad(30.0), 1e-9);  // paper 2's boat as before
+  EXPECT_EQ(m3.foot_rad, 0.0);
   EXPECT_THROW(load("wille4dof", "wille2017", "sail_actuator = \"sheet\"\n"), core::InputError);
   EXPECT_THROW(load("melin3dof", "viel2018", "b_north_m = 0.0\n"), core::InputError);  // a = b
+}
+
+// In irons the boom is let out on the side it takes on the tack recovered to (to port with the
+// wind to come from starboard), not backed to windward; out until the bow is irons_out off.
+TEST(LineFollower, InIronsTheBoomGoesOutToLeewardOfTheTackToCome) {
+  auto p = params(SailActuator::kBoom);
+  p.irons_out_rad = kPi / 2;
+  LineFollower f(p);
+  boat::Command c{};
+  for (double t = 0.0; t < p.in_irons_timeout_s + 0.2; t += 0.1) c = f.update(seen(10, 0, 355, 0.0, 0.0), 0.1);
+  ASSERT_EQ(f.manoeuvre(), Manoeuvre::kRecover);  // wind 5 deg on starboard: recover_side +1
+  EXPECT_NEAR(c.sail_rad, p.irons_boom_rad, 1e-12);
+  EXPECT_NEAR(c.rudder_rad, p.rudder_max_rad, 1e-12);  // full port helm, toward heading 270
+  c = f.update(seen(10, 0, 300, 0.0, 0.0), 0.1);     // 60 deg off: still out
+  EXPECT_NEAR(c.sail_rad, p.irons_boom_rad, 1e-12);
+  c = f.update(seen(10, 0, 265, 0.0, 0.5), 0.1);     // past the beam: trimmed again
+  EXPECT_LT(c.sail_rad, p.irons_boom_rad - deg2rad(10.0));
+}
+
+// Paper 1's boat with the realistic preset (weather helm, issue 13) started head to wind at
+// 0.5 m/s in 5 m/s of gusty wind: out of irons (the true wind more than 60 deg off the bow)
+// within 30 s, i.e. the 14 s in-irons timeout and 16 s to turn astern with the boom out (measured
+// 22.5-23.8 s over seeds 1-4). The case that must fail: the boom held on the centreline
+// (irons_boom_deg = 0, the sheet not let go) lies head to wind for the whole minute, as the boom
+// backed to windward did (docs/model-notes.md, "Getting out of irons").
+double time_out_of_irons(int seed, const std::string& irons_boom_deg) {
+  const auto sc = io::load_scenario(
+      "line_follower_beat", {"boat.preset=wille2017_dsyhs", "initial.heading_deg=0", "initial.surge_mps=0.5",
+                             "run.duration_s=60", "run.record_dt_s=0.1", "run.seed=" + std::to_string(seed),
+                             "controller.irons_boom_deg=" + irons_boom_deg});
+  const auto run = sim::run_scenario(sc);
+  EXPECT_FALSE(run.failed) << run.failure;
+  for (const auto& row : run.recording.rows)
+    if (std::abs(wrap_pi(row.obs.true_wind_from_rad - row.obs.heading_rad)) > deg2rad(60.0)) return row.obs.t_s;
+  return INFINITY;
+}
+
+TEST(LineFollowerClosedLoop, RealisticPresetGetsOutOfIrons) {
+  for (int seed = 1; seed <= 4; ++seed) EXPECT_LT(time_out_of_irons(seed, "85"), 30.0) << "seed " << seed;
+  EXPECT_EQ(time_out_of_irons(1, "0"), INFINITY);
 }
 
 }  // namespace
