@@ -320,6 +320,8 @@ TEST(LineFollower, ReaderTakesItsDefaultsFromThePlant) {
   EXPECT_NEAR(w4.foot_rad, deg2rad(45.0), 1e-9);
   EXPECT_NEAR(m3.irons_out_rad, deg2rad(30.0), 1e-9);  // paper 2's boat as before
   EXPECT_EQ(m3.foot_rad, 0.0);
+  EXPECT_TRUE(w4.slow_recovery);
+  EXPECT_FALSE(m3.slow_recovery);
   EXPECT_THROW(load("wille4dof", "wille2017", "sail_actuator = \"sheet\"\n"), core::InputError);
   EXPECT_THROW(load("melin3dof", "viel2018", "b_north_m = 0.0\n"), core::InputError);  // a = b
 }

@@ -200,7 +200,7 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
     case Manoeuvre::kRecover:
       // Retry with way on: a heavy boat needs more than recover_s to gather it from rest, timed
       // from when the bow is out of irons (the turn out, astern, takes its own time).
-      if (std::abs(twa) < p_.in_irons_rad) m_.timer_s = 0.0;
+      if (p_.slow_recovery && std::abs(twa) < p_.in_irons_rad) m_.timer_s = 0.0;
       if (m_.timer_s >= p_.recover_s && (obs.surge_water_mps >= p_.recover_speed_ratio * obs.true_wind_speed_mps ||
                                          m_.timer_s >= 3.0 * p_.recover_s))
         enter(Manoeuvre::kSail);
@@ -229,7 +229,8 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
   const bool in_irons = m_.manoeuvre == Manoeuvre::kRecover && !m_.irons_cleared;
   // Recovering (slow: the rudder's force goes with the speed squared) full rudder until near the
   // heading wanted.
-  const bool full = in_irons || (m_.manoeuvre == Manoeuvre::kRecover && std::abs(err) > p_.manoeuvre_done_rad);
+  const bool full = in_irons || (p_.slow_recovery && m_.manoeuvre == Manoeuvre::kRecover &&
+                                  std::abs(err) > p_.manoeuvre_done_rad);
   double rudder = std::cos(err) >= 0.0 && !full ? p_.rudder_max_rad * std::sin(err)
                                                     : p_.rudder_max_rad * core::sign(std::sin(err));
   rudder = std::clamp(rudder + p_.yaw_damping_s * obs.yaw_rate_rps, -p_.rudder_max_rad, p_.rudder_max_rad);
@@ -308,6 +309,7 @@ LineFollowerParams read_line_follower_params(core::ParamReader& r, const core::A
   // slow, rounds up under any drawing sail faster than the rudder holds it (docs/model-notes.md,
   // "Getting out of irons"); paper 2's light boat draws again from 30 deg.
   c.irons_out_rad = r.degrees("irons_out_deg", 1, 150, w4 ? 90.0 : 30.0);
+  c.slow_recovery = r.boolean("slow_recovery", w4 != nullptr);
   c.recover_speed_ratio = r.number("recover_speed_ratio", 0, 2, "", 0.2);
   // Paper 1's boat (5.3 t) stalls in tacks begun below about 1.5 m/s in 5 m/s of wind (the area scan
   // started head to wind, docs/model-notes.md 13); paper 2's light boat tacks from 0.5 m/s.

@@ -50,6 +50,8 @@ struct LineFollowerParams {
   // sheet let go): the wind on it pushes the bow off on both of paper 1's presets (rad, boom only).
   double irons_boom_rad = core::deg2rad(85.0);
   double irons_out_rad = std::numbers::pi / 6;      // ... until the true wind is this far off the bow (rad)
+  bool slow_recovery = false;                       // recover_s timed from leaving irons, full rudder to
+                                                    // the beam reach (a boat slow to gather way)
   // Slower through the water than foot_speed_ratio times the true wind, sail no closer to the
   // wind than close hauled plus foot (rad): a boat that rounds up when slow gathers way first.
   double foot_rad = 0.0;
