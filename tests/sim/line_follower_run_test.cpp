@@ -174,10 +174,11 @@ TEST(LineFollowerRun, BeatsAndRunsOnThe4DofBoatOverSeeds) {
 }
 
 // From rest head to wind the 4-DOF boat gathers no way for its first tacks: each fails, and the
-// recovery (bear away, boom backed, rudder reversed astern, then gather way) brings it round.
-// The stretch in irons at the start is the drift astern before the bow falls off; after it, no
-// later stretch passes 15 s (the recovery's timeout is 14 s). Without the recovery the boat
-// never reaches b.
+// recovery (bear away, boom let out to leeward, rudder reversed astern, then gather way) brings
+// it round. The stretch in irons at the start is the drift astern before the bow falls off; after
+// it, no later stretch passes 15 s (the recovery's timeout is 14 s). Without the recovery, and
+// without footing off for speed when slow (which alone gets it going, in 436 s), the boat never
+// reaches b.
 TEST(LineFollowerRun, RecoversFromFailedTacksOnThe4DofBoat) {
   Case c{Boat::k4Dof, Leg::kBeat, 5.0};
   c.from_rest_head_to_wind = true;
@@ -185,7 +186,7 @@ TEST(LineFollowerRun, RecoversFromFailedTacksOnThe4DofBoat) {
   EXPECT_GT(t.reached_s, 0.0) << describe(c, t);
   EXPECT_LE(t.longest_later_s, 15.0) << describe(c, t);
   std::printf("  longest in irons after the start: %.1f s\n", t.longest_later_s);
-  c.controller_extra = "in_irons_timeout_s = 600.0\n";
+  c.controller_extra = "in_irons_timeout_s = 600.0\nfoot_deg = 0.0\n";
   EXPECT_LT(measured(c).reached_s, 0.0);
 }
 
