@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <iterator>
-#include <vector>
 
 #include <fmt/format.h>
 
@@ -40,15 +38,12 @@ int mission_command(const MissionOptions& o, const sim::Progress* progress) {
   const auto cases = study::mission_cases(s);
   std::filesystem::create_directories(o.out_dir);
   const io::FolderLock lock(o.out_dir);
-  // A preset fits one boat's model: the study gives it to that boat's runs only (a preset that
-  // fits neither goes to all, and their loading says why).
-  std::vector<const study::BoatChoice*> refuse;
+  // A preset fits one boat's model: the study gives it to that boat's runs only.
+  const auto per_boat = study::overrides_per_boat(o.overrides);
   for (const auto& b : study::kMissionBoats)
-    if (study::overrides_for_boat(b, o.overrides).size() != o.overrides.size()) refuse.push_back(&b);
-  if (refuse.size() < std::size(study::kMissionBoats))
-    for (const auto* b : refuse)
+    if (per_boat.at(b.name).size() != o.overrides.size())
       fmt::print(stderr, "leeway mission: the boat.preset given is not a {} preset: the {} runs keep their own ({})\n",
-                 b->model, b->name, b->preset);
+                 b.model, b.name, b.preset);
   const auto start = std::chrono::steady_clock::now();
   const auto runs = study::run_mission_study(cases, o.jobs, o.overrides, progress);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

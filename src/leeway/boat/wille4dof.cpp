@@ -173,8 +173,10 @@ Model::Model(Params params) : p_(std::move(params)) {
 }
 
 Vec2 relative_velocity(const State& s, const env::EnvSample& e) {
-  return Vec2{s.u, s.v} - core::earth_to_body(s.psi, s.phi, e.current_n);  // eq 5
+  return relative_velocity(s, core::earth_to_body(s.psi, s.phi, e.current_n));
 }
+
+Vec2 relative_velocity(const State& s, const Vec2& current_b) { return Vec2{s.u, s.v} - current_b; }  // eq 5
 
 namespace {
 
@@ -423,7 +425,7 @@ Observation observe(const Model& m, double t, const State& s, const Command& c,
   o.surge_mps = s.u;
   o.surge_accel_mps2 = k.d.u;
   o.sway_mps = s.v;
-  const Vec2 nu_r = Vec2{s.u, s.v} - core::earth_to_body(cos_psi, sin_psi, cos_phi, e.current_n);  // eq 5
+  const Vec2 nu_r = relative_velocity(s, core::earth_to_body(cos_psi, sin_psi, cos_phi, e.current_n));
   o.surge_water_mps = nu_r.x();
   o.sway_water_mps = nu_r.y();
   o.roll_rad = s.phi;

@@ -173,6 +173,8 @@ class Model {
 
 // Relative velocity (u_r, v_r) of eq 5.
 core::Vec2 relative_velocity(const State& s, const env::EnvSample& e);
+// The same with the current already in the body frame, J_2D^T V_c.
+core::Vec2 relative_velocity(const State& s, const core::Vec2& current_b);
 
 // Foil loads (eqs 25-36), each computable alone for the heading controller.
 FoilLoad sail_load(const Model& m, const State& s, double lambda_dot, const env::EnvSample& e);

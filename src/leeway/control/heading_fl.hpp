@@ -29,7 +29,7 @@ struct ModelView {
     return core::earth_to_body(cos_psi, sin_psi, cos_phi, v_n);
   }
   // eq 5, as boat::wille4dof::relative_velocity(state, env)
-  core::Vec2 relative_velocity() const { return core::Vec2{state.u, state.v} - to_body(env.current_n); }
+  core::Vec2 relative_velocity() const { return boat::wille4dof::relative_velocity(state, to_body(env.current_n)); }
 };
 ModelView model_view(const boat::Observation& obs);
 

@@ -234,11 +234,6 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
   double rudder = std::cos(err) >= 0.0 && !full ? p_.rudder_max_rad * std::sin(err)
                                                     : p_.rudder_max_rad * core::sign(std::sin(err));
   rudder = std::clamp(rudder + p_.yaw_damping_s * obs.yaw_rate_rps, -p_.rudder_max_rad, p_.rudder_max_rad);
-  // Out of irons, gathering way: the sail luffs closer than a beam reach (its yaw moment, which
-  // the rudder cannot yet match, gone) and draws from there out.
-  const double ease = m_.manoeuvre == Manoeuvre::kRecover
-                          ? std::clamp((kPi / 2 - std::abs(twa)) / (kPi / 2 - p_.in_irons_rad), 0.0, 1.0)
-                          : 0.0;
   // Going astern (blown back in irons) the water meets the rudder from aft and turns the boat
   // the other way.
   if (p_.astern_rudder_reversal && obs.surge_water_mps < 0.0) rudder = -rudder;
@@ -253,12 +248,17 @@ boat::Command LineFollower::steer(const boat::Observation& obs, double dt_s, con
     // nothing to turn with. Held to half the apparent wind's angle off the bow the sail draws
     // (the most drive for that angle) and the boat keeps or gathers way.
     if (in_irons || m_.manoeuvre == Manoeuvre::kTack) sheet = std::min(sheet, std::abs(awa) / 2.0);
-    sail = leeward * std::min(sheet, p_.sail_max_rad);  // the plant takes |sheet| and lets the wind choose the side
+    sail = leeward * sheet;  // the plant takes |sheet| and lets the wind choose the side
   } else {
     // A boom servo: the sheet's length as a boom angle on the boom's side, never wider than the
     // apparent wind (where a slack sheet would let the sail lie, so never backed), less the
     // angle of attack boom_attack when one is set.
     const double widest = std::max(std::abs(awa) - p_.boom_attack_rad, 0.0);
+    // Out of irons, gathering way: the sail luffs closer than a beam reach (its yaw moment, which
+    // the rudder cannot yet match, gone) and draws from there out.
+    const double ease = m_.manoeuvre == Manoeuvre::kRecover
+                            ? std::clamp((kPi / 2 - std::abs(twa)) / (kPi / 2 - p_.in_irons_rad), 0.0, 1.0)
+                            : 0.0;
     double boom = std::min(sheet, widest);
     boom += ease * std::max(std::abs(awa) - boom, 0.0);
     sail = m_.boom_side * std::min(boom, p_.sail_max_rad);

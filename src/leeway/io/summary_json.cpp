@@ -53,6 +53,10 @@ nlohmann::ordered_json metrics_json(const sim::RunMetrics& m) {
           {"mean_true_wind_angle_deg", mean(m.mean_true_wind_angle_deg)}};
 }
 
+namespace {
+nlohmann::ordered_json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+}  // namespace
+
 nlohmann::ordered_json mission_score_json(const mission::Score& s) {
   nlohmann::ordered_json j;
   j["task"] = mission::to_string(s.task);
@@ -73,8 +77,8 @@ nlohmann::ordered_json mission_score_json(const mission::Score& s) {
     case mission::Task::kStationKeeping:
       j["window_start_s"] = s.start_s;
       // Null when the boat never came within the radius (no window to average over).
-      j["mean_distance_m"] = std::isfinite(s.mean_distance_m) ? nlohmann::ordered_json(s.mean_distance_m) : nlohmann::ordered_json();
-      j["outside_share"] = std::isfinite(s.outside_share) ? nlohmann::ordered_json(s.outside_share) : nlohmann::ordered_json();
+      j["mean_distance_m"] = finite_or_null(s.mean_distance_m);
+      j["outside_share"] = finite_or_null(s.outside_share);
       break;
     case mission::Task::kAreaScanning:
       j["cells_share"] = s.cells_share;

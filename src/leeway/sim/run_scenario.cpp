@@ -46,12 +46,12 @@ ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* 
   const auto rows = static_cast<std::size_t>(std::lround(sc.run.duration_s / sc.run.record_dt_s)) + 2;
   Recorder recorder(sc.record_forces, keep_recording ? rows : 0);
   MetricsAccumulator metrics(sc.metrics_from_s);
-  if (keep_recording) sim->add_observer(recorder, sc.run.record_dt_s);
-  sim->add_observer(metrics, sc.run.record_dt_s);
-  if (also) sim->add_observer(*also, sc.run.record_dt_s);
-  std::vector<Observer*> recorders{&metrics};
+  // The observers at the record period; the referee shows them the instant that ends a task.
+  std::vector<Observer*> recorders;
   if (keep_recording) recorders.push_back(&recorder);
+  recorders.push_back(&metrics);
   if (also) recorders.push_back(also);
+  for (Observer* o : recorders) sim->add_observer(*o, sc.run.record_dt_s);
   RefereeObserver referee(sc.mission, std::move(recorders), metrics);
   const bool judged = sc.mission.task != mission::Task::kNone;
   if (judged) sim->add_observer(referee, sc.run.control_dt_s);

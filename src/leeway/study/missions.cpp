@@ -150,14 +150,18 @@ std::vector<std::string> overrides_for_boat(const BoatChoice& b, const std::vect
   return !loads(overrides) && loads(without) ? without : overrides;
 }
 
+std::map<std::string, std::vector<std::string>> overrides_per_boat(const std::vector<std::string>& overrides) {
+  std::map<std::string, std::vector<std::string>> per_boat;
+  for (const auto& b : kMissionBoats) per_boat[b.name] = overrides_for_boat(b, overrides);
+  if (std::none_of(per_boat.begin(), per_boat.end(), [&](const auto& e) { return e.second.size() == overrides.size(); }))
+    for (auto& e : per_boat) e.second = overrides;
+  return per_boat;
+}
+
 std::vector<MissionRun> run_mission_study(const std::vector<MissionCase>& cases, unsigned jobs,
                                           const std::vector<std::string>& overrides, const sim::Progress* progress) {
   std::vector<MissionRun> runs(cases.size());
-  std::map<std::string, std::vector<std::string>> per_boat;
-  for (const auto& b : kMissionBoats) per_boat[b.name] = overrides_for_boat(b, overrides);
-  // A preset that fits no boat goes to every run, whose loader then says what is wrong with it.
-  if (std::none_of(per_boat.begin(), per_boat.end(), [&](const auto& e) { return e.second.size() == overrides.size(); }))
-    for (auto& e : per_boat) e.second = overrides;
+  const auto per_boat = overrides_per_boat(overrides);
   parallel_for(
       cases.size(), jobs,
       [&](std::size_t i) {

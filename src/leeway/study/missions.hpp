@@ -5,6 +5,7 @@
 // The numbers docs/missions.md quotes come from here.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -67,9 +68,12 @@ std::vector<MissionCase> mission_cases(const MissionStudyOptions& options);
 // b's model cannot read (a 4-DOF preset given to the study is meant for the 4-DOF boat, not the
 // 3-DOF one), which that boat's runs leave out.
 std::vector<std::string> overrides_for_boat(const BoatChoice& b, const std::vector<std::string>& overrides);
+// overrides_for_boat for each kMissionBoats name; when no boat can take the whole set (a preset
+// that fits neither), every boat gets it all and its runs' loading says what is wrong.
+std::map<std::string, std::vector<std::string>> overrides_per_boat(const std::vector<std::string>& overrides);
 
 // Runs the cases (recording kept only for seed 1 at 5 m/s with no current, one per task and
-// boat, for figures), each with overrides_for_boat(its boat, overrides) after its own; a run that
+// boat, for figures), each with overrides_per_boat(overrides) of its boat after its own; a run that
 // cannot be loaded throws InputError naming its task, boat and seed. `progress` hears the runs
 // done; its stop flag ends with sim::Interrupted.
 std::vector<MissionRun> run_mission_study(const std::vector<MissionCase>& cases, unsigned jobs,
