@@ -109,10 +109,11 @@ thread_local std::array<HeldSinCos, kGroupSize> group_rudder, group_sheet;
 // For N boats at once: each statement runs over the boats, with selects rather than branches
 // after the sines, so the core overlaps the boats' dependency chains (sincos, sqrt, divisions);
 // boat j's arithmetic is the same whatever N, so the same bits.
+// The boats' states, commands and samples are read where they lie (arrays of N; copying them into
+// arrays at the call kept the single boat's values on the stack).
 template <std::size_t N>
-std::array<StateDot, N> derivs(const Params& P, const std::array<State, N>& s, const std::array<Command, N>& c,
-                               const std::array<env::EnvSample, N>& e, std::array<HeldSinCos, N>& rudder,
-                               std::array<HeldSinCos, N>& sheet) {
+void derivs(const Params& P, const State* s, const Command* c, const env::EnvSample* e, std::array<HeldSinCos, N>& rudder,
+            std::array<HeldSinCos, N>& sheet, StateDot* d) {
   // The caches' values in locals: the body below then reads no thread-local storage (a call
   // each in a shared library).
   std::array<double, N> ct, st, sin_sheet, cos_sheet, sin_dr, cos_dr;
@@ -126,7 +127,6 @@ std::array<StateDot, N> derivs(const Params& P, const std::array<State, N>& s, c
     sin_dr[j] = rudder[j].sin;
     cos_dr[j] = rudder[j].cos;
   }
-  std::array<StateDot, N> d;
   for (std::size_t j = 0; j < N; ++j) {
     const State& x = s[j];
     const double wx = e[j].wind_n.x(), wy = e[j].wind_n.y(), cx = e[j].current_n.x(), cy = e[j].current_n.y();
@@ -156,19 +156,22 @@ std::array<StateDot, N> derivs(const Params& P, const std::array<State, N>& s, c
     // eq 6, read with |v|: the angular friction damps the yaw whichever way the boat moves
     d[j].omega = (g_s * (P.p6 - P.p7 * cos_ds) - g_rv * P.p8 * cos_dr[j] - P.p3 * x.omega * std::abs(x.v)) / P.p10;
   }
-  return d;
 }
 
 }  // namespace
 
 StateDot deriv(const Model& m, const State& s, const Command& c, const env::EnvSample& e) {
-  return derivs<1>(m.params(), {s}, {c}, {e}, held_rudder, held_sheet)[0];
+  StateDot d;
+  derivs<1>(m.params(), &s, &c, &e, held_rudder, held_sheet, &d);
+  return d;
 }
 
 std::array<StateDot, kGroupSize> deriv_group(const Model& m, const std::array<State, kGroupSize>& s,
                                             const std::array<Command, kGroupSize>& c,
                                             const std::array<env::EnvSample, kGroupSize>& e) {
-  return derivs<kGroupSize>(m.params(), s, c, e, group_rudder, group_sheet);
+  std::array<StateDot, kGroupSize> d;
+  derivs<kGroupSize>(m.params(), s.data(), c.data(), e.data(), group_rudder, group_sheet, d.data());
+  return d;
 }
 
 StateDot deriv(const Model& m, const State& s, const Command& c, const env::Environment& env, double t) {
