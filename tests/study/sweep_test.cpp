@@ -64,6 +64,25 @@ TEST(Sweep, ABadValueFailsBeforeAnyRun) {
                core::InputError);
 }
 
+// The message names the option the bad value came from: a --vary value as --vary, a --set one
+// as --set, in the same sweep.
+TEST(Sweep, ABadValueIsNamedByTheOptionThatGaveIt) {
+  const auto message_of = [](const std::vector<std::string>& set, const char* axis) {
+    try {
+      study::run_sweep("course_control", set, {study::parse_axis(axis)});
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string varied = message_of({"run.duration_s=10"}, "run.dt_s=0.01,0.03");
+  EXPECT_EQ(varied.rfind("--vary run.dt_s=0.03: ", 0), 0u) << varied;
+  const std::string unknown = message_of({}, "boat.no_such_key=1,2");
+  EXPECT_EQ(unknown.rfind("--vary boat.no_such_key=1: unknown key", 0), 0u) << unknown;
+  const std::string set = message_of({"run.duration_s=10", "run.dt_s=0.03"}, "run.seed=1,2");
+  EXPECT_EQ(set.rfind("--set run.dt_s=0.03: ", 0), 0u) << set;
+}
+
 }  // namespace
 }  // namespace leeway
 

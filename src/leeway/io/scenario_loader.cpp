@@ -206,8 +206,9 @@ void require_override_text(const std::string& text, const std::string& source) {
   }
 }
 
-// Puts the value of "a.b.c=value" into root, creating tables on the way.
-void apply_override(toml::table& root, const std::string& text) {
+// Puts the value of "a.b.c=value" into root, creating tables on the way. `flag` is the option
+// that gave it ("--set", or "--vary" for a sweep's combination), for the messages.
+void apply_override(toml::table& root, const std::string& text, const char* flag) {
   // Every message about the override, and every key and table it creates, names its text
   // (shortened when long).
   std::string shown;  // control bytes shown as \xNN, so that the message stays one line
@@ -215,7 +216,7 @@ void apply_override(toml::table& root, const std::string& text) {
     shown += static_cast<unsigned char>(ch) < 0x20 || ch == 0x7F
                  ? fmt::format("\\x{:02X}", static_cast<unsigned char>(ch))
                  : std::string(1, ch);
-  const std::string source = "--set " + shown;
+  const std::string source = std::string(flag) + " " + shown;
   require_override_text(text, source);
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -454,9 +455,10 @@ std::string stem(const std::string& path) {
 namespace {
 
 sim::Scenario parse_with(std::string_view text, const std::string& source, const std::vector<std::string>& overrides,
-                         const std::vector<SectionReader>& sections) {
+                         const std::vector<SectionReader>& sections, const std::vector<std::string>& varied = {}) {
   toml::table root = parse_toml(text, source);
-  for (const auto& o : overrides) apply_override(root, o);
+  for (const auto& o : overrides) apply_override(root, o, "--set");
+  for (const auto& o : varied) apply_override(root, o, "--vary");
 
   TomlReader r(root, "");
   sim::Scenario sc;
@@ -465,6 +467,7 @@ sim::Scenario parse_with(std::string_view text, const std::string& source, const
   sc.name = stem(source);
   sc.text = std::string(text);
   sc.overrides = overrides;
+  sc.overrides.insert(sc.overrides.end(), varied.begin(), varied.end());
   {
     TomlReader run = r.table("run");
     sc.run = read_run(run);
@@ -504,6 +507,11 @@ sim::Scenario parse_with(std::string_view text, const std::string& source, const
 sim::Scenario parse_scenario(std::string_view text, const std::string& source,
                              const std::vector<std::string>& overrides) {
   return parse_with(text, source, overrides, {});
+}
+
+sim::Scenario parse_scenario(std::string_view text, const std::string& source,
+                             const std::vector<std::string>& overrides, const std::vector<std::string>& varied) {
+  return parse_with(text, source, overrides, {}, varied);
 }
 
 core::AnyParams load_boat_preset(const std::string& name, const std::string& model) {

@@ -20,6 +20,10 @@ sim::Scenario load_scenario(const std::string& path, const std::vector<std::stri
 // Parses scenario text; `source` names it in messages.
 sim::Scenario parse_scenario(std::string_view text, const std::string& source,
                              const std::vector<std::string>& overrides = {});
+// The same with `varied`, a sweep's combination (`leeway sweep --vary`), applied after
+// `overrides` and named "--vary key=value" in messages.
+sim::Scenario parse_scenario(std::string_view text, const std::string& source,
+                             const std::vector<std::string>& overrides, const std::vector<std::string>& varied);
 
 // Sections of a scenario outside the physics, read by the part of Leeway that uses them ([geo]
 // and [live] by `leeway live`). The loaders above accept these tables unread; given a reader

@@ -15,16 +15,23 @@ namespace leeway::io {
 
 const toml::table TomlReader::kEmpty{};
 
+namespace {
+// The source of a value given on the command line ("--set k=v", "--vary k=v"), not in a file.
+bool from_command_line(const std::string& source) {
+  return source.rfind("--set ", 0) == 0 || source.rfind("--vary ", 0) == 0;
+}
+}  // namespace
+
 std::string where(const toml::source_region& src) {
   const std::string path = src.path ? *src.path : std::string("<input>");
-  if (path.rfind("--set", 0) == 0) return path;
+  if (from_command_line(path)) return path;
   return fmt::format("{}:{}:{}", path, src.begin.line, src.begin.column);
 }
 
 std::string beside(const std::string& path, const toml::source_region& given_at) {
   namespace fs = std::filesystem;
   const std::string origin = given_at.path ? *given_at.path : std::string();
-  const bool in_a_file = !origin.empty() && origin.rfind("--set", 0) != 0 &&
+  const bool in_a_file = !origin.empty() && !from_command_line(origin) &&
                          origin.rfind("built-in:", 0) != 0 && !core::is_embedded(origin);
   if (!in_a_file || fs::path(path).is_absolute()) return path;
   return (fs::path(origin).parent_path() / path).string();

@@ -98,9 +98,7 @@ struct BaseScenario {
   std::vector<std::string> overrides;
 
   sim::Scenario load(const std::vector<std::string>& combination) const {
-    auto o = overrides;
-    o.insert(o.end(), combination.begin(), combination.end());
-    sim::Scenario sc = io::parse_scenario(text, source, o);
+    sim::Scenario sc = io::parse_scenario(text, source, overrides, combination);
     sc.name = name;
     return sc;
   }
