@@ -27,7 +27,7 @@ w4::Model heavy_boat(double m_kg) {
 TEST(StepLimit, PaperOnesBoatAllowsItsStepWithRoomToSpare) {
   const StepLimit l = w4::max_stable_step(testing::paper1_boat());
   EXPECT_NEAR(l.max_dt_s, kRk4StabilityBound * testing::paper1_boat().params().T_sigma, 1e-12) << l.mode;
-  EXPECT_NE(l.mode.find("rudder lag"), std::string::npos) << l.mode;
+  EXPECT_NE(l.mode.find("rudder lag at 5 1/s (set by boat.T_sigma = 0.2 s)"), std::string::npos) << l.mode;
   EXPECT_NO_THROW(check_step(l, 0.01));
 }
 
@@ -52,6 +52,8 @@ TEST(StepLimit, ATooLargeStepIsRefusedBeforeTheRunNotReportedAsACapsize) {
   EXPECT_TRUE(testing::Contains(msg, "run.dt_s = 0.01")) << msg;
   EXPECT_TRUE(testing::Contains(msg, "roll oscillation")) << msg;
   EXPECT_TRUE(testing::Contains(msg, "give run.dt_s <=")) << msg;
+  // and the parameter that made the mode fast, so that the override behind it can be found
+  EXPECT_TRUE(testing::Contains(msg, "boat.m = 1e+08 kg")) << msg;
 
   const auto fine = io::load_scenario("course_control", {"boat.m=1e8", "run.duration_s=5", "run.dt_s=0.001",
                                                          "run.control_dt_s=0.01"});

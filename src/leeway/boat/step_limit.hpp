@@ -14,7 +14,7 @@ inline constexpr double kRk4StabilityBound = 2.78;
 
 struct StepLimit {
   double max_dt_s;   // the largest stable step (s)
-  std::string mode;  // the fastest mode, for the message: "roll oscillation at 316 rad/s"
+  std::string mode;  // the fastest mode, for the message: "rudder lag at 5 1/s (set by boat.T_sigma = 0.2 s)"
 };
 
 // Throws InputError naming run.dt_s, its value, the bound and the mode when dt_s exceeds it.

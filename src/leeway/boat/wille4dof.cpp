@@ -501,21 +501,27 @@ std::span<const StateField> state_fields(const Model&) { return kStateFields; }
 StepLimit max_stable_step(const Model& m) {
   const Params& P = m.params();
   StepLimit fastest{std::numeric_limits<double>::infinity(), "none"};
-  const auto consider = [&](double rate, std::string mode) {
+  // Each mode names the parameters that set its rate, so that the value that made it fast (an
+  // override, a preset) can be found.
+  const auto consider = [&](double rate, const char* mode, const std::string& set_by) {
     if (rate > 0.0 && kRk4StabilityBound / rate < fastest.max_dt_s)
-      fastest = {kRk4StabilityBound / rate, fmt::format("{} at {:.3g} 1/s", mode, rate)};
+      fastest = {kRk4StabilityBound / rate, fmt::format("{} at {:.3g} 1/s (set by {})", mode, rate, set_by)};
   };
   // eq 20 linearised: K phi with K = rho g nabla GM_t acts on the roll row of M^-1.
   const double K = P.rho_w * P.g * m.displacement() * P.GM_t;
-  consider(std::sqrt(K * m.mass_inverse()(2, 2)), "roll oscillation");
+  consider(std::sqrt(K * m.mass_inverse()(2, 2)), "roll oscillation",
+           fmt::format("boat.m = {:g} kg and boat.GM_t = {:g} m against boat.I_xx = {:g} kg m^2, boat.K_pdot = {:g} kg m^2",
+                       P.m, P.GM_t, P.I_xx, P.K_pdot));
   // The linear damping at rest (eq 13, and eq 19's B_F0) through the mass matrix: the
   // eigenvalues of M^-1 D, real since both are symmetric and M positive definite.
   const core::Vec4 d{P.d_l11, P.d_l22, P.B_F0, P.d_l66};
   const Eigen::GeneralizedSelfAdjointEigenSolver<core::Mat4> damping(core::Mat4(d.asDiagonal()), m.mass(),
                                                                      Eigen::EigenvaluesOnly);
-  consider(damping.eigenvalues().cwiseAbs().maxCoeff(), "linear hull damping");
-  consider(1.0 / P.T_sigma, "rudder lag");
-  consider(1.0 / P.T_lambda, "sail lag");
+  consider(damping.eigenvalues().cwiseAbs().maxCoeff(), "linear hull damping",
+           fmt::format("boat.d_l11 = {:g}, boat.d_l22 = {:g}, boat.B_F0 = {:g}, boat.d_l66 = {:g} through the mass matrix",
+                       P.d_l11, P.d_l22, P.B_F0, P.d_l66));
+  consider(1.0 / P.T_sigma, "rudder lag", fmt::format("boat.T_sigma = {:g} s", P.T_sigma));
+  consider(1.0 / P.T_lambda, "sail lag", fmt::format("boat.T_lambda = {:g} s", P.T_lambda));
   return fastest;
 }
 
