@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <complex>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -316,6 +317,48 @@ TEST(GustField, HeightsInterpolateBetweenNodeSeries) {
   }
   // A single-height field is uniform in height.
   EXPECT_EQ(single[0](3.0, 2.0), single[0](3.0, 50.0));
+}
+
+// Each height's series is synthesised the first time a lookup needs it: a boat near one height
+// costs the two heights around it, the rest are never made, and the order in which heights are
+// first asked for does not change a bit of any of them. Both synthesis paths: the DFT (a 300 s
+// record) and the line-by-line sum (a 1 s record).
+TEST(GustField, HeightsAreSynthesisedWhenFirstAskedForAndTheOrderChangesNoBit) {
+  const std::vector<double> heights{1.0, 2.0, 3.0, 4.0, 5.0, 6.0};
+  for (const double duration : {300.0, 1.0}) {
+    const GustField upward = make_field(synthesis(duration, heights), 9);
+    const GustField downward = make_field(synthesis(duration, heights), 9);
+    EXPECT_EQ(upward.heights_filled(), 0u);
+    const double early = upward(0.7 * duration, 5.1);  // between 5 and 6 m
+    EXPECT_EQ(upward.heights_filled(), 2u);
+    std::vector<double> up, down;
+    for (double h = 1.0; h <= 6.0; h += 0.25) up.push_back(upward(0.3 * duration, h));
+    for (double h = 6.0; h >= 1.0; h -= 0.25) down.insert(down.begin(), downward(0.3 * duration, h));
+    EXPECT_EQ(upward.heights_filled(), heights.size());
+    EXPECT_EQ(up, down) << duration;  // bit for bit
+    EXPECT_EQ(early, downward(0.7 * duration, 5.1));
+  }
+}
+
+// Copies share the series made so far, and runs sampling one field from several threads at
+// once see the bits a single thread sees (each height is made once, under std::call_once).
+TEST(GustField, SampledFromSeveralThreadsAtOnceGivesTheSingleThreadedBits) {
+  const GustSynthesis s = synthesis(200.0, {1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0});
+  const GustField reference = make_field(s, 4);
+  const auto sample = [](const GustField& g, int offset) {
+    std::vector<double> v;
+    for (int i = 0; i < 4000; ++i) v.push_back(g(0.05 * i, 1.0 + 7.0 * ((i * 37 + offset) % 100) / 100.0));
+    return v;
+  };
+  const GustField shared = make_field(s, 4);
+  std::vector<std::vector<double>> seen(4);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k) threads.emplace_back([&, k] { seen[k] = sample(shared, k * 13); });
+  for (auto& th : threads) th.join();
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(seen[k], sample(reference, k * 13)) << k;
+  const GustField copy = shared;  // NOLINT(performance-unnecessary-copy-initialization): the copy is the point
+  EXPECT_EQ(copy.heights_filled(), shared.heights_filled());
+  EXPECT_EQ(sample(copy, 5), sample(reference, 5));
 }
 
 TEST(GustField, NoMeanWindNoGusts) {

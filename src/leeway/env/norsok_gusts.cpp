@@ -1,9 +1,11 @@
 #include "leeway/env/norsok_gusts.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <complex>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <utility>
 
@@ -145,6 +147,65 @@ double norsok_spectrum(double f_hz, double height_m, double U_m10) {
          std::pow(1.0 + std::pow(x, kNorsokN), 5.0 / (3.0 * kNorsokN));  // eq 37
 }
 
+// What a height's column is computed from, kept for the heights the boat has not asked for yet:
+// each column is filled the first time a lookup needs it (std::call_once: runs sharing a field
+// may sample it from several threads) and then only read. A column depends on its height's
+// amplitudes and the shared phases alone, so filling it late gives the bytes filling it first
+// would.
+struct GustField::Store {
+  GustSynthesis s;
+  std::size_t n_lines = 0, m = 0, n_times = 0;
+  double df = 0.0, grid_dt = 0.0;
+  bool direct_sum = false;                // summed line by line (short records) rather than by the DFT
+  std::vector<double> phase, cos_phase, sin_phase;
+  std::unique_ptr<std::once_flag[]> once;
+  std::unique_ptr<std::atomic<const double*>[]> ready;  // a height's filled column, or null
+  std::vector<std::unique_ptr<double[]>> columns;
+
+  double amplitude(std::size_t i, std::size_t j) const {
+    const double f = (static_cast<double>(i) + 0.5) * df;
+    return std::sqrt(2.0 * norsok_spectrum(f, s.heights_m[j], s.U_m10) * df);  // eq 39
+  }
+  void fill(std::size_t j);
+};
+
+void GustField::Store::fill(std::size_t j) {
+  auto column_owner = std::make_unique<double[]>(n_times);  // zeros
+  double* column = column_owner.get();
+  if (!(s.U_m10 <= 0.0)) {
+    if (direct_sum) {
+      for (std::size_t i = 0; i < n_lines; ++i) {
+        const double w = 2.0 * core::kPi * (static_cast<double>(i) + 0.5) * df;
+        const std::complex<double> step = std::polar(1.0, w * grid_dt);
+        const double a = amplitude(i, j);
+        std::complex<double> phasor;
+        for (std::size_t k = 0; k < n_times; ++k) {
+          if (k % kReanchorSteps == 0) phasor = std::polar(1.0, w * (static_cast<double>(k) * grid_dt) + phase[i]);
+          column[k] += a * phasor.real();
+          phasor *= step;
+        }
+      }
+    } else {
+      // Transformed inside the column when the run spans a whole period L (long runs: no memory
+      // beyond the table), else in a scratch buffer of L values.
+      std::vector<double> scratch(n_times >= 2 * m ? 0 : 2 * m);
+      double* work = scratch.empty() ? column : scratch.data();
+      for (std::size_t i = 0; i < n_lines; ++i) {
+        const double a = amplitude(i, j);
+        work[i] = a * cos_phase[i];
+        work[m + i] = a * sin_phase[i];
+      }
+      const HalfShiftedDft half_shifted_dft(m);
+      half_shifted_dft(work);
+      if (!scratch.empty()) std::copy(work, work + n_times, column);
+      // Beyond one period the series changes sign: U(t + 1/df) = -U(t).
+      for (std::size_t k = 2 * m; k < n_times; ++k) column[k] = -column[k - 2 * m];
+    }
+  }
+  columns[j] = std::move(column_owner);
+  ready[j].store(column, std::memory_order_release);
+}
+
 GustField::GustField(const GustSynthesis& s, core::Rng& rng) : synthesis_(s) {
   if (s.heights_m.empty() || s.n_frequencies < 1 || !(s.grid_dt_s > 0) || !(s.duration_s >= 0) ||
       !(s.f_max_hz > 0))
@@ -155,81 +216,64 @@ GustField::GustField(const GustSynthesis& s, core::Rng& rng) : synthesis_(s) {
       throw core::InputError("gust synthesis: heights must increase strictly");
   if (s.heights_m.size() > 1) heights_ = core::Grid(s.heights_m, "gust synthesis heights");
   const std::size_t nz = s.heights_m.size();
-  const std::size_t n_lines = static_cast<std::size_t>(s.n_frequencies);
-  const double df = s.f_max_hz / s.n_frequencies;
+  auto store = std::make_shared<Store>();
+  Store& st = *store;
+  st.s = s;
+  st.n_lines = static_cast<std::size_t>(s.n_frequencies);
+  st.df = s.f_max_hz / s.n_frequencies;
   // The lines f_i = (i + 1/2) df sampled every dt make the phases 2 pi (i + 1/2) k / L with
   // L = 1 / (df dt): eq 39 on the grid is then a half-shifted DFT of length L = 2 M, which the
-  // DCT-II and DST-II of length M give exactly (see fill_height). The default lines and grid
+  // DCT-II and DST-II of length M give exactly (see HalfShiftedDft). The default lines and grid
   // (0.4 Hz / n lines, 0.05 s) make L = 50 n, an integer; otherwise the grid is refined to the
   // next integer L (nodes still exact line sums; only where the interpolation sits moves).
   // M >= n keeps every line below the grid's Nyquist frequency.
-  const double half_l = 0.5 / (df * s.grid_dt_s);
-  std::size_t m = static_cast<std::size_t>(std::llround(half_l));
-  double grid_dt = s.grid_dt_s;
-  if (std::abs(static_cast<double>(m) - half_l) > 1e-9 * half_l || m < n_lines) {
-    m = std::max<std::size_t>(static_cast<std::size_t>(std::ceil(half_l)), n_lines);
-    grid_dt = 0.5 / (df * static_cast<double>(m));
+  const double half_l = 0.5 / (st.df * s.grid_dt_s);
+  st.m = static_cast<std::size_t>(std::llround(half_l));
+  st.grid_dt = s.grid_dt_s;
+  if (std::abs(static_cast<double>(st.m) - half_l) > 1e-9 * half_l || st.m < st.n_lines) {
+    st.m = std::max<std::size_t>(static_cast<std::size_t>(std::ceil(half_l)), st.n_lines);
+    st.grid_dt = 0.5 / (st.df * static_cast<double>(st.m));
   }
-  inv_grid_dt_ = 1.0 / grid_dt;
-  if (s.U_m10 <= 0.0) {  // no mean wind, no gusts
-    n_times_ = 2;
-    values_.assign(2 * nz, 0.0);
-    return;
-  }
-  n_times_ = static_cast<std::size_t>(std::ceil(s.duration_s / grid_dt)) + 2;
-  values_.assign(n_times_ * nz, 0.0);
-
-  // One uniform phase per line, drawn in line order and shared by all heights.
-  std::vector<double> phase(n_lines);
-  for (auto& p : phase) p = 2.0 * core::kPi * core::uniform01(rng);
-  const auto amplitude = [&](std::size_t i, std::size_t j) {
-    const double f = (static_cast<double>(i) + 0.5) * df;
-    return std::sqrt(2.0 * norsok_spectrum(f, s.heights_m[j], s.U_m10) * df);  // eq 39
-  };
-  // A short record of few lines is cheaper summed line by line than through a transform of a
-  // whole period (about 240 M instructions against 10 per line and sample, measured with
-  // callgrind): a run of a few seconds, or the ensemble tests' thousands of 1 s records.
-  if (n_lines * n_times_ < kDirectSumLimit * m) {
-    for (std::size_t i = 0; i < n_lines; ++i) {
-      const double w = 2.0 * core::kPi * (static_cast<double>(i) + 0.5) * df;
-      const std::complex<double> step = std::polar(1.0, w * grid_dt);
-      for (std::size_t j = 0; j < nz; ++j) {
-        const double a = amplitude(i, j);
-        double* column = &values_[j * n_times_];
-        std::complex<double> phasor;
-        for (std::size_t k = 0; k < n_times_; ++k) {
-          if (k % kReanchorSteps == 0) phasor = std::polar(1.0, w * (static_cast<double>(k) * grid_dt) + phase[i]);
-          column[k] += a * phasor.real();
-          phasor *= step;
-        }
+  inv_grid_dt_ = 1.0 / st.grid_dt;
+  // No mean wind, no gusts: two zeros a height.
+  n_times_ = s.U_m10 <= 0.0 ? 2 : static_cast<std::size_t>(std::ceil(s.duration_s / st.grid_dt)) + 2;
+  st.n_times = n_times_;
+  if (!(s.U_m10 <= 0.0)) {
+    // One uniform phase per line, drawn in line order and shared by all heights.
+    st.phase.resize(st.n_lines);
+    for (auto& p : st.phase) p = 2.0 * core::kPi * core::uniform01(rng);
+    // A short record of few lines is cheaper summed line by line than through a transform of a
+    // whole period (about 240 M instructions against 10 per line and sample, measured with
+    // callgrind): a run of a few seconds, or the ensemble tests' thousands of 1 s records.
+    st.direct_sum = st.n_lines * n_times_ < kDirectSumLimit * st.m;
+    if (!st.direct_sum) {
+      st.cos_phase.resize(st.n_lines);
+      st.sin_phase.resize(st.n_lines);
+      for (std::size_t i = 0; i < st.n_lines; ++i) {
+        st.cos_phase[i] = std::cos(st.phase[i]);
+        st.sin_phase[i] = std::sin(st.phase[i]);
       }
     }
-    return;
   }
-  std::vector<double> cos_phase(n_lines), sin_phase(n_lines);
-  for (std::size_t i = 0; i < n_lines; ++i) {
-    cos_phase[i] = std::cos(phase[i]);
-    sin_phase[i] = std::sin(phase[i]);
-  }
-  // Heights one after the other, each transformed inside its own stretch of the table when the
-  // run spans a whole period L (long runs: no memory beyond the table), else in a scratch
-  // buffer of L values.
-  std::vector<double> scratch(n_times_ >= 2 * m ? 0 : 2 * m);
-  const HalfShiftedDft half_shifted_dft(m);
-  for (std::size_t j = 0; j < nz; ++j) {
-    double* column = &values_[j * n_times_];
-    double* work = scratch.empty() ? column : scratch.data();
-    for (std::size_t i = 0; i < 2 * m; ++i) work[i] = 0.0;
-    for (std::size_t i = 0; i < n_lines; ++i) {
-      const double a = amplitude(i, j);
-      work[i] = a * cos_phase[i];
-      work[m + i] = a * sin_phase[i];
-    }
-    half_shifted_dft(work);
-    if (!scratch.empty()) std::copy(work, work + n_times_, column);
-    // Beyond one period the series changes sign: U(t + 1/df) = -U(t).
-    for (std::size_t k = 2 * m; k < n_times_; ++k) column[k] = -column[k - 2 * m];
-  }
+  st.once = std::make_unique<std::once_flag[]>(nz);
+  st.ready = std::make_unique<std::atomic<const double*>[]>(nz);
+  for (std::size_t j = 0; j < nz; ++j) st.ready[j].store(nullptr, std::memory_order_relaxed);
+  st.columns.resize(nz);
+  store_ = std::move(store);
+}
+
+const double* GustField::column(std::size_t j) const {
+  if (const double* c = store_->ready[j].load(std::memory_order_acquire)) return c;
+  Store& st = *store_;
+  std::call_once(st.once[j], [&] { st.fill(j); });
+  return st.ready[j].load(std::memory_order_acquire);
+}
+
+std::size_t GustField::heights_filled() const {
+  std::size_t n = 0;
+  for (std::size_t j = 0; store_ && j < synthesis_.heights_m.size(); ++j)
+    n += store_->ready[j].load(std::memory_order_acquire) != nullptr;
+  return n;
 }
 
 double GustField::operator()(double t_s, double height_m) const {
@@ -237,10 +281,13 @@ double GustField::operator()(double t_s, double height_m) const {
   const double kt = !(t_s > 0.0) ? 0.0 : std::min(t_s * inv_grid_dt_, static_cast<double>(n_times_ - 1));
   const std::size_t k = std::min(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(kt)), n_times_ - 2);
   const double wt = kt - static_cast<double>(k);
-  if (synthesis_.heights_m.size() == 1) return values_[k] + wt * (values_[k + 1] - values_[k]);
+  if (synthesis_.heights_m.size() == 1) {
+    const double* c = column(0);
+    return c[k] + wt * (c[k + 1] - c[k]);
+  }
   const auto [j, wz] = heights_.locate(height_m);
-  const double* c0 = &values_[j * n_times_ + k];  // height j at time k; c0 + 1 is time k + 1
-  const double* c1 = c0 + n_times_;               // height j + 1
+  const double* c0 = column(j) + k;      // height j at time k; c0 + 1 is time k + 1
+  const double* c1 = column(j + 1) + k;  // height j + 1
   const double a = c0[0] + wz * (c1[0] - c0[0]);
   const double b = c0[1] + wz * (c1[1] - c0[1]);
   return a + wt * (b - a);

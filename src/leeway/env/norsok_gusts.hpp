@@ -1,10 +1,11 @@
 #pragma once
 // Wind gusts from the NORSOK N-003 spectrum (paper 1, eqs 37-39), synthesised once per run on a
-// time grid at a few heights and then looked up, so integration stages cost two interpolations
+// time grid at each height the boat reaches and then looked up, so integration stages cost two interpolations
 // instead of a sum over hundreds of cosines. The evenly spaced lines make the synthesis a DFT:
 // it costs O(L log L) per height for a period of L grid steps (FFTW), not lines x steps.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "leeway/core/interp.hpp"
@@ -40,14 +41,23 @@ class GustField {
   // The variance the synthesis carries at height h: sum of S(f_i, h) df (m^2/s^2).
   double line_variance(double height_m) const;
 
-  bool empty() const { return values_.empty(); }
+  bool empty() const { return store_ == nullptr; }
+
+  // How many heights' series have been synthesised: each is made the first time a lookup needs
+  // it, so a boat that stays near upright costs two heights, not all of them.
+  std::size_t heights_filled() const;
 
  private:
+  struct Store;
+  const double* column(std::size_t j) const;  // height j's series, synthesised on first use
+
   GustSynthesis synthesis_;
   core::Grid heights_;  // synthesis_.heights_m, for constant-time lookup (when more than one)
   double inv_grid_dt_ = 0.0;  // 1 / grid_dt_s: the lookup multiplies
   std::size_t n_times_ = 0;
-  std::vector<double> values_;  // values_[j * n_times_ + k]: height j, time k
+  // The phases and the columns made so far, shared by copies of the field (a column, once made,
+  // is only read).
+  std::shared_ptr<Store> store_;
 };
 
 }  // namespace leeway::env
