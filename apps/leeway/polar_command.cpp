@@ -33,6 +33,7 @@ int polar_command(const PolarOptions& o, const sim::Progress* progress) {
   s.tws_kn = o.tws_kn;
   s.twa_deg = o.twa_deg;
   s.jobs = o.jobs;
+  study::check_polar_request(sc, s);  // before the folder is made: a refused request leaves nothing
   std::filesystem::create_directories(o.out_dir);
   const io::FolderLock lock(o.out_dir);
   const auto start = std::chrono::steady_clock::now();
@@ -46,8 +47,17 @@ int polar_command(const PolarOptions& o, const sim::Progress* progress) {
   for (std::size_t k = 0; k < p.tws_kn.size(); ++k) {
     const auto b = study::best_vmg(p, k);
     double fastest = 0, at = 0;
+    bool any = false;
     for (std::size_t i = 0; i < p.twa_deg.size(); ++i)
-      if (p.at(i, k).ok && p.at(i, k).speed_mps > fastest) fastest = p.at(i, k).speed_mps, at = p.twa_deg[i];
+      if (p.at(i, k).ok && (!any || p.at(i, k).speed_mps > fastest)) {
+        any = true;
+        fastest = p.at(i, k).speed_mps;
+        at = p.twa_deg[i];
+      }
+    if (!any) {
+      fmt::print("  {:>4g} kn: no steady point\n", p.tws_kn[k]);
+      continue;
+    }
     fmt::print("  {:>4g} kn: fastest {:.2f} kn at {:g} deg; best VMG upwind at {}, downwind at {}\n", p.tws_kn[k],
                fastest * 3600 / 1852, at, b.upwind >= 0 ? fmt::format("{:g} deg", p.twa_deg[b.upwind]) : "-",
                b.downwind >= 0 ? fmt::format("{:g} deg", p.twa_deg[b.downwind]) : "-");

@@ -1,6 +1,9 @@
 #include "leeway/study/polar.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -97,6 +100,66 @@ TEST(Polar, CloseHauledSpeedRisesAsTheBoatBearsAway) {
   for (std::size_t i = 0; i < 3; ++i) ASSERT_TRUE(p.at(i, 0).ok) << p.at(i, 0).twa_deg << ": " << p.at(i, 0).note;
   EXPECT_GT(p.at(1, 0).speed_mps, p.at(0, 0).speed_mps + 0.1);
   EXPECT_GT(p.at(2, 0).speed_mps, p.at(1, 0).speed_mps + 0.1);
+}
+
+}  // namespace
+}  // namespace leeway
+
+namespace leeway {
+namespace {
+
+// NaN fails every comparison, so a range check written the usual way let --tws nan through and
+// wrote "nan" into polar.csv; out-of-range and empty requests are refused before any point.
+TEST(PolarRequest, NaNAndOutOfRangeValuesAreRefusedNamingTheOption) {
+  const auto sc = io::load_scenario("fresh_breeze_dsyhs");
+  const auto message = [&](std::vector<double> tws, std::vector<double> twa) {
+    try {
+      study::check_polar_request(sc, settings(std::move(tws), std::move(twa), 1));
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message({std::nan("")}, {90}), "polar: --tws = nan is outside the allowed range [0.5, 60] kn");
+  EXPECT_EQ(message({8}, {std::nan("")}), "polar: --twa = nan is outside the allowed range [0, 180] deg");
+  EXPECT_EQ(message({8}, {181}), "polar: --twa = 181 is outside the allowed range [0, 180] deg");
+  EXPECT_EQ(message({0.4}, {90}), "polar: --tws = 0.4 is outside the allowed range [0.5, 60] kn");
+  EXPECT_NE(message({}, {90}).find("at least one true wind speed"), std::string::npos);
+  EXPECT_EQ(message({8}, {90}), "accepted");
+  EXPECT_THROW(study::compute_polar(sc, settings({std::nan("")}, {90}, 1)), core::InputError);
+}
+
+// A wind speed with no point to draw: gnuplot's `index` skips blocks without data, so the
+// figure must not number the curves by wind speed. The curve drawn is 12 kn's, titled so.
+TEST(PolarFigure, AWindSpeedWithoutPointsDoesNotShiftTheOtherCurvesLabels) {
+  study::Polar p;
+  p.scenario = "test";
+  p.tws_kn = {1, 12};
+  p.twa_deg = {90, 120};
+  p.points.resize(4);
+  for (std::size_t i = 0; i < 2; ++i) {
+    p.points[i * 2 + 1].ok = true;  // 12 kn only
+    p.points[i * 2 + 1].speed_mps = 3.0;
+  }
+  const std::string dir = ::testing::TempDir() + "/leeway_polar_figure";
+  study::write_polar(dir, p, settings({1, 12}, {90, 120}, 1));
+  std::ifstream in(dir + "/figures/polar.gp");
+  const std::string gp((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(gp.find("index 0 using 1:2 with linespoints pt 7 ps 0.5 lw 2 title '12 kn'"), std::string::npos) << gp;
+  EXPECT_EQ(gp.find("index 1"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("keyentry with lines lc rgb 'gray' title '1 kn: no steady point'"), std::string::npos) << gp;
+}
+
+// Past its hull speed in 40 kn the boat leaves the resistance table with the fastest trims; the
+// trim held back inside the table is not its speed, and lying across the wind at 80-110 deg
+// of leeway is drifting: neither is a point a routing program may plan with.
+TEST(Polar, PointsBeyondTheResistanceTableOrDriftingAreNotSailed) {
+  const auto p = study::compute_polar(io::load_scenario("fresh_breeze_dsyhs"), settings({40}, {45, 120}, 0));
+  EXPECT_FALSE(p.at(0, 0).ok);
+  EXPECT_NE(p.at(0, 0).note.find("drifting, not sailing"), std::string::npos) << p.at(0, 0).note;
+  EXPECT_FALSE(p.at(1, 0).ok);
+  EXPECT_NE(p.at(1, 0).note.find("past the residuary-resistance table"), std::string::npos) << p.at(1, 0).note;
+  EXPECT_EQ(study::polar_csv(p), "twa/tws\t40\n45\t0.00\n120\t0.00\n");
 }
 
 }  // namespace

@@ -78,6 +78,7 @@ class PointSailor {
         simulated_ += dt_ * steps_per_control_;
         if (std::string why = w4::check(m_, x_); !why.empty() || !std::isfinite(x_.u + x_.v + x_.phi + x_.psi)) {
           failure = why.empty() ? "the state is not finite" : why;
+          if (const auto* rr = m_.residuary(); rr && std::isfinite(x_.u) && !rr->in_range(x_.u)) left_table_ = true;
           reset();
           return false;
         }
@@ -107,6 +108,8 @@ class PointSailor {
   }
 
   double simulated_s() const { return simulated_; }
+  // Whether a trim drove the boat past the residuary-resistance table's last Froude number.
+  bool left_table() const { return left_table_; }
 
   // The sailing state, to come back to: the search tries each refinement from the fastest state
   // found so far, so that it stays on that branch (a boat sheeted in from low speed can settle
@@ -137,6 +140,7 @@ class PointSailor {
   w4::State x_{};
   boat::Command cmd_{};
   double t_ = 0.0, simulated_ = 0.0;
+  bool left_table_ = false;
 };
 
 }  // namespace
@@ -231,10 +235,25 @@ PolarPoint polar_point(const sim::Scenario& sc, double tws_kn, double twa_deg, c
   // turns it to port, away from the wind, which is what weather helm asks for.
   pt.ok = best_settled;
   if (!best_settled) pt.note = fmt::format("speed not settled within {:g} s", s.max_evaluation_s);
+  // Moving more sideways than ahead (leeway beyond 45 deg: the keel stalled, the boat pushed
+  // bodily to leeward) is drifting, not a point of sail a routing program should plan with.
+  const double leeway_deg = -core::rad2deg(std::atan2(best.v, best.u));
+  if (pt.ok && !(std::abs(leeway_deg) <= 45.0)) {
+    pt.ok = false;
+    pt.note = fmt::format("drifting, not sailing: leeway {:.0f} deg at {:.2f} kn", leeway_deg, best.u / kMpsPerKnot);
+  }
+  // Some trim went faster than the resistance table reaches: the fastest trim left inside it is
+  // a trim held back to stay there, not the boat's speed, which the table cannot give.
+  if (boat.left_table()) {
+    pt.ok = false;
+    pt.note = fmt::format("a trim took the boat past the residuary-resistance table (Fn > {:g}): its speed there "
+                          "is unknown (the fastest trim inside the table made {:.2f} kn)",
+                          m.residuary()->max_froude(), best.u / kMpsPerKnot);
+  }
   pt.speed_mps = best.u;
   pt.vmg_mps = best.ground_x * std::cos(twa) + best.ground_y * std::sin(twa);
   pt.heel_deg = -core::rad2deg(best.phi);
-  pt.leeway_deg = -core::rad2deg(std::atan2(best.v, best.u));
+  pt.leeway_deg = leeway_deg;
   pt.rudder_deg = core::rad2deg(best.sigma);
   pt.boom_deg = best_deg;
   pt.aws_mps = best.aws;
@@ -243,7 +262,22 @@ PolarPoint polar_point(const sim::Scenario& sc, double tws_kn, double twa_deg, c
   return pt;
 }
 
+void check_polar_request(const sim::Scenario& sc, const PolarSettings& settings) {
+  // Written with ! so that NaN, which fails every comparison, is refused too.
+  const auto check = [](const std::vector<double>& axis, const char* name, double lo, double hi, const char* unit) {
+    for (const double v : axis)
+      if (!(v >= lo && v <= hi))
+        throw core::InputError(
+            fmt::format("polar: {} = {:g} is outside the allowed range [{:g}, {:g}] {}", name, v, lo, hi, unit));
+  };
+  if (settings.tws_kn.empty()) throw core::InputError("polar: needs at least one true wind speed (--tws)");
+  check(settings.tws_kn, "--tws", 0.5, 60.0, "kn");
+  check(settings.twa_deg, "--twa", 0.0, 180.0, "deg");
+  if (!sc.boat.holds<w4::Params>()) (void)polar_point(sc, 1, 90, settings);  // throws the message
+}
+
 Polar compute_polar(const sim::Scenario& sc, const PolarSettings& settings, const sim::Progress* progress) {
+  check_polar_request(sc, settings);
   Polar p;
   p.scenario = sc.source;
   p.boat_preset = sc.boat_preset;
@@ -257,7 +291,6 @@ Polar compute_polar(const sim::Scenario& sc, const PolarSettings& settings, cons
     std::sort(axis->begin(), axis->end());
     axis->erase(std::unique(axis->begin(), axis->end()), axis->end());
   }
-  if (!sc.boat.holds<w4::Params>()) (void)polar_point(sc, 1, 90, settings);  // throws the message
   const std::size_t n = p.tws_kn.size() * p.twa_deg.size();
   p.points.resize(n);
   unsigned jobs = settings.jobs ? settings.jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -366,16 +399,23 @@ void write_polar(const std::string& out_dir, const Polar& p, const PolarSettings
   std::string data = "# twa_deg,speed_kn (one block per tws)\n";
   std::string marks = "# twa_deg,speed_kn,tws_kn\n";
   double top = 1.0;
+  // A wind speed with no point to draw gets no data block: gnuplot's `index` counts only blocks
+  // with data, so an empty one would shift every later curve onto the wrong wind speed.
+  std::vector<int> block_of(p.tws_kn.size(), -1);
+  int blocks = 0;
   for (std::size_t k = 0; k < p.tws_kn.size(); ++k) {
-    data += fmt::format("# tws {:g} kn\n", p.tws_kn[k]);
+    std::string rows;
     for (std::size_t i = 0; i < p.twa_deg.size(); ++i) {
       const PolarPoint& pt = p.at(i, k);
       const double kn = pt.speed_mps / kMpsPerKnot;
       if (!pt.ok || kn < 0.05) continue;  // the no-go zone: no curve there
       top = std::max(top, kn);
-      data += fmt::format("{:g},{:.4f}\n", p.twa_deg[i], kn);
+      rows += fmt::format("{:g},{:.4f}\n", p.twa_deg[i], kn);
     }
-    data += "\n\n";
+    if (!rows.empty()) {
+      block_of[k] = blocks++;
+      data += fmt::format("# tws {:g} kn\n", p.tws_kn[k]) + rows + "\n\n";
+    }
     const VmgBest b = best_vmg(p, k);
     for (int i : {b.upwind, b.downwind})
       if (i >= 0) marks += fmt::format("{:g},{:.4f},{:g}\n", p.twa_deg[i], p.at(i, k).speed_mps / kMpsPerKnot, p.tws_kn[k]);
@@ -395,8 +435,10 @@ void write_polar(const std::string& out_dir, const Polar& p, const PolarSettings
       p.boat_preset.empty() ? p.scenario : p.boat_preset, rmax, rmax * 1.05, rmax * 1.05, rmax * 1.05);
   gp += "plot ";
   for (std::size_t k = 0; k < p.tws_kn.size(); ++k)
-    gp += fmt::format("{} index {} using 1:2 with linespoints pt 7 ps 0.5 lw 2 title '{:g} kn', ",
-                      report::gp_quote(dat), k, p.tws_kn[k]);
+    gp += block_of[k] >= 0 ? fmt::format("{} index {} using 1:2 with linespoints pt 7 ps 0.5 lw 2 title '{:g} kn', ",
+                                         report::gp_quote(dat), block_of[k], p.tws_kn[k])
+                           : fmt::format("keyentry with lines lc rgb 'gray' title '{:g} kn: no steady point', ",
+                                         p.tws_kn[k]);
   gp += fmt::format("{} using 1:2 with points pt 6 ps 2.5 lw 2 lc rgb 'black' title 'best VMG (up- and downwind)'\n",
                     report::gp_quote(vmg));
   report::run_gnuplot(out_dir + "/figures/polar.gp", gp);

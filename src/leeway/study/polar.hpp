@@ -62,6 +62,11 @@ struct Polar {
 // One point alone (what the pool runs). Throws InputError if the scenario's boat is not wille4dof.
 PolarPoint polar_point(const sim::Scenario& sc, double tws_kn, double twa_deg, const PolarSettings& s);
 
+// Throws core::InputError naming the value and its range for a wind speed outside [0.5, 60] kn
+// or an angle outside [0, 180] deg (NaN included), and for a boat the polar cannot sail (the
+// 3-DOF boat). compute_polar calls it first; a caller that writes files can call it before.
+void check_polar_request(const sim::Scenario& sc, const PolarSettings& s);
+
 // Every point on `s.jobs` threads; the result does not depend on the number of threads.
 // `progress` hears points done; its stop flag ends the work with sim::Interrupted thrown.
 Polar compute_polar(const sim::Scenario& sc, const PolarSettings& s, const sim::Progress* progress = nullptr);
