@@ -31,9 +31,9 @@ Reward per step (dt_env = 0.2 s by default):
   station:  -distance / 15 m, scored as the missions' WRSC station keeping (docs/missions.md):
             its sum over the 300 s window from the first approach within 15 m is -(steps in the
             window) x (the WRSC mean distance) / 15 m. info["wrsc"] holds that score so far:
-            window_start_s (NaN before the approach), mean_distance_m, outside_share (the
-            window's share farther than 15 m), window_done, completed (the window run, not
-            outside more than half of it).
+            window_start_s (None before the approach; NaN in the vector env's arrays),
+            mean_distance_m, outside_share (the window's share farther than 15 m), window_done,
+            completed (the window run, not outside more than half of it).
   waypoint: the metres gained toward the point; +100 and terminated within 5 m.
 A run that goes bad (capsize, divergence) terminates with reward -100. Episodes end truncated at
 the task's duration (course 60 s, station 360 s: the approach and the 300 s window, waypoint
@@ -61,11 +61,38 @@ except ImportError:
     _gymnasium = None
 
     class _EnvBase:
-        """Stands in for gymnasium.Env: the same attributes an agent looks for."""
+        """Stands in for gymnasium.Env: the same attributes an agent looks for, and its seeding:
+        reset(seed=s) makes np_random from s (numpy's default_rng, as gymnasium.utils.seeding),
+        reset() keeps the generator; np_random is made from entropy when first needed."""
 
         metadata = {}
         render_mode = None
         spec = None
+        _np_random = None
+        _np_random_seed = None
+
+        def reset(self, seed=None, options=None):
+            if seed is not None:
+                if not isinstance(seed, (int, np.integer)) or seed < 0:
+                    raise ValueError(f"seed = {seed!r}: give an integer >= 0")
+                self._np_random, self._np_random_seed = np.random.default_rng(int(seed)), int(seed)
+
+        @property
+        def np_random(self):
+            if self._np_random is None:
+                seq = np.random.SeedSequence()
+                self._np_random, self._np_random_seed = np.random.default_rng(seq), seq.entropy
+            return self._np_random
+
+        @np_random.setter
+        def np_random(self, value):
+            self._np_random, self._np_random_seed = value, -1
+
+        @property
+        def np_random_seed(self):
+            if self._np_random is None:
+                _ = self.np_random
+            return self._np_random_seed
 
         def close(self):
             pass
@@ -286,6 +313,8 @@ class LeewayEnv(_EnvBase):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 5}
 
     def __init__(self, task="station", boat="3dof", dt_env=0.2, duration_s=None, render_mode="rgb_array"):
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode = {render_mode!r}: give one of {self.metadata['render_modes']} or None")
         self._task = _Task(task, boat, dt_env, duration_s)
         self.render_mode = render_mode
         self.sim = _leeway.Simulator(self._task.scenario, self._task.overrides)
@@ -293,22 +322,17 @@ class LeewayEnv(_EnvBase):
         self._fields = self.sim.state_fields
         self.action_space = make_box(-1.0, 1.0, shape=(2,), dtype=np.float32)
         self.observation_space = make_box(-1.0, 1.0, shape=(OBS_SIZE,), dtype=np.float32)
-        self._rng = np.random.default_rng()
         self._p = None
         self._o = None
         self._track = []
         self._renderer = _Renderer()
         self._done = True
 
-    @property
-    def np_random(self):
-        return self._rng
-
     def reset(self, seed=None, options=None):
+        super().reset(seed=seed)  # np_random from the seed, Gymnasium's way (its checker asks for it)
         if seed is not None:
-            self._rng = np.random.default_rng(seed)
             self.action_space.seed(int(seed))
-        p = self._task.sample(self._rng, 1)
+        p = self._task.sample(self.np_random, 1)
         self.sim.reset(seed=int(p["seed"][0]), state=self._task.start_state(self._base_state, self._fields, p, 0))
         self._o = self.sim.observation_array[None, :]
         self._task.place_targets(p, self._o)
@@ -327,7 +351,10 @@ class LeewayEnv(_EnvBase):
             info["distance_m"] = float(self._task.distance(self._o, self._p)[0][0])
         if self._task.task == "station":
             score = self._task.station_score(self._p, self._o[:, _F["t_s"]])
-            info["wrsc"] = {k: (bool(v[0]) if v.dtype == bool else float(v[0])) for k, v in score.items()}
+            # None where the score is not defined yet (before the approach): NaN would make two
+            # identical episodes' infos compare unequal (NaN != NaN), as Gymnasium's checker finds.
+            info["wrsc"] = {k: (bool(v[0]) if v.dtype == bool else None if np.isnan(v[0]) else float(v[0]))
+                            for k, v in score.items()}
         return info
 
     def step(self, action):
@@ -355,6 +382,8 @@ class LeewayEnv(_EnvBase):
         return self._task.observe(self._o, self._p)[0], reward, terminated, truncated, info
 
     def render(self):
+        if self.render_mode is None:  # Gymnasium's convention: no render mode, no frame
+            return None
         tr = np.asarray(self._track if self._track else [(0.0, 0.0)])
         target = self._p["target"][0] if self._p is not None else np.zeros(2)
         title = f"Leeway {self._task.task}, {self._task.boat} boat, t = {self.sim.time:.1f} s"

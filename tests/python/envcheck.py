@@ -28,6 +28,51 @@ def _check_obs(env, obs, where):
     assert space.contains(obs), f"{where}: obs outside the observation space: {obs}"
 
 
+def equivalent(a, b):
+    """Gymnasium's data_equivalence, exact: the same types and values, NaN unequal to itself (so
+    an info holding NaN never compares equal to itself, which Gymnasium's checker rejects)."""
+    if type(a) is not type(b):
+        return False
+    if isinstance(a, dict):
+        return a.keys() == b.keys() and all(equivalent(a[k], b[k]) for k in a)
+    if isinstance(a, (tuple, list)):
+        return len(a) == len(b) and all(equivalent(x, y) for x, y in zip(a, b))
+    if isinstance(a, np.ndarray):
+        return a.shape == b.shape and a.dtype == b.dtype and bool(np.all(a == b))
+    return a == b
+
+
+def _check_seeding(env):
+    """Gymnasium's seeding contract, as its env_checker tests it: reset(seed=s) makes the
+    environment's np_random from s (the same state for the same seed, another for another),
+    np_random_seed is s, and np_random can be set."""
+    u = env.unwrapped
+    env.reset(seed=123)
+    assert u._np_random is not None, "reset(seed=...) did not make np_random (call super().reset(seed=seed))"
+    assert u.np_random_seed == 123, f"np_random_seed is {u.np_random_seed}, not the seed given"
+    state_1 = u._np_random.bit_generator.state
+    env.reset()
+    env.reset(seed=123)
+    assert u._np_random.bit_generator.state == state_1, "the same seed gave another np_random"
+    env.reset(seed=456)
+    assert u._np_random.bit_generator.state != state_1, "another seed gave the same np_random"
+    rng = np.random.default_rng(1)
+    u.np_random = rng
+    assert u.np_random is rng, "np_random cannot be set"
+
+
+def _check_step_determinism(env):
+    """The same seed and action give the same step, info included (Gymnasium's check)."""
+    env.action_space.seed(0)
+    action = env.action_space.sample()
+    env.reset(seed=0)
+    first = env.step(action)
+    env.reset(seed=0)
+    second = env.step(action)
+    for name, a, b in zip(("obs", "reward", "terminated", "truncated", "info"), first, second):
+        assert equivalent(a, b), f"step() with the same seed and action: {name} differs ({a!r} against {b!r})"
+
+
 def rollout(env, seed, steps, action_seed):
     rng = np.random.default_rng(action_seed)
     obs, _ = env.reset(seed=seed)
@@ -61,6 +106,9 @@ def check_env(env, steps=30):
     assert isinstance(reward, (float, np.floating)) and np.isfinite(reward), f"step(): reward {reward!r}"
     assert isinstance(terminated, (bool, np.bool_)) and isinstance(truncated, (bool, np.bool_)), "step(): flags"
     assert isinstance(info, dict), "step(): info must be a dict"
+
+    _check_seeding(env)
+    _check_step_determinism(env)
 
     # determinism: the same seed and actions give the same episode; another seed another one
     a1, r1 = rollout(env, 7, steps, 1)

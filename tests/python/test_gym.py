@@ -56,7 +56,7 @@ def test_station_reward_and_score_follow_the_wrsc_rule():
     _, reward, *_, info = env.step(np.array([0.0, -1.0], dtype=np.float32))
     assert reward == pytest.approx(-info["distance_m"] / 15.0)
     assert info["distance_m"] > 15.0  # the start is 20-60 m off: the window has not opened
-    assert np.isnan(info["wrsc"]["window_start_s"]) and not info["wrsc"]["completed"]
+    assert info["wrsc"]["window_start_s"] is None and not info["wrsc"]["completed"]  # not yet defined
     # the target moved onto the boat: the window opens, its mean is the distances seen since
     env._p["target"][0] = [o.north_m, o.east_m]
     ds = []
@@ -139,3 +139,32 @@ def test_vector_env_autoresets_and_matches_single_envs_in_shape():
     a, _ = v.reset(seed=3)
     b, _ = w.reset(seed=3)
     assert np.array_equal(a, b)
+
+
+def test_render_modes_follow_gymnasium():
+    # an unknown mode is refused; with none, render() gives no frame; rgb_array gives one
+    with pytest.raises(ValueError, match="render_mode"):
+        lg.LeewayEnv(task="course", boat="3dof", render_mode="human")
+    env = lg.LeewayEnv(task="course", boat="3dof", duration_s=2.0, render_mode=None)
+    env.reset(seed=1)
+    assert env.render() is None
+    env = lg.LeewayEnv(task="course", boat="3dof", duration_s=2.0)
+    env.reset(seed=1)
+    assert env.render().shape[2] == 3
+
+
+def test_seeding_follows_gymnasium():
+    # reset(seed=s) makes np_random from s, np_random_seed is s, the same seed gives the same
+    # generator and another seed another, and np_random can be set (its seed then unknown: -1)
+    env = lg.LeewayEnv(task="waypoint", boat="3dof", duration_s=2.0)
+    env.reset(seed=3)
+    assert env.np_random_seed == 3
+    state = env.np_random.bit_generator.state
+    env.reset()
+    env.reset(seed=3)
+    assert env.np_random.bit_generator.state == state
+    env.reset(seed=4)
+    assert env.np_random.bit_generator.state != state
+    rng = np.random.default_rng(9)
+    env.np_random = rng
+    assert env.np_random is rng and env.np_random_seed == -1
