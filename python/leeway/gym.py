@@ -403,8 +403,8 @@ class LeewayVectorEnv:
     metadata = LeewayEnv.metadata
 
     def __init__(self, num_envs=8, task="station", boat="3dof", dt_env=0.2, duration_s=None):
-        if int(num_envs) < 1:
-            raise ValueError(f"num_envs = {num_envs}: give at least 1")
+        if not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
+            raise ValueError(f"num_envs = {num_envs!r}: give a whole number >= 1")
         self.num_envs = int(num_envs)
         self._task = _Task(task, boat, dt_env, duration_s)
         self.batch = _leeway.BatchSimulator(self._task.scenario, self._task.overrides, n=self.num_envs)
@@ -469,6 +469,10 @@ class LeewayVectorEnv:
         truncated |= (o[:, _F["t_s"]] >= end_t) & ~terminated
         obs = self._task.observe(o, self._p)
         infos = {"t_s": o[:, _F["t_s"]].copy()}
+        if np.any(failed):  # why, as the single env's info["failure"]; "" for the boats that sail on
+            infos["failure"] = np.array([self.batch.failure(int(k)) if failed[k] else "" for k in range(self.num_envs)],
+                                        dtype=object)
+            infos["_failure"] = failed.copy()
         if self._task.task == "station":
             # the score so far; for a boat whose episode ends here, its episode's (before the reset)
             infos["wrsc"] = self._task.station_score(self._p, o[:, _F["t_s"]])

@@ -168,3 +168,18 @@ def test_seeding_follows_gymnasium():
     rng = np.random.default_rng(9)
     env.np_random = rng
     assert env.np_random is rng and env.np_random_seed == -1
+
+
+def test_the_vector_env_says_why_a_boat_failed():
+    # both boats start heeled 79.5 deg and rolling at 180 deg/s: they capsize in the first step,
+    # and infos carries the reason, as the single env's info["failure"]
+    v = lg.LeewayVectorEnv(num_envs=2, task="course", boat="4dof", duration_s=5.0)
+    v._base_state[v._fields.index("roll_rad")] = np.deg2rad(79.5)
+    v._base_state[v._fields.index("roll_rate_rps")] = np.pi
+    v.reset(seed=1)
+    _, r, terminated, _, infos = v.step(np.zeros((2, 2), dtype=np.float32))
+    assert np.all(terminated) and np.all(r == -100.0)
+    assert list(infos["_failure"]) == [True, True]
+    assert all("capsized" in why for why in infos["failure"]), infos["failure"]
+    with pytest.raises(ValueError, match="num_envs"):
+        lg.LeewayVectorEnv(num_envs=2.7)
