@@ -35,6 +35,7 @@
 #include "leeway/io/summary_json.hpp"
 #include "leeway/io/trajectory_csv.hpp"
 #include "leeway/mission/referee.hpp"
+#include "leeway/sim/mission_observer.hpp"
 #include "leeway/sim/batch_simulator.hpp"
 #include "leeway/sim/recorder.hpp"
 #include "leeway/sim/registry.hpp"
@@ -401,23 +402,37 @@ class PySimulator {
     const double rows = (sim_->end_time() - sim_->time()) / period + 2;
     sim::Recorder rec(forces, rows < 1e7 ? static_cast<std::size_t>(rows) : 0);
     sim_->add_observer(rec, period);  // std::invalid_argument (ValueError) for a bad period
+    // A scenario with a [mission] ends on the instant its task is done, as `leeway run` does.
+    std::optional<sim::MissionObserver> mission;
+    if (scenario_.mission.task != mission::Task::kNone) {
+      mission.emplace(scenario_.mission, std::vector<sim::Observer*>{&rec}, [&rec]() -> std::optional<double> {
+        if (rec.recording().rows.empty()) return std::nullopt;
+        return rec.recording().rows.back().obs.t_s;
+      });
+      sim_->add_observer(*mission, scenario_.run.control_dt_s);
+    }
+    const auto running = [&] { return !sim_->done() && !(mission && mission->stops_the_run()); };
+    const auto remove = [&] {
+      sim_->remove_observer(rec);
+      if (mission) sim_->remove_observer(*mission);
+    };
     try {
       // step() until the end is what Simulator::run() does; in chunks, so that Ctrl-C (a signal
       // Python must see with its lock held) stops a long run between chunks.
-      while (!sim_->done()) {
+      while (running()) {
         if (py_controller_) {
-          for (int i = 0; i < 2000 && !sim_->done(); ++i) sim_->step();
+          for (int i = 0; i < 2000 && running(); ++i) sim_->step();
         } else {
           py::gil_scoped_release nogil;
-          for (int i = 0; i < 2000 && !sim_->done(); ++i) sim_->step();
+          for (int i = 0; i < 2000 && running(); ++i) sim_->step();
         }
         if (PyErr_CheckSignals() != 0) throw py::error_already_set();
       }
     } catch (...) {
-      sim_->remove_observer(rec);
+      remove();
       throw;
     }
-    sim_->remove_observer(rec);
+    remove();
     return recording_to_python(rec.recording());
   }
 
@@ -874,6 +889,9 @@ run(record_dt_s=None, forces=False) -> leeway.Trajectory
     {column: NumPy array} with trajectory.csv's column names and units (t_s, north_m, heading_deg, ...),
     one row every record_dt_s seconds (default: the scenario's record period; a multiple of dt_s);
     with forces=True the force columns too (sail_surge_N, ...). .to_pandas() gives a DataFrame.
+    A scenario with a [mission] is judged from where run() starts and, as in `leeway run`, ends on
+    the control instant its task is done (mission.stop_when_done): the last row is that instant,
+    and the simulator stays there (status "running"; run() again goes on from it).
 )doc")
       .def("snapshot", [](const PySimulator& s) { return s.sim().snapshot(); },
            "snapshot() -> Snapshot: all that decides the rest of the run (a Python controller's own memory excepted).")

@@ -79,3 +79,20 @@ def test_bad_input_raises():
         pickle.dumps(ref)
     with pytest.raises(TypeError):
         ref.add("not an observation")
+
+
+@pytest.mark.parametrize("task", ["fleet_race", "wrsc_station_keeping"])
+def test_run_ends_where_the_cli_ends_a_mission(task, leeway_binary, tmp_path):
+    # Simulator.run() on a mission stops on the instant the task is done (mission.stop_when_done),
+    # as `leeway run` does: the same rows, the same last instant (it used to sail on to the
+    # scenario's duration: fleet_race 1500 s of rows against the CLI's 506 s)
+    subprocess.run([leeway_binary, "run", task, "--out", str(tmp_path)], check=True, capture_output=True)
+    lines = (tmp_path / "trajectory.csv").read_text().splitlines()
+    last_cli = float(lines[-1].split(",")[0])
+    traj = leeway.Simulator(task).run()
+    assert len(traj["t_s"]) == len(lines) - 1
+    assert traj["t_s"][-1] == pytest.approx(last_cli, abs=1e-9)
+    assert traj["t_s"][-1] < leeway.load_scenario(task).run.duration_s
+    # with stop_when_done off the run goes to the end
+    full = leeway.Simulator(task, {"mission.stop_when_done": False}).run()
+    assert full["t_s"][-1] == pytest.approx(leeway.load_scenario(task).run.duration_s)

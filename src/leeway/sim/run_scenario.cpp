@@ -3,43 +3,10 @@
 #include <cmath>
 #include <vector>
 
+#include "leeway/sim/mission_observer.hpp"
 #include "leeway/sim/simulator.hpp"
 
 namespace leeway::sim {
-
-namespace {
-
-// The referee on the shore, judging every control instant (the instants the boat's actions can
-// change at), whatever the record period. The instant that finishes the task ends the run: the
-// observers at the record period that did not see it are shown it, so the recording and the
-// trajectory end on it.
-class RefereeObserver final : public Observer {
- public:
-  // `recorders` are shown the finishing instant when the run stops on it (stop_when_done).
-  RefereeObserver(const mission::Mission& m, std::vector<Observer*> recorders, const MetricsAccumulator& metrics)
-      : referee_(m), recorders_(m.stop_when_done ? std::move(recorders) : std::vector<Observer*>{}), metrics_(metrics) {
-    for (const Observer* o : recorders_) forces_ = forces_ || o->needs_forces();
-  }
-  void on_step(const StepView& s) override {
-    const bool was_done = referee_.done();
-    referee_.add(s.observation);
-    // The recorders were notified before this observer when the instant is on their grid.
-    if (!was_done && referee_.done() && (metrics_.rows() == 0 || metrics_.last().t_s != s.t_s))
-      for (Observer* o : recorders_) o->on_step(s);
-  }
-  // The instant that finishes the task may be a row the recording needs forces for.
-  bool needs_forces() const override { return forces_; }
-  mission::Score score() const { return referee_.score(); }
-  bool done() const { return referee_.done(); }
-
- private:
-  mission::Referee referee_;
-  std::vector<Observer*> recorders_;
-  const MetricsAccumulator& metrics_;
-  bool forces_ = false;
-};
-
-}  // namespace
 
 ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* progress, bool keep_recording) {
   const auto sim = make_simulator(sc);
@@ -52,7 +19,10 @@ ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* 
   recorders.push_back(&metrics);
   if (also) recorders.push_back(also);
   for (Observer* o : recorders) sim->add_observer(*o, sc.run.record_dt_s);
-  RefereeObserver referee(sc.mission, std::move(recorders), metrics);
+  MissionObserver referee(sc.mission, std::move(recorders), [&metrics]() -> std::optional<double> {
+    if (metrics.rows() == 0) return std::nullopt;
+    return metrics.last().t_s;
+  });
   const bool judged = sc.mission.task != mission::Task::kNone;
   if (judged) sim->add_observer(referee, sc.run.control_dt_s);
   ScenarioResult r;
@@ -65,7 +35,7 @@ ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* 
     }
     sim->step();
     // A task done ends the run on the instant that finished it (the referee has just seen it).
-    if (judged && sc.mission.stop_when_done && referee.done()) break;
+    if (judged && referee.stops_the_run()) break;
     if (progress && k % 32 == 0) progress->tell(sim->time() - t0, total);
   }
   if (progress && !r.interrupted) progress->tell(total, total);
@@ -75,7 +45,7 @@ ScenarioResult run_scenario(const Scenario& sc, Observer* also, const Progress* 
   r.final_observation = sim->observation();
   // An interrupted run, or one whose task is done, ends at its last recorded row (the instant
   // that finished the task): the summary's final state is the trajectory's last line.
-  const bool finished_task = judged && sc.mission.stop_when_done && referee.done();
+  const bool finished_task = judged && referee.stops_the_run();
   if ((r.interrupted || finished_task) && r.rows > 0) r.final_observation = metrics.last();
   r.failed = sim->status() == Status::kFailed;
   r.failure_time_s = sim->failure_time();
