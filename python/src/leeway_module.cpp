@@ -566,6 +566,8 @@ class PyBatch {
     if (o.is_none()) return;
     auto a = as_array(o, what);
     if (a.ndim() == 0) {
+      // NaN is the batch's "the scenario's own wind": given, it is a mistake, as in an array.
+      if (!std::isfinite(a.data()[0])) throw py::value_error(fmt::format("{} = {} is not finite", what, a.data()[0]));
       for (auto& b : boats) b.*field = a.data()[0] * scale;
       return;
     }

@@ -123,6 +123,16 @@ def test_bad_arrays_raise_before_any_boat_moves():
         leeway.BatchSimulator("position_keeping", n=10**7)
     with pytest.raises(ValueError, match="negative"):
         leeway.BatchSimulator("position_keeping", seeds=[1, -2])
+    # a number given for every boat is checked as an array's entries are (NaN used to mean
+    # "the scenario's wind" silently), and a range error names the boat and the caller's unit
+    with pytest.raises(ValueError, match="wind_speed_mps = nan is not finite"):
+        leeway.BatchSimulator("course_control", n=2, wind_speed_mps=float("nan"))
+    with pytest.raises(ValueError, match="wind_from_deg = inf is not finite"):
+        leeway.BatchSimulator("course_control", n=2, wind_from_deg=float("inf"))
+    with pytest.raises(leeway.InputError, match=r"boat 2: wind_speed_mps = -5 is outside the allowed range \[0, 40\]"):
+        leeway.BatchSimulator("course_control", n=3, wind_speed_mps=[5, 6, -5])
+    with pytest.raises(leeway.InputError, match=r"boat 1: wind_from_deg = 1e\+20 is outside the allowed range \[-360, 360\] deg"):
+        leeway.BatchSimulator("course_control", n=2, wind_from_deg=[0, 1e20])
     b.step(np.zeros((4, 2)))
     assert np.all(b.times() == pytest.approx(0.01))
 

@@ -41,16 +41,19 @@ BatchSimulator::BatchSimulator(const Scenario& scenario, std::vector<BatchBoat> 
   if (boats_.empty()) throw std::invalid_argument("BatchSimulator: a batch needs at least one boat");
   scenario_.text.clear();
   sims_.reserve(boats_.size());
-  for (const auto& b : boats_) sims_.push_back(make(b));
+  for (std::size_t k = 0; k < boats_.size(); ++k) sims_.push_back(make(boats_[k], k));
   state_size_ = sims_.front()->state().size();
 }
 
-std::unique_ptr<Simulator> BatchSimulator::make(const BatchBoat& b) const {
+std::unique_ptr<Simulator> BatchSimulator::make(const BatchBoat& b, std::size_t k) const {
   Scenario sc = scenario_;
   sc.seed = b.seed;
   const bool speed = !std::isnan(b.wind_speed_mps), from = !std::isnan(b.wind_from_rad);
-  if (from && !std::isfinite(b.wind_from_rad))
-    throw core::InputError(fmt::format("batch: wind_from_rad = {} must be finite", b.wind_from_rad));
+  // The loader's range for wind.from_deg, in the degrees the caller gave.
+  const double from_deg = b.wind_from_rad * 180.0 / std::numbers::pi;
+  if (from && !(std::abs(from_deg) <= 360.0 * (1.0 + 1e-12)))
+    throw core::InputError(
+        fmt::format("batch: boat {}: wind_from_deg = {:g} is outside the allowed range [-360, 360] deg", k, from_deg));
   std::visit(
       [&](auto& w) {
         using W = std::decay_t<decltype(w)>;
@@ -58,15 +61,16 @@ std::unique_ptr<Simulator> BatchSimulator::make(const BatchBoat& b) const {
         const double max_speed = std::is_same_v<W, env::NorsokWindParams> ? 40.0 : 60.0;
         if (speed && !(b.wind_speed_mps >= 0.0 && b.wind_speed_mps <= max_speed))
           throw core::InputError(fmt::format(
-              "batch: wind_speed_mps = {} is outside the allowed range [0, {}] m/s", b.wind_speed_mps, max_speed));
+              "batch: boat {}: wind_speed_mps = {} is outside the allowed range [0, {}] m/s", k, b.wind_speed_mps,
+              max_speed));
         if constexpr (std::is_same_v<W, env::NorsokWindParams>) {
           if (speed) w.U_m10 = b.wind_speed_mps;
           if (from) w.from_rad = b.wind_from_rad;
         } else {
           if (speed && w.speed_amplitude > b.wind_speed_mps)
             throw core::InputError(fmt::format(
-                "batch: wind_speed_mps = {} is below the scenario's speed amplitude {} m/s", b.wind_speed_mps,
-                w.speed_amplitude));
+                "batch: boat {}: wind_speed_mps = {} is below the scenario's speed amplitude {} m/s", k,
+                b.wind_speed_mps, w.speed_amplitude));
           if (speed) w.speed_mean = b.wind_speed_mps;
           if (from) w.from_mean_rad = b.wind_from_rad;
         }
@@ -97,7 +101,7 @@ void BatchSimulator::reset(std::size_t k, const BatchBoat& boat) {
     reset(k, boat.seed);
     return;
   }
-  auto sim = make(boat);  // throws before anything changes
+  auto sim = make(boat, k);  // throws before anything changes
   sims_[k] = std::move(sim);
   boats_[k] = boat;
 }

@@ -88,7 +88,7 @@ class BatchSimulator {
   const BatchBoat& setup(std::size_t k) const { return boats_[k]; }
 
  private:
-  std::unique_ptr<Simulator> make(const BatchBoat& b) const;
+  std::unique_ptr<Simulator> make(const BatchBoat& b, std::size_t k) const;  // k: for the messages
   // One control period for every running boat: boat k under (commands[2k], commands[2k+1]), or
   // its built-in controller when `commands` is null.
   void step_running(const double* commands);
