@@ -133,8 +133,30 @@ TEST(MissionStudy, TheTablesSayTheCurrentRunAndLeaveAnUnreachedStationEmpty) {
   const std::string csv = read(dir + "/missions.csv");
   // ...,"status",elapsed_s,mean_vmg_mps,mean_distance_m,outside_share,cells_share,tacks,gybes,
   // longest_no_go_s,max_distance_settled_m (empty: these runs never settled)
-  EXPECT_NE(csv.find("never within 15 m of the anchor\",0.00,0.000,,,0.000,0,0,0.0,\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\"completed\",0.00,0.000,5.000,0.000,0.000,"), std::string::npos) << csv;
+  // (the race's elapsed time, the beat's VMG and the area's cells are not a station's: empty)
+  EXPECT_NE(csv.find("never within 15 m of the anchor\",,,,,,0,0,0.0,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\"completed\",,,5.000,0.000,,"), std::string::npos) << csv;
+}
+
+// An unfinished race has no elapsed time: empty in missions.csv, not a perfect-looking 0.00
+// that sorts first; a finished one has its time. The station figures are not a race's.
+TEST(MissionStudy, AnUnfinishedRaceHasNoElapsedTime) {
+  const std::string dir = ::testing::TempDir() + "/mission_race_tables";
+  std::vector<study::MissionRun> runs(2);
+  for (int i = 0; i < 2; ++i) {
+    runs[i].c.task = "fleet_race";
+    runs[i].c.boat = "4dof";
+    runs[i].c.seed = i + 1;
+    runs[i].score.task = mission::Task::kFleetRace;
+  }
+  runs[0].score.status = "incomplete: 3 of 5 legs done";
+  runs[1].score.completed = true;
+  runs[1].score.status = "completed";
+  runs[1].score.elapsed_s = 506.0;
+  study::write_mission_study(runs, dir, false);
+  const std::string csv = read(dir + "/missions.csv");
+  EXPECT_NE(csv.find("\"incomplete: 3 of 5 legs done\",,,,,,0,0,0.0,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\"completed\",506.00,,,,,0,0,0.0,\n"), std::string::npos) << csv;
 }
 
 // A 4-DOF preset given to the study goes to the 4-DOF boat's runs only; anything else to all.
@@ -190,3 +212,29 @@ TEST(MissionStudy, CasesAreSeededAndTheStartsLieWhereTheIssueSays) {
 }
 
 }  // namespace
+
+namespace leeway {
+namespace {
+// The station keeper's starts: the distance after settling is over the runs that settled; none
+// settled is said so, not "max distance after settling 0.0 m" (which reads as a perfect score).
+TEST(MissionStudy, KeeperStartsThatNeverSettledAreNotCountedAsZero) {
+  const std::string dir = ::testing::TempDir() + "/mission_keeper_tables";
+  std::vector<study::MissionRun> runs(3);
+  for (int i = 0; i < 3; ++i) {
+    runs[i].c.task = "keeper_starts";
+    runs[i].c.boat = "4dof";
+    runs[i].c.seed = i + 1;
+    runs[i].score.task = mission::Task::kStationKeeping;
+  }
+  std::string md = study::write_mission_study(runs, dir, false);
+  EXPECT_NE(md.find("0 of 3 settled"), std::string::npos) << md;
+  EXPECT_EQ(md.find("after settling 0.0 m"), std::string::npos) << md;
+  runs[1].settled = true;
+  runs[1].max_distance_settled_m = 12.0;
+  md = study::write_mission_study(runs, dir, false);
+  EXPECT_NE(md.find("1 of 3 settled; max distance after settling 12.0 m (mean of the settled runs' maxima 12.0 m)"),
+            std::string::npos)
+      << md;
+}
+}  // namespace
+}  // namespace leeway

@@ -44,9 +44,12 @@ bool wanted(const MissionStudyOptions& o, const std::string& task) {
 
 std::string num(double x) { return fmt::format("{}", x); }
 
-// A CSV field of three decimals; empty when undefined (a station window that never opened), as
-// max_distance_settled_m is for a run that never settled.
-std::string defined(double x) { return std::isfinite(x) ? fmt::format("{:.3f}", x) : ""; }
+// A CSV field of `decimals` decimals; empty when undefined (a station window that never opened, a
+// race not finished) or when the figure is not the task's, as max_distance_settled_m is for a
+// run that never settled: an empty field is not mistaken for a perfect 0.
+std::string defined(double x, bool applies = true, int decimals = 3) {
+  return applies && std::isfinite(x) ? fmt::format("{:.{}f}", x, decimals) : "";
+}
 
 double mean_speed(const env::NorsokWindParams& w) { return w.U_m10; }
 double mean_speed(const env::ScriptedWindParams& w) { return w.speed_mean; }
@@ -228,11 +231,16 @@ std::string group_figure(const Group& g) {
   std::vector<const MissionRun*> done;
   for (const auto* r : rs)
     if (r->score.completed) done.push_back(r);
+  // Distances after settling, over the runs that settled (one that never did has none).
+  std::vector<const MissionRun*> settled;
+  for (const auto* r : rs)
+    if (r->settled) settled.push_back(r);
+  const auto [settled_mean, settled_worst] =
+      mean_max(settled, [](const MissionRun& r) { return r.max_distance_settled_m; });
   if (g.task == kKeeperStarts) {
-    const auto [mean, worst] = mean_max(rs, [](const MissionRun& r) { return r.max_distance_settled_m; });
-    const auto settled = std::count_if(rs.begin(), rs.end(), [](const MissionRun* r) { return r->settled; });
-    return fmt::format("{} of {} settled; max distance after settling {:.1f} m (mean of the runs' maxima {:.1f} m)", settled,
-                       rs.size(), worst, mean);
+    if (settled.empty()) return fmt::format("0 of {} settled", rs.size());
+    return fmt::format("{} of {} settled; max distance after settling {:.1f} m (mean of the settled runs' maxima {:.1f} m)",
+                       settled.size(), rs.size(), settled_worst, settled_mean);
   }
   if (done.empty()) return "none completed";
   if (g.task == "fleet_race") {
@@ -251,10 +259,10 @@ std::string group_figure(const Group& g) {
     for (const auto* r : rs)
       if (std::isfinite(r->score.mean_distance_m)) reached.push_back(r);
     const auto [mean, worst] = mean_max(reached, [](const MissionRun& r) { return r.score.mean_distance_m; });
-    const auto [s_mean, s_worst] = mean_max(rs, [](const MissionRun& r) { return r.max_distance_settled_m; });
     const std::string never =
         reached.size() < rs.size() ? fmt::format("; {} of {} never within the radius", rs.size() - reached.size(), rs.size()) : "";
-    return fmt::format("mean distance {:.2f} m mean, {:.2f} m worst; max after settling {:.1f} m{}", mean, worst, s_worst, never);
+    const std::string after = settled.empty() ? "none settled" : fmt::format("max after settling {:.1f} m", settled_worst);
+    return fmt::format("mean distance {:.2f} m mean, {:.2f} m worst; {}{}", mean, worst, after, never);
   }
   const auto [mean, neg_worst] = mean_max(rs, [](const MissionRun& r) { return -r.score.cells_share; });
   return fmt::format("cells {:.0f} % mean, {:.0f} % worst", -100 * mean, -100 * neg_worst);
@@ -325,12 +333,19 @@ std::string write_mission_study(const std::vector<MissionRun>& runs, const std::
         "max_distance_settled_m\n");
     for (const auto& r : runs) {
       const auto& s = r.score;
-      csv += fmt::format("{},{},{:g},{:g},{:g},{},{:.1f},{:.1f},{},{},\"{}\",{:.2f},{:.3f},{},{},{:.3f},{},{},{:.1f},{}\n",
+      // Each task's own figures: the elapsed time of a finished route, the VMG of a finished beat,
+      // the station's window, the area's cells.
+      const bool route = s.task == mission::Task::kFleetRace || s.task == mission::Task::kUpwindBeat ||
+                         s.task == mission::Task::kRoute;
+      const bool station = s.task == mission::Task::kStationKeeping;
+      csv += fmt::format("{},{},{:g},{:g},{:g},{},{:.1f},{:.1f},{},{},\"{}\",{},{},{},{},{},{},{},{:.1f},{}\n",
                             r.c.task, r.c.boat, r.c.wind_mps, r.c.current_mps, r.c.current_toward_deg, r.c.seed,
                             r.c.start_north_m, r.c.start_east_m, r.failed ? "failed" : "ok", s.completed ? 1 : 0,
-                            s.status, s.elapsed_s, s.mean_vmg_mps, defined(s.mean_distance_m), defined(s.outside_share), s.cells_share,
-                            s.tacks, s.gybes, s.longest_no_go_s,
-                            r.settled ? fmt::format("{:.2f}", r.max_distance_settled_m) : "");
+                            s.status, defined(s.elapsed_s, route && s.completed, 2),
+                            defined(s.mean_vmg_mps, s.task == mission::Task::kUpwindBeat && s.completed),
+                            defined(s.mean_distance_m, station), defined(s.outside_share, station),
+                            defined(s.cells_share, s.task == mission::Task::kAreaScanning), s.tacks, s.gybes,
+                            s.longest_no_go_s, r.settled ? fmt::format("{:.2f}", r.max_distance_settled_m) : "");
     }
     io::write_file_atomically(out_dir + "/missions.csv", csv);
   }
