@@ -139,6 +139,19 @@ TEST(MissionFigure, ScriptDrawsTheRaceItsManoeuvresAndTheWind) {
   EXPECT_EQ(block(s, "$laylines").size(), 4u);
 }
 
+// An unfinished race's title gives its status once and no elapsed time (it read "incomplete: 3
+// of 5 legs done, 3 of 5 legs, elapsed 0.0 s"); a finished one gives both.
+TEST(MissionFigure, AnUnfinishedRaceTitleHasNoElapsedTimeAndSaysTheLegsOnce) {
+  Race r;
+  EXPECT_TRUE(contains(report::mission_figure_script("race.png", r.fig), "5 of 5 legs, elapsed "));
+  r.score.completed = false;
+  r.score.legs_done = 3;
+  r.score.status = "incomplete: 3 of 5 legs done";
+  const std::string s = report::mission_figure_script("race.png", r.fig);
+  EXPECT_TRUE(contains(s, "fleet race: incomplete: 3 of 5 legs done; tacks 4, gybes 2")) << s;
+  EXPECT_FALSE(contains(s, "elapsed"));
+}
+
 // The rounding arrow turns the way the boat does: anticlockwise (to port) round a port mark,
 // clockwise round a starboard one. The signed area swept round the mark says which.
 TEST(MissionFigure, RoundingArrowsTurnTheWayTheBoatTurns) {

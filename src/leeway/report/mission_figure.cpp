@@ -80,12 +80,13 @@ std::string score_line(const mission::Mission& m, const mission::Score& s) {
   using mission::Task;
   std::string what;
   switch (m.task) {
+    // An unfinished route has no elapsed time, and its status already counts the legs.
     case Task::kRoute:
     case Task::kFleetRace:
-      what = fmt::format("{} of {} legs, elapsed {:.1f} s", s.legs_done, m.legs.size(), s.elapsed_s);
+      if (s.completed) what = fmt::format("{} of {} legs, elapsed {:.1f} s", s.legs_done, m.legs.size(), s.elapsed_s);
       break;
     case Task::kUpwindBeat:
-      what = fmt::format("elapsed {:.1f} s, mean VMG {:.2f} m/s", s.elapsed_s, s.mean_vmg_mps);
+      if (s.completed) what = fmt::format("elapsed {:.1f} s, mean VMG {:.2f} m/s", s.elapsed_s, s.mean_vmg_mps);
       break;
     case Task::kStationKeeping:
       what = !std::isfinite(s.mean_distance_m) ? s.status
