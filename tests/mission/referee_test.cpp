@@ -122,6 +122,25 @@ TEST(Referee, AFleetRaceIsTimedFromTheStartLineToTheFinishLine) {
   EXPECT_NEAR(s.elapsed_s, 72.0, 1e-9);
 }
 
+// A route whose only leg is a line has no start line: it is timed from the run's start, as a
+// route of marks is (it scored 0.0 s, the start and the finish on one crossing).
+TEST(Referee, ARouteOfOneLineIsTimedFromTheRunsStart) {
+  mission::Mission m;
+  m.task = mission::Task::kRoute;
+  Leg line;
+  line.kind = Leg::Kind::kLine;
+  line.line = {{50, -20}, {50, 20}};
+  m.legs = {line};
+  mission::Referee r(m);
+  double t = 0;
+  r.add(at(t, 0, 0));
+  run(r, t, {0, 0}, {100, 0});  // crosses the line at 50 m: t = 10 s
+  const auto s = r.score();
+  ASSERT_TRUE(s.completed) << s.status;
+  EXPECT_NEAR(s.start_s, 0.0, 1e-9);
+  EXPECT_NEAR(s.elapsed_s, 10.0, 1e-9);
+}
+
 TEST(Referee, ALineCrossedTheWrongWayOrOffItsEndsDoesNotCount) {
   mission::Referee r(race());
   double t = 0;

@@ -36,7 +36,7 @@ void Referee::add(const boat::Observation& obs) {
     p_prev_ = p;
     t_prev_ = obs.t_s;
     if (m_.task == Task::kUpwindBeat && !m_.legs.empty()) d0_ = distance(p, leg_point(m_.legs[0]));
-    if (is_route(m_.task) && (m_.legs.empty() || m_.legs[0].kind != Leg::Kind::kLine)) s_.start_s = obs.t_s;
+    if (is_route(m_.task) && !starts_on_a_line()) s_.start_s = obs.t_s;
   }
   if (is_route(m_.task)) add_leg_progress(obs, p);
   if (m_.task == Task::kStationKeeping) add_station(obs, p);
@@ -53,7 +53,7 @@ void Referee::add_leg_progress(const boat::Observation& obs, Point p) {
   if (done_at < 0.0) return;
   const double t = first_ ? obs.t_s : t_prev_ + done_at * (obs.t_s - t_prev_);
   s_.leg_times_s.push_back(t);
-  if (i == 0 && m_.legs[i].kind == Leg::Kind::kLine) s_.start_s = t;
+  if (i == 0 && starts_on_a_line()) s_.start_s = t;
   s_.legs_done = legs_.legs_done();
   if (static_cast<std::size_t>(s_.legs_done) == m_.legs.size()) {
     s_.elapsed_s = t - s_.start_s;

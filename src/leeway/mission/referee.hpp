@@ -58,6 +58,10 @@ class Referee {
   bool done() const { return done_; }
 
  private:
+  // A first leg that is a line with legs after it is a start line: the clock starts on crossing
+  // it. A route of one line leg is timed from the run's start, as a route of marks is (it would
+  // otherwise start and finish on the same crossing, 0 s however long it took).
+  bool starts_on_a_line() const { return m_.legs.size() > 1 && m_.legs[0].kind == Leg::Kind::kLine; }
   void add_leg_progress(const boat::Observation& obs, Point p);
   void add_station(const boat::Observation& obs, Point p);
   void add_area(Point p);
