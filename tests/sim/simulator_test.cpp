@@ -21,6 +21,7 @@
 
 #include "leeway/boat/melin3dof.hpp"
 #include "leeway/boat/wille4dof.hpp"
+#include "leeway/core/error.hpp"
 #include "leeway/core/state_vector.hpp"
 #include "leeway/io/scenario_loader.hpp"
 #include "leeway/io/trajectory_csv.hpp"
@@ -379,6 +380,29 @@ TEST(Simulator, ResetWithTheSameSeedRepeatsTheRunAndAnotherSeedChangesTheGusts) 
   EXPECT_EQ(csv(run_recorded(*sim)), first);
   sim->reset();  // keeps seed 1
   EXPECT_EQ(csv(run_recorded(*sim)), first);
+}
+
+// A state given whole may not put an actuator where it never goes: refused, naming the field and
+// the boat's limit, and the simulator is left as it was.
+TEST(Simulator, ResetWithAStateRefusesARudderOrBoomBeyondItsLimit) {
+  auto sim = sim::make_simulator(io::load_scenario("course_control", {"run.duration_s=20"}));
+  //                                 x    y    phi  psi  u    v    p    r    sigma lambda
+  const std::vector<double> rudder{0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 10.0, 0.0};
+  const std::vector<double> boom{0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, -2.0};
+  const std::vector<double> before(sim->state().begin(), sim->state().end());
+  for (const auto* s : {&rudder, &boom}) {
+    try {
+      sim->reset(1, *s);
+      FAIL() << "accepted";
+    } catch (const core::InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(s == &rudder ? "rudder_rad = 10 rad" : "sail_rad = -2 rad"), std::string::npos) << m;
+      EXPECT_NE(m.find(s == &rudder ? "[-35, 35] deg (boat.sigma_sat_deg)" : "[-110, 110] deg (boat.lambda_sat_deg)"),
+                std::string::npos)
+          << m;
+    }
+  }
+  EXPECT_TRUE(std::equal(sim->state().begin(), sim->state().end(), before.begin(), before.end()));
 }
 
 TEST(Simulator, ResetWithAStateStartsThereAtTimeZero) {

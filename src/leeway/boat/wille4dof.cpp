@@ -455,6 +455,19 @@ std::string check(const Model& m, const State& s) {
   return {};
 }
 
+void check_start_state(const Model& m, const State& s) {
+  const Params& P = m.params();
+  const auto check = [](double v, double limit, const char* field, const char* limit_key) {
+    if (!(std::abs(v) <= limit + 1e-12))
+      throw core::InputError(fmt::format("state: {} = {:g} rad ({:g} deg) is outside the boat's range [-{:g}, {:g}] deg "
+                                         "(boat.{})",
+                                         field, v, core::rad2deg(v), core::rad2deg(limit), core::rad2deg(limit),
+                                         limit_key));
+  };
+  check(s.sigma, P.sigma_sat, "rudder_rad", "sigma_sat_deg");
+  check(s.lambda, P.lambda_sat, "sail_rad", "lambda_sat_deg");
+}
+
 State initial_state(const Model& m, const InitialConditions& ic, const core::Vec2&) {
   const Params& P = m.params();
   check_actuator_start(ic.rudder_rad, P.sigma_sat, ic.sail_rad, P.lambda_sat, "sigma_sat_deg", "lambda_sat_deg");

@@ -219,6 +219,10 @@ void rederive_for_command(const Model& m, const State& s, const Command& c, Deri
 // Empty when the state is sound; otherwise why the run must stop (capsize).
 std::string check(const Model& m, const State& s);
 
+// A state given whole to start from (Simulator::reset with a state): throws InputError, naming
+// the field, for a rudder or boom beyond its limit (the actuators never go there).
+void check_start_state(const Model& m, const State& s);
+
 // The start: the shared initial conditions as this boat's state. Throws InputError for actuators
 // outside their limits or a roll beyond capsize.
 State initial_state(const Model& m, const InitialConditions& ic, const core::Vec2& current_n);

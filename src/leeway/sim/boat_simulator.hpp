@@ -105,8 +105,10 @@ class BoatSimulator final : public Simulator {
     if (initial.size() != kStateSize)
       throw std::invalid_argument("reset: the state has " + std::to_string(initial.size()) +
                                   " values; the boat's has " + std::to_string(kStateSize));
+    const State s = core::from_values<State>(initial);
+    if constexpr (requires { check_start_state(*model_, s); }) check_start_state(*model_, s);
     if (seed != setup_.seed) build_environment(seed);
-    reset_to(core::from_values<State>(initial));
+    reset_to(s);
   }
 
   Status step() override {
