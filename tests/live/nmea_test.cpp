@@ -165,6 +165,11 @@ TEST(Nmea, ApbGivesTheHeadingToSteer) {
   EXPECT_NE(why.find("invalid"), std::string::npos);
   EXPECT_FALSE(steer("GPAPB,A,A,0.10,R,N,V,V,011,M,DEST,011,M,,M", 0, why));
   EXPECT_FALSE(steer("GPAPB,A,A,0.10,R,N,V,V,011,M,DEST,011,M,400,T", 0, why));
+  // NMEA numbers are decimal: a heading of "0x10" is not 16 deg, nor "1e1" 10 deg
+  for (const char* bad : {"0x10", "1e1", " 16", "16 ", "+", ".", "1.2.3", "inf"})
+    EXPECT_FALSE(steer(std::string("GPAPB,A,A,0.10,R,N,V,V,011,M,DEST,011,M,") + bad + ",T", 0, why)) << bad;
+  for (const char* good : {"16", "16.", ".5", "+16.0", "016.25"})
+    EXPECT_TRUE(steer(std::string("GPAPB,A,A,0.10,R,N,V,V,011,M,DEST,011,M,") + good + ",T", 0, why)) << good << why;
 }
 
 TEST(Nmea, RmbGivesBearingAndCrossTrack) {

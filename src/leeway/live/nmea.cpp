@@ -44,9 +44,18 @@ int hex_value(char c) {
   return -1;
 }
 
-// A number field; nothing when empty or not a number.
+// A number field; nothing when empty or not a number. NMEA 0183 writes numbers as decimal
+// digits with an optional sign and point: strtod alone would also take "0x10" (16), "1e3",
+// " 5" or "infinity", which no instrument sends.
 std::optional<double> number(const std::string& f) {
   if (f.empty()) return std::nullopt;
+  std::size_t i = f[0] == '+' || f[0] == '-' ? 1 : 0, digits = 0, points = 0;
+  for (; i < f.size(); ++i) {
+    if (f[i] >= '0' && f[i] <= '9') ++digits;
+    else if (f[i] == '.' && ++points == 1) continue;
+    else return std::nullopt;
+  }
+  if (digits == 0) return std::nullopt;
   char* end = nullptr;
   const double v = std::strtod(f.c_str(), &end);
   if (end != f.c_str() + f.size() || !std::isfinite(v)) return std::nullopt;
