@@ -500,6 +500,14 @@ TEST(ScenarioLoader, OutOfRangeOverrideNamesTheSetText) {
   EXPECT_TRUE(Contains(msg, "--set wind.from_deg=400"));
 }
 
+// A table an override creates carries the override's text: a key missing from it is named with
+// the --set that made it, not "<input>:0:0".
+TEST(ScenarioLoader, AKeyMissingFromATableAnOverrideMadeNamesTheOverride) {
+  const std::string msg = parse_error(kMinimal, {"mission.task=station_keeping"});
+  EXPECT_EQ(msg.rfind("--set mission.task=station_keeping: mission.station is missing", 0), 0u) << msg;
+  EXPECT_FALSE(Contains(msg, "<input>")) << msg;
+}
+
 TEST(ScenarioLoader, UnknownKeyFromOverrideIsRejected) {
   const std::string msg = parse_error(kMinimal, {"wind.gustiness=3"});
   EXPECT_TRUE(Contains(msg, "unknown key 'wind.gustiness'"));

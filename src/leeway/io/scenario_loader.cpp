@@ -263,8 +263,10 @@ void apply_override(toml::table& root, const std::string& text, const char* flag
     }
     toml::node* next = t->get(part);
     if (!next) {
-      toml::table created;
-      next = &t->insert_or_assign(toml::key(part, region), std::move(created)).first->second;
+      // Parsed rather than default-made, so that the table carries the override's text as its
+      // source too (a message about a key missing from it names the --set, not "<input>:0:0").
+      toml::table holder = toml::parse("v = {}", source);
+      next = &t->insert_or_assign(toml::key(part, region), std::move(*holder.get("v"))).first->second;
     }
     if (!next->is_table())
       throw core::InputError(fmt::format("{}: '{}' is not a table", source, abbreviate(key.substr(0, dot))));
