@@ -508,6 +508,18 @@ TEST(ScenarioLoader, AKeyMissingFromATableAnOverrideMadeNamesTheOverride) {
   EXPECT_FALSE(Contains(msg, "<input>")) << msg;
 }
 
+// Another model's preset reads as a key missing: the message says whose preset it is and what to
+// set, while a mistake of the caller's own keys keeps its own message.
+TEST(ScenarioLoader, APresetOfAnotherBoatModelIsNamedAsSuch) {
+  const std::string msg = parse_error(kMinimal, {"boat.preset=viel2018"});
+  EXPECT_TRUE(Contains(msg, "boat.preset = \"viel2018\" is a preset of boat.model = \"melin3dof\", not of \"wille4dof\"")) << msg;
+  const std::string other = parse_error(kMinimal, {"boat.preset=wille2017", "boat.model=melin3dof"});
+  EXPECT_TRUE(Contains(other, "is a preset of boat.model = \"wille4dof\", not of \"melin3dof\"")) << other;
+  const std::string own = parse_error(kMinimal, {"boat.m=-1"});
+  EXPECT_FALSE(Contains(own, "is a preset of")) << own;
+  EXPECT_TRUE(Contains(own, "boat.m = -1")) << own;
+}
+
 TEST(ScenarioLoader, UnknownKeyFromOverrideIsRejected) {
   const std::string msg = parse_error(kMinimal, {"wind.gustiness=3"});
   EXPECT_TRUE(Contains(msg, "unknown key 'wind.gustiness'"));

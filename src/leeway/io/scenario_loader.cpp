@@ -313,10 +313,10 @@ core::AnyParams read_boat(toml::table boat_table, std::string& preset_name, cons
   const sim::BoatEntry& entry = *reg.boat(model);
   toml::table merged;
   preset_name = boat.string("preset", {}, entry.default_preset);
+  std::string preset_source, preset_body;
   if (!preset_name.empty()) {
-    std::string source;
-    const std::string text = preset_text(boat, preset_name, source);
-    merged = parse_toml(text, source);
+    preset_body = preset_text(boat, preset_name, preset_source);
+    merged = parse_toml(preset_body, preset_source);
   }
   // The preset, then every other key of [boat] on top of it.
   for (auto&& [k, v] : boat_table)
@@ -325,9 +325,29 @@ core::AnyParams read_boat(toml::table boat_table, std::string& preset_name, cons
   // The merged table's own position is the preset's: [boat]'s, or `origin`, stands for it.
   TomlReader r(merged, "boat", origin);
   r.mark_read({"model", "preset"});
-  core::AnyParams p{model, entry.read(r)};
-  r.reject_unknown();
-  return p;
+  try {
+    core::AnyParams p{model, entry.read(r)};
+    r.reject_unknown();
+    return p;
+  } catch (const core::InputError& e) {
+    // A preset of another boat model reads as a key missing or unknown: say whose it is.
+    for (const auto& other : reg.boat_names()) {
+      if (other == model || preset_name.empty()) continue;
+      toml::table alone = parse_toml(preset_body, preset_source);
+      TomlReader check(alone, "boat", preset_source);
+      try {
+        (void)reg.boat(other)->read(check);
+        check.reject_unknown();
+      } catch (const core::InputError&) {
+        continue;
+      }
+      throw core::InputError(fmt::format("{}: boat.preset = \"{}\" is a preset of boat.model = \"{}\", not of \"{}\": "
+                                         "set boat.model = \"{}\" too, or choose a preset of \"{}\" ({})",
+                                         where(boat_table.source()), preset_name, other, model, other, model,
+                                         e.what()));
+    }
+    throw;
+  }
 }
 
 sim::InitialConditions read_initial(TomlReader r) {
