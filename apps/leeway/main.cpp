@@ -467,7 +467,7 @@ int main(int argc, char** argv) {
     if (*merge) return sweep_merge_command(merge_out, merge_dirs);
     if (*sweep) {
       if (sweep_scenario.empty() || sweep_vary.empty())
-        throw leeway::core::InputError("leeway sweep: a scenario and at least one --vary are required "
+        throw leeway::core::InputError("sweep: a scenario and at least one --vary are required "
                                        "(or `leeway sweep merge OUT SHARD_DIRS...`)");
       return sweep_command(sweep_scenario, sweep_overrides, sweep_vary, sweep_out, sweep_jobs, sweep_shard);
     }

@@ -148,7 +148,7 @@ class PointSailor {
 PolarPoint polar_point(const sim::Scenario& sc, double tws_kn, double twa_deg, const PolarSettings& s) {
   const auto* params = sc.boat.get_if<w4::Params>();
   if (!params)
-    throw core::InputError(fmt::format("leeway polar: {} sails boat.model = \"{}\"; the polar needs the 4-DOF "
+    throw core::InputError(fmt::format("polar: {} sails boat.model = \"{}\"; the polar needs the 4-DOF "
                                        "boat (wille4dof), whose roll and heel it reports", sc.source, sc.boat.kind));
   const w4::Model m(*params);
   PolarPoint pt;
