@@ -143,8 +143,14 @@ class _Task:
         self.scenario = b[task]
         self.rudder_max, self.d_T, self.d_M = b["rudder_max"], b["d_T"], b["d_M"]
         self.duration_s = float(duration_s if duration_s is not None else _DURATION[task])
-        self.overrides = {"run.duration_s": self.duration_s, "run.control_dt_s": float(dt_env),
-                          "run.record_dt_s": float(dt_env)}
+        # A period given in single precision (np.float32(0.2) is 0.20000000298 s) is taken as the
+        # whole number of 0.01 s steps it stands for; anything further off goes to the loader,
+        # which refuses it with its message.
+        dt = float(dt_env)
+        steps = round(dt / 0.01)
+        if steps >= 1 and abs(dt - steps * 0.01) <= 1e-6 * dt:
+            dt = steps / 100
+        self.overrides = {"run.duration_s": self.duration_s, "run.control_dt_s": dt, "run.record_dt_s": dt}
 
     def sample(self, rng, n):
         """Per-episode draws: the simulator seeds, start offsets and targets."""

@@ -183,3 +183,13 @@ def test_the_vector_env_says_why_a_boat_failed():
     assert all("capsized" in why for why in infos["failure"]), infos["failure"]
     with pytest.raises(ValueError, match="num_envs"):
         lg.LeewayVectorEnv(num_envs=2.7)
+
+
+def test_a_single_precision_period_is_the_steps_it_stands_for():
+    # np.float32(0.2) is 0.20000000298 s, not a multiple of the 0.01 s step: taken as 20 steps
+    env = lg.LeewayEnv(task="course", boat="3dof", dt_env=np.float32(0.2), duration_s=2.0)
+    env.reset(seed=1)
+    env.step(np.zeros(2, dtype=np.float32))
+    assert env.sim.time == pytest.approx(0.2, abs=1e-12)
+    with pytest.raises(leeway.InputError, match="whole multiple"):
+        lg.LeewayEnv(task="course", boat="3dof", dt_env=0.015)
