@@ -20,6 +20,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -344,6 +345,20 @@ class PyReferee {
   double last_t_s_ = 0.0;
 };
 
+// A seed from Python, checked as run.seed is: an integer in [0, 2^63 - 1] (None: not given).
+std::optional<std::uint64_t> seed_of(const py::handle& s, const char* what) {
+  if (s.is_none()) return std::nullopt;
+  if (!py::isinstance<py::int_>(s) && !py::hasattr(s, "__index__"))
+    throw py::value_error(fmt::format("{}: {} is not an integer", what, py::repr(s).cast<std::string>()));
+  const py::int_ v = py::reinterpret_steal<py::int_>(PyNumber_Index(s.ptr()));
+  if (!v) throw py::error_already_set();
+  const bool in_range = v >= py::int_(0) && v <= py::int_(std::numeric_limits<long long>::max());
+  if (!in_range)
+    throw py::value_error(fmt::format("{}: {} is outside the allowed range [0, 2^63 - 1]", what,
+                                      py::repr(v).cast<std::string>()));
+  return static_cast<std::uint64_t>(v.cast<long long>());
+}
+
 class PySimulator {
  public:
   PySimulator(const py::object& scenario, const py::object& overrides, const py::object& controller)
@@ -351,7 +366,8 @@ class PySimulator {
     if (!controller.is_none()) set_controller(controller);
   }
 
-  void reset(std::optional<std::uint64_t> seed, const py::object& state) {
+  void reset(const py::object& seed_given, const py::object& state) {
+    const std::optional<std::uint64_t> seed = seed_of(seed_given, "reset: seed");
     if (py_controller_) py_controller_->reset();
     if (!state.is_none()) {
       auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(state);
@@ -518,14 +534,8 @@ class PyBatch {
     if (!seeds.is_none()) {
       if (py::isinstance<py::str>(seeds)) throw py::value_error("seeds: give a list of integers, not a string");
       for (auto s : seeds) {
-        long long v = 0;
-        try {
-          v = s.cast<long long>();
-        } catch (const py::cast_error&) {
-          throw py::value_error(fmt::format("seeds: {} is not an integer", py::repr(s).cast<std::string>()));
-        }
-        if (v < 0) throw py::value_error(fmt::format("seeds: {} is negative; seeds are in [0, 2^63)", v));
-        seed_list.push_back(static_cast<std::uint64_t>(v));
+        if (s.is_none()) throw py::value_error("seeds: None is not an integer");
+        seed_list.push_back(*seed_of(s, "seeds"));
       }
       if (n && *n != seed_list.size())
         throw py::value_error(fmt::format("seeds: {} seeds for n = {} boats", seed_list.size(), *n));
@@ -618,8 +628,9 @@ class PyBatch {
     return a;
   }
 
-  void reset_boat(std::size_t k, std::optional<std::uint64_t> seed, const py::object& state,
+  void reset_boat(std::size_t k, const py::object& seed_given, const py::object& state,
                   std::optional<double> wind_speed_mps, std::optional<double> wind_from_deg) {
+    const std::optional<std::uint64_t> seed = seed_of(seed_given, "reset_boat: seed");
     if (k >= batch_->size()) throw py::index_error(fmt::format("reset_boat: boat {} of a batch of {}", k, batch_->size()));
     sim::BatchBoat b = batch_->setup(k);
     if ((wind_speed_mps && !std::isfinite(*wind_speed_mps)) || (wind_from_deg && !std::isfinite(*wind_from_deg)))

@@ -121,8 +121,17 @@ def test_bad_arrays_raise_before_any_boat_moves():
         b.reset_boat(0, wind_speed_mps=float("nan"))
     with pytest.raises(ValueError, match="more than"):
         leeway.BatchSimulator("position_keeping", n=10**7)
-    with pytest.raises(ValueError, match="negative"):
+    with pytest.raises(ValueError, match=r"-2 is outside the allowed range \[0, 2\^63 - 1\]"):
         leeway.BatchSimulator("position_keeping", seeds=[1, -2])
+    # the loader's range for run.seed everywhere a seed is given
+    with pytest.raises(ValueError, match=r"9223372036854775813 is outside the allowed range"):
+        leeway.BatchSimulator("position_keeping", seeds=np.array([2**63 + 5], dtype=np.uint64))
+    with pytest.raises(ValueError, match=r"reset_boat: seed: 18446744073709551615 is outside"):
+        b.reset_boat(0, seed=2**64 - 1)
+    with pytest.raises(ValueError, match=r"reset: seed: -1 is outside"):
+        leeway.Simulator("position_keeping").reset(seed=-1)
+    with pytest.raises(ValueError, match=r"reset: seed: 1.5 is not an integer"):
+        leeway.Simulator("position_keeping").reset(seed=1.5)
     # a number given for every boat is checked as an array's entries are (NaN used to mean
     # "the scenario's wind" silently), and a range error names the boat and the caller's unit
     with pytest.raises(ValueError, match="wind_speed_mps = nan is not finite"):

@@ -256,7 +256,7 @@ def test_bad_steps_and_resets_raise_clear_errors():
         sim.reset(state=np.zeros((2, 10)))
     with pytest.raises(ValueError, match="multiple of dt"):
         sim.run(record_dt_s=0.015)
-    with pytest.raises(TypeError):
+    with pytest.raises(ValueError, match=r"seed: -1 is outside the allowed range \[0, 2\^63 - 1\]"):
         sim.reset(seed=-1)
     sim.set_controller(None)
     with pytest.raises(ValueError, match="no controller"):
