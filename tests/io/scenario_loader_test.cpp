@@ -520,6 +520,21 @@ TEST(ScenarioLoader, APresetOfAnotherBoatModelIsNamedAsSuch) {
   EXPECT_TRUE(Contains(own, "boat.m = -1")) << own;
 }
 
+// A check between two run keys names where each was given: the duration from an override and
+// the step from the file both (it named the step's line only, so an override that caused it was
+// not named).
+TEST(ScenarioLoader, ARunCheckBetweenTwoKeysNamesWhereEachWasGiven) {
+  const std::string msg = parse_error("[run]\ndt_s = 0.01\n" + std::string(kMinimal), {"run.duration_s=0.005"});
+  EXPECT_EQ(msg.rfind("--set run.duration_s=0.005 and test.toml:2:8: run.duration_s = 0.005 s must be a whole multiple", 0),
+            0u)
+      << msg;
+  const std::string dt = parse_error("[run]\nduration_s = 10\n" + std::string(kMinimal), {"run.dt_s=0.03"});
+  EXPECT_EQ(dt.rfind("test.toml:2:14 and --set run.dt_s=0.03: run.duration_s = 10 s must be", 0), 0u) << dt;
+  // one key alone, one place
+  const std::string alone = parse_error(kMinimal, {"run.dt_s=2"});
+  EXPECT_EQ(alone.rfind("--set run.dt_s=2: ", 0), 0u) << alone;
+}
+
 TEST(ScenarioLoader, UnknownKeyFromOverrideIsRejected) {
   const std::string msg = parse_error(kMinimal, {"wind.gustiness=3"});
   EXPECT_TRUE(Contains(msg, "unknown key 'wind.gustiness'"));

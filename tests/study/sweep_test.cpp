@@ -76,11 +76,11 @@ TEST(Sweep, ABadValueIsNamedByTheOptionThatGaveIt) {
     return std::string("accepted");
   };
   const std::string varied = message_of({"run.duration_s=10"}, "run.dt_s=0.01,0.03");
-  EXPECT_EQ(varied.rfind("--vary run.dt_s=0.03: ", 0), 0u) << varied;
+  EXPECT_EQ(varied.rfind("--set run.duration_s=10 and --vary run.dt_s=0.03: ", 0), 0u) << varied;
   const std::string unknown = message_of({}, "boat.no_such_key=1,2");
   EXPECT_EQ(unknown.rfind("--vary boat.no_such_key=1: unknown key", 0), 0u) << unknown;
   const std::string set = message_of({"run.duration_s=10", "run.dt_s=0.03"}, "run.seed=1,2");
-  EXPECT_EQ(set.rfind("--set run.dt_s=0.03: ", 0), 0u) << set;
+  EXPECT_EQ(set.rfind("--set run.duration_s=10 and --set run.dt_s=0.03: ", 0), 0u) << set;
 }
 
 }  // namespace

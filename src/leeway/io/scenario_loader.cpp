@@ -459,11 +459,21 @@ sim::RunSettings read_run(TomlReader& r) {
   try {
     sim::validate(s);
   } catch (const core::InputError& e) {
-    const char* keys[] = {"control_dt_s", "record_dt_s", "dt_s", "duration_s"};
-    const toml::node* at = nullptr;
-    for (const char* k : keys)
-      if (!at && std::string(e.what()).find(std::string("run.") + k) != std::string::npos) at = r.node(k);
-    throw core::InputError((at ? where(at->source()) : where(r.raw().source())) + ": " + e.what());
+    // Where each key the message names was given, in the message's order: a check between two
+    // keys ("run.duration_s = 10 s must be a whole multiple of run.dt_s = 0.03 s") names both
+    // places, either of which (a file's line, a --set, a --vary) may hold the value to change.
+    const std::string what = e.what();
+    std::vector<std::pair<std::size_t, std::string>> places;
+    for (const char* k : {"control_dt_s", "record_dt_s", "dt_s", "duration_s"}) {
+      const std::size_t pos = what.find(std::string("run.") + k + " ");
+      if (pos == std::string::npos) continue;
+      if (const toml::node* n = r.node(k)) places.emplace_back(pos, where(n->source()));
+    }
+    std::sort(places.begin(), places.end());
+    std::string at;
+    for (const auto& [pos, place] : places)
+      if (at.find(place) == std::string::npos) at += (at.empty() ? "" : " and ") + place;
+    throw core::InputError((at.empty() ? where(r.raw().source()) : at) + ": " + what);
   }
   return s;
 }
