@@ -84,6 +84,11 @@ std::vector<std::string> to_overrides(const py::object& overrides) {
   if (py::isinstance<py::dict>(overrides)) {
     for (auto item : overrides.cast<py::dict>()) {
       const std::string key = py::str(item.first).cast<std::string>();
+      // "key=value" is split at its first '=': a key holding one would be read as another key.
+      if (key.find('=') != std::string::npos)
+        throw py::value_error(fmt::format("overrides: the key {} holds '=': give the dotted key alone, e.g. "
+                                          "{{\"wind.from_deg\": 300}}",
+                                          py::repr(item.first).cast<std::string>()));
       out.push_back(key + "=" + toml_value(item.second, key));
     }
     return out;

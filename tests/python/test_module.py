@@ -297,3 +297,9 @@ def test_help_explains_each_argument_with_its_unit():
         assert needle in text, needle
     assert "(m/s)" in pydoc.render_doc(leeway.BatchSimulator, renderer=pydoc.plaintext)
     assert "(rad)" in leeway.Observation.heading_rad.__doc__
+
+
+def test_an_override_key_holding_an_equals_sign_is_refused():
+    # {"wind.from_deg=3": 1} was split at its first '=' into wind.from_deg = "3=1"
+    with pytest.raises(ValueError, match="holds '='"):
+        leeway.Simulator("course_control", {"wind.from_deg=3": 1})
