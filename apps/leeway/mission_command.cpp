@@ -35,7 +35,13 @@ int mission_command(const MissionOptions& o, const sim::Progress* progress) {
   study::MissionStudyOptions s;
   s.tasks = o.tasks;
   s.seeds = o.seeds;
-  const auto cases = study::mission_cases(s);
+  const auto all = study::mission_cases(s);
+  const auto cases = study::distinct_cases(all, o.overrides);
+  if (cases.size() < all.size())
+    fmt::print(stderr,
+               "leeway mission: the overrides set a value the study varies: {} of its {} runs are the same run as "
+               "another and are run once ({} runs)\n",
+               all.size() - cases.size(), all.size(), cases.size());
   std::filesystem::create_directories(o.out_dir);
   const io::FolderLock lock(o.out_dir);
   // A preset fits one boat's model: the study gives it to that boat's runs only.

@@ -238,3 +238,25 @@ TEST(MissionStudy, KeeperStartsThatNeverSettledAreNotCountedAsZero) {
 }
 }  // namespace
 }  // namespace leeway
+
+namespace leeway {
+namespace {
+// An override of a value the study varies makes some of its cases one run: each is run once
+// (the wind's 5 and 8 m/s both become 7 m/s; the four current directions one).
+TEST(MissionStudy, CasesMadeTheSameByTheOverridesAreRunOnce) {
+  study::MissionStudyOptions opt;
+  opt.tasks = {"upwind_beat", "wrsc_station_keeping"};
+  opt.seeds = 2;
+  const auto all = study::mission_cases(opt);
+  EXPECT_EQ(study::distinct_cases(all, {}).size(), all.size());
+  EXPECT_EQ(study::distinct_cases(all, {"run.duration_s=100"}).size(), all.size());
+  // upwind_beat: 2 boats x 2 winds x 2 seeds -> 2 x 1 x 2; station: 2 x 4 currents x 2 unchanged
+  const auto wind = study::distinct_cases(all, {"wind.speed_10m_mps=7"});
+  EXPECT_EQ(wind.size(), all.size() - 4);
+  // the station's four current directions become one: 2 boats x 2 seeds left of its 16
+  const auto current = study::distinct_cases(all, {"current.toward_deg=45"});
+  EXPECT_EQ(current.size(), all.size() - 12);
+  for (const auto& c : current) EXPECT_TRUE(c.task != "wrsc_station_keeping" || c.current_toward_deg == 0.0) << c.current_toward_deg;
+}
+}  // namespace
+}  // namespace leeway

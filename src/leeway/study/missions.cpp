@@ -6,6 +6,7 @@
 #include <iterator>
 #include <map>
 #include <numbers>
+#include <set>
 #include <variant>
 
 #include <fmt/format.h>
@@ -159,6 +160,25 @@ std::map<std::string, std::vector<std::string>> overrides_per_boat(const std::ve
   if (std::none_of(per_boat.begin(), per_boat.end(), [&](const auto& e) { return e.second.size() == overrides.size(); }))
     for (auto& e : per_boat) e.second = overrides;
   return per_boat;
+}
+
+std::vector<MissionCase> distinct_cases(const std::vector<MissionCase>& cases, const std::vector<std::string>& overrides) {
+  const auto per_boat = overrides_per_boat(overrides);
+  std::set<std::string> seen;
+  std::vector<MissionCase> out;
+  for (const auto& c : cases) {
+    // Each key's last value, as the loader applies them: the case's own, then the caller's.
+    std::map<std::string, std::string> last;
+    for (const auto* list : {&c.overrides, &per_boat.at(c.boat)})
+      for (const auto& o : *list) {
+        const auto eq = o.find('=');
+        last[o.substr(0, eq)] = eq == std::string::npos ? "" : o.substr(eq + 1);
+      }
+    std::string key = c.task + '\n' + c.boat;
+    for (const auto& [k, v] : last) key += '\n' + k + '=' + v;
+    if (seen.insert(key).second) out.push_back(c);
+  }
+  return out;
 }
 
 std::vector<MissionRun> run_mission_study(const std::vector<MissionCase>& cases, unsigned jobs,

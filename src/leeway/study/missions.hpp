@@ -72,6 +72,11 @@ std::vector<std::string> overrides_for_boat(const BoatChoice& b, const std::vect
 // that fits neither), every boat gets it all and its runs' loading says what is wrong.
 std::map<std::string, std::vector<std::string>> overrides_per_boat(const std::vector<std::string>& overrides);
 
+// The cases that stay different runs under the caller's overrides: a case whose every key ends
+// with the same value as an earlier case's (the caller set a key the study varies, as
+// wind.speed_10m_mps or current.toward_deg) is the same run, and is left out.
+std::vector<MissionCase> distinct_cases(const std::vector<MissionCase>& cases, const std::vector<std::string>& overrides);
+
 // Runs the cases (recording kept only for seed 1 at 5 m/s with no current, one per task and
 // boat, for figures), each with overrides_per_boat(overrides) of its boat after its own; a run that
 // cannot be loaded throws InputError naming its task, boat and seed. `progress` hears the runs
