@@ -76,6 +76,16 @@ int live_command(const LiveOptions& o, const std::atomic<bool>& stop) {
     live_settings.speed = *o.speed;
   }
 
+  // The sockets first: a port in use or a bad address is refused before the output folder is
+  // made, so a refusal leaves nothing behind.
+  auto simulator = sim::make_simulator(sc);
+  std::unique_ptr<live::LiveSession> session;
+  try {
+    session = std::make_unique<live::LiveSession>(*simulator, live_settings, geo_settings, sc.seed);
+  } catch (const std::runtime_error& e) {
+    throw core::InputError(fmt::format("{}: [live]: {}", sc.source, e.what()));
+  }
+
   std::filesystem::create_directories(o.out_dir);
   const io::FolderLock lock(o.out_dir);
   const std::string csv = o.out_dir + "/trajectory.csv", json = o.out_dir + "/summary.json";
@@ -84,16 +94,8 @@ int live_command(const LiveOptions& o, const std::atomic<bool>& stop) {
   io::AtomicFile csv_file(csv);
   io::TrajectoryCsvWriter writer(csv_file.stream(), sc.record_forces);
   sim::Recorder recorder(sc.record_forces);
-
-  auto simulator = sim::make_simulator(sc);
   simulator->add_observer(writer);
   simulator->add_observer(recorder);
-  std::unique_ptr<live::LiveSession> session;
-  try {
-    session = std::make_unique<live::LiveSession>(*simulator, live_settings, geo_settings, sc.seed);
-  } catch (const std::runtime_error& e) {
-    throw core::InputError(fmt::format("{}: [live]: {}", sc.source, e.what()));
-  }
 
   // What is served where, on one line, before the run starts.
   std::string served = fmt::format("NMEA 0183 on tcp://{}:{} (helm commands in on it too)", live_settings.bind,
