@@ -138,17 +138,23 @@ TEST(MissionStudy, TheTablesSayTheCurrentRunAndLeaveAnUnreachedStationEmpty) {
   EXPECT_NE(csv.find("\"completed\",,,5.000,0.000,,"), std::string::npos) << csv;
 }
 
+// n made-up runs of the 4-DOF boat on `task`, seeds 1 to n, scored as `kind`, nothing done yet.
+std::vector<study::MissionRun> made_up_runs(std::size_t n, const char* task, mission::Task kind) {
+  std::vector<study::MissionRun> runs(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    runs[i].c.task = task;
+    runs[i].c.boat = "4dof";
+    runs[i].c.seed = i + 1;
+    runs[i].score.task = kind;
+  }
+  return runs;
+}
+
 // An unfinished race has no elapsed time: empty in missions.csv, not a perfect-looking 0.00
 // that sorts first; a finished one has its time. The station figures are not a race's.
 TEST(MissionStudy, AnUnfinishedRaceHasNoElapsedTime) {
   const std::string dir = ::testing::TempDir() + "/mission_race_tables";
-  std::vector<study::MissionRun> runs(2);
-  for (int i = 0; i < 2; ++i) {
-    runs[i].c.task = "fleet_race";
-    runs[i].c.boat = "4dof";
-    runs[i].c.seed = i + 1;
-    runs[i].score.task = mission::Task::kFleetRace;
-  }
+  auto runs = made_up_runs(2, "fleet_race", mission::Task::kFleetRace);
   runs[0].score.status = "incomplete: 3 of 5 legs done";
   runs[1].score.completed = true;
   runs[1].score.status = "completed";
@@ -219,13 +225,7 @@ namespace {
 // settled is said so, not "max distance after settling 0.0 m" (which reads as a perfect score).
 TEST(MissionStudy, KeeperStartsThatNeverSettledAreNotCountedAsZero) {
   const std::string dir = ::testing::TempDir() + "/mission_keeper_tables";
-  std::vector<study::MissionRun> runs(3);
-  for (int i = 0; i < 3; ++i) {
-    runs[i].c.task = "keeper_starts";
-    runs[i].c.boat = "4dof";
-    runs[i].c.seed = i + 1;
-    runs[i].score.task = mission::Task::kStationKeeping;
-  }
+  auto runs = made_up_runs(3, "keeper_starts", mission::Task::kStationKeeping);
   std::string md = study::write_mission_study(runs, dir, false);
   EXPECT_NE(md.find("0 of 3 settled"), std::string::npos) << md;
   EXPECT_EQ(md.find("after settling 0.0 m"), std::string::npos) << md;
