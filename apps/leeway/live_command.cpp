@@ -17,6 +17,7 @@
 #include "leeway/live/live_settings.hpp"
 #include "leeway/live/session.hpp"
 #include "leeway/sim/metrics.hpp"
+#include "leeway/sim/mission_observer.hpp"
 #include "leeway/sim/recorder.hpp"
 #include "leeway/sim/scenario.hpp"
 
@@ -96,6 +97,10 @@ int live_command(const LiveOptions& o, const std::atomic<bool>& stop) {
   sim::Recorder recorder(sc.record_forces);
   simulator->add_observer(writer);
   simulator->add_observer(recorder);
+  // A [mission] is judged as `leeway run` judges it, every control instant; the live run goes on
+  // past the finish until its end or Ctrl-C (the boat on the network does not vanish there).
+  sim::MissionObserver referee(sc.mission, {}, {});
+  if (sc.mission.task != mission::Task::kNone) simulator->add_observer(referee, sc.run.control_dt_s);
 
   // What is served where, on one line, before the run starts.
   std::string served = fmt::format("NMEA 0183 on tcp://{}:{} (helm commands in on it too)", live_settings.bind,
@@ -128,6 +133,7 @@ int live_command(const LiveOptions& o, const std::atomic<bool>& stop) {
   result.failure = simulator->failure();
   result.failure_time_s = simulator->failure_time();
   result.interrupted = rep.interrupted;
+  result.score = referee.score();
   result.final_observation = result.recording.rows.empty() ? simulator->observation()
                                                            : result.recording.rows.back().obs;
   const sim::RunMetrics metrics = sim::compute_metrics(result.recording, sc.metrics_from_s);
@@ -146,6 +152,8 @@ int live_command(const LiveOptions& o, const std::atomic<bool>& stop) {
              rep.commands_refused, rep.watchdog_trips);
   fmt::print("  final position north {:.1f} m, east {:.1f} m; heading {:.1f} deg\n", f.north_m, f.east_m,
              core::compass_deg(f.heading_rad, 1));
+  if (sc.mission.task != mission::Task::kNone)
+    fmt::print("  mission {}: {}\n", mission::to_string(result.score.task), mission::describe(result.score));
   fmt::print("  wrote {} ({} rows) and {}\n", csv, result.recording.rows.size(), json);
   if (result.failed) {
     fmt::print(stderr, "leeway: {} (run stopped at t = {:.2f} s; rows up to then kept in {})\n", result.failure,

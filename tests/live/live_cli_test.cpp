@@ -508,6 +508,27 @@ TEST(LiveCli, BadSettingsAndABusyPortAreBadInput) {
   EXPECT_EQ(c.stop(0), 2);
   ::close(busy);
   EXPECT_NE(c.err().find("cannot listen on tcp 127.0.0.1:" + port), std::string::npos) << c.err();
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "o"));  // refused before the folder is made
+}
+
+// A scenario's [mission] is judged live as `leeway run` judges it: the same score, bit for bit
+// (the same boat, controller and wind), while the live run goes on to its end.
+TEST(LiveCli, AMissionIsScoredAsLeewayRunScoresIt) {
+  leeway::testing::TempDir dir;
+  Child run({LEEWAY_BINARY, "run", "fleet_race", "--out", (dir.path() / "run").string()}, dir.path(), "run");
+  ASSERT_EQ(run.stop(0), 0) << run.err();
+  Child live({LEEWAY_BINARY, "live", "fleet_race", "--speed", "0", "--set", "live.tcp_port=0", "--set",
+              "live.command_udp_port=-1", "--out", (dir.path() / "live").string()},
+             dir.path(), "live");
+  ASSERT_EQ(live.stop(0), 0) << live.err();
+  const auto want = nlohmann::json::parse(slurp(dir.path() / "run" / "summary.json"))["mission"];
+  const auto got = nlohmann::json::parse(slurp(dir.path() / "live" / "summary.json"));
+  ASSERT_TRUE(got.contains("mission")) << got.dump();
+  EXPECT_TRUE(got["mission"]["completed"].get<bool>());
+  EXPECT_EQ(got["mission"]["elapsed_s"], want["elapsed_s"]);
+  EXPECT_EQ(got["mission"]["leg_times_s"], want["leg_times_s"]);
+  EXPECT_GT(got["final"]["t_s"].get<double>(), want["elapsed_s"].get<double>());  // sailed on
+  EXPECT_NE(live.out().find("mission fleet_race: "), std::string::npos) << live.out();
 }
 
 TEST(LiveCli, SigintEndsALiveRunWithCompleteFiles) {
