@@ -450,9 +450,11 @@ class LeewayVectorEnv:
         o = self.batch.observations(self._obs_buf)
         self._task.place_targets(self._p, o)
         self._o = o.copy()
+        info = {"t_s": self._o[:, _F["t_s"]].copy()}
         if self._task.task == "station":
             self._task.judge_station(self._o, self._p)
-        return self._task.observe(self._o, self._p), {"t_s": self._o[:, _F["t_s"]].copy()}
+            info["wrsc"] = self._task.station_score(self._p, self._o[:, _F["t_s"]])  # as step()'s infos
+        return self._task.observe(self._o, self._p), info
 
     def step(self, actions):
         if self._p is None:

@@ -193,3 +193,11 @@ def test_a_single_precision_period_is_the_steps_it_stands_for():
     assert env.sim.time == pytest.approx(0.2, abs=1e-12)
     with pytest.raises(leeway.InputError, match="whole multiple"):
         lg.LeewayEnv(task="course", boat="3dof", dt_env=0.015)
+
+
+def test_the_vector_env_reset_info_has_the_station_score():
+    # as the single env's reset info and the vector env's step infos: the score so far, per boat
+    v = lg.LeewayVectorEnv(num_envs=3, task="station", boat="3dof", duration_s=5.0)
+    _, info = v.reset(seed=2)
+    assert set(info["wrsc"]) >= {"window_start_s", "mean_distance_m", "completed"}
+    assert info["wrsc"]["completed"].shape == (3,) and not np.any(info["wrsc"]["completed"])
