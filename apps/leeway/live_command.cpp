@@ -84,7 +84,10 @@ int live_command(const LiveOptions& o, const std::atomic<bool>& stop) {
   try {
     session = std::make_unique<live::LiveSession>(*simulator, live_settings, geo_settings, sc.seed);
   } catch (const std::runtime_error& e) {
-    throw core::InputError(fmt::format("{}: [live]: {}", sc.source, e.what()));
+    // An address that is not one is named where live.bind was given (a --set, a file's line).
+    const std::string what = e.what();
+    if (what.rfind("live.bind", 0) == 0) throw core::InputError(fmt::format("{}: {}", live_settings.bind_at, what));
+    throw core::InputError(fmt::format("{}: [live]: {}", sc.source, what));
   }
 
   std::filesystem::create_directories(o.out_dir);

@@ -493,6 +493,14 @@ TEST(LiveCli, BadSettingsAndABusyPortAreBadInput) {
     EXPECT_NE(c.err().find("live.rates.gga_hz = 50 is outside the allowed range [0, 10] Hz"), std::string::npos)
         << c.err();
   }
+  {
+    // An address that is not one, named by the --set that gave it
+    Child c({LEEWAY_BINARY, "live", path, "--set", "live.bind=\"999.1.1.1\""}, dir.path(), "bind");
+    EXPECT_EQ(c.stop(0), 2);
+    EXPECT_NE(c.err().find("leeway: --set live.bind=\"999.1.1.1\": live.bind: 999.1.1.1 is not an IPv4 address"),
+              std::string::npos)
+        << c.err();
+  }
   // A port another program holds: refused before the run starts, naming it.
   const int busy = ::socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in a{};

@@ -44,6 +44,7 @@ LiveSettings read_live_settings(core::ParamReader& r, double control_dt_s) {
   LiveSettings s;
   s.speed = r.number("speed", 0.0, 1000.0, "x real time", 1.0);
   s.bind = r.string("bind", {}, "127.0.0.1");
+  s.bind_at = r.where("bind");
   s.tcp_port = port(r, "tcp_port", 10110, 0);
   s.command_udp_port = port(r, "command_udp_port", 10111, -1);
   s.udp_host = r.string("udp_host", {}, "");

@@ -27,6 +27,7 @@ struct InstrumentError {
 struct LiveSettings {
   double speed = 1.0;                // multiple of real time; 0: as fast as it can
   std::string bind = "127.0.0.1";    // address the TCP server and the command port listen on
+  std::string bind_at;               // where live.bind was given (file:line:col, the --set text), for messages
   int tcp_port = 10110;              // NMEA out to every client, commands in from any; 0: any free port
   int command_udp_port = 10111;      // commands in over UDP; 0: any free port; -1: none
   std::string udp_host;              // NMEA out over UDP to udp_host:udp_port (empty: none)
