@@ -31,9 +31,6 @@ constexpr long long kMaxCells = 1000;  // rows, columns
 
 constexpr Task kTasks[] = {Task::kRoute, Task::kFleetRace, Task::kUpwindBeat, Task::kStationKeeping,
                            Task::kAreaScanning};
-constexpr Task kRouteTasks[] = {Task::kRoute, Task::kFleetRace, Task::kUpwindBeat};
-
-bool is_route_task(Task t) { return std::find(std::begin(kRouteTasks), std::end(kRouteTasks), t) != std::end(kRouteTasks); }
 
 [[noreturn]] void fail(const std::string& at, const std::string& what) {
   throw core::InputError(fmt::format("{}: {}", at, what));
@@ -239,8 +236,8 @@ mission::Mission read_mission(TomlReader& scenario) {
     const char* by;
   };
   const Owned owned[] = {
-      {"legs", is_route_task(m.task), "route, fleet_race and upwind_beat"},
-      {"acceptance_radius_m", is_route_task(m.task), "route, fleet_race and upwind_beat (for waypoints)"},
+      {"legs", mission::is_route(m.task), "route, fleet_race and upwind_beat"},
+      {"acceptance_radius_m", mission::is_route(m.task), "route, fleet_race and upwind_beat (for waypoints)"},
       {"station", m.task == Task::kStationKeeping, "station_keeping"},
       {"area", m.task == Task::kAreaScanning, "area_scanning"},
   };
@@ -252,7 +249,7 @@ mission::Mission read_mission(TomlReader& scenario) {
   m.no_go_deg = r.number("no_go_deg", 0, 90, "deg", m.no_go_deg);
   m.time_limit_s = r.number("time_limit_s", 0, sim::kMaxDurationS, "s", m.time_limit_s);
   m.stop_when_done = r.boolean("stop_when_done", m.stop_when_done);
-  if (is_route_task(m.task)) {
+  if (mission::is_route(m.task)) {
     m.acceptance_radius_m = r.number("acceptance_radius_m", kMinSizeM, kMaxOffsetM, "m", m.acceptance_radius_m);
     std::vector<TomlReader> readers;
     m.legs = read_legs(r, origin, readers);

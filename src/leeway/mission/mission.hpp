@@ -45,6 +45,8 @@ enum class Task {
 };
 
 const char* to_string(Task t);
+// The tasks sailed as legs in turn (route, fleet race, upwind beat), scored by the time to finish them.
+constexpr bool is_route(Task t) { return t == Task::kRoute || t == Task::kFleetRace || t == Task::kUpwindBeat; }
 
 struct StationRule {
   Point anchor;

@@ -19,8 +19,6 @@ constexpr double kPi = std::numbers::pi;
 // stern (rad): a boat yawing a few degrees either side of a dead run has not gybed.
 constexpr double kSideBand = 10.0 * kPi / 180.0;
 
-bool is_route(Task t) { return t == Task::kRoute || t == Task::kFleetRace || t == Task::kUpwindBeat; }
-
 }  // namespace
 
 Referee::Referee(const Mission& mission) : m_(mission) {

@@ -355,8 +355,7 @@ std::string write_mission_study(const std::vector<MissionRun>& runs, const std::
       const auto& s = r.score;
       // Each task's own figures: the elapsed time of a finished route, the VMG of a finished beat,
       // the station's window, the area's cells.
-      const bool route = s.task == mission::Task::kFleetRace || s.task == mission::Task::kUpwindBeat ||
-                         s.task == mission::Task::kRoute;
+      const bool route = mission::is_route(s.task);
       const bool station = s.task == mission::Task::kStationKeeping;
       csv += fmt::format("{},{},{:g},{:g},{:g},{},{:.1f},{:.1f},{},{},\"{}\",{},{},{},{},{},{},{},{:.1f},{}\n",
                             r.c.task, r.c.boat, r.c.wind_mps, r.c.current_mps, r.c.current_toward_deg, r.c.seed,
@@ -365,7 +364,7 @@ std::string write_mission_study(const std::vector<MissionRun>& runs, const std::
                             defined(s.mean_vmg_mps, s.task == mission::Task::kUpwindBeat && s.completed),
                             defined(s.mean_distance_m, station), defined(s.outside_share, station),
                             defined(s.cells_share, s.task == mission::Task::kAreaScanning), s.tacks, s.gybes,
-                            s.longest_no_go_s, r.settled ? fmt::format("{:.2f}", r.max_distance_settled_m) : "");
+                            s.longest_no_go_s, defined(r.max_distance_settled_m, r.settled, 2));
     }
     io::write_file_atomically(out_dir + "/missions.csv", csv);
   }
